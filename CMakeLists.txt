@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(dogwalk VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DOGWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DOGWALK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DOGWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DOGWALK_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# No -ffast-math anywhere: frames must be byte-identical across runs and thread counts.
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DOGWALK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is
+# not installed; drop include folders that do not exist rather than pull in OpenCV.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing "")
+foreach(dir ${_oiio_includes})
+  if(EXISTS "${dir}")
+    list(APPEND _oiio_existing "${dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# The pipeline: every .cpp under src/dogwalk except tests, benchmarks and fuzzers.
+file(GLOB_RECURSE DOGWALK_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dogwalk/*.cpp)
+list(FILTER DOGWALK_LIB_SOURCES EXCLUDE REGEX "(_test|_bench|_fuzz)\\.cpp$")
+add_library(dogwalk_core STATIC ${DOGWALK_LIB_SOURCES})
+target_include_directories(dogwalk_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(dogwalk_core PUBLIC
+  DOGWALK_VERSION="${PROJECT_VERSION}"
+  DOGWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(dogwalk_core
+  PUBLIC fmt::fmt Threads::Threads
+  PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+
+file(GLOB DOGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(dogwalk ${DOGWALK_CLI_SOURCES})
+target_link_libraries(dogwalk PRIVATE dogwalk_core CLI11::CLI11)
+
+if(DOGWALK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE DOGWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES})
+  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO)
+  target_include_directories(dogwalk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(dogwalk_tests PRIVATE
+    DOGWALK_BINARY="$<TARGET_FILE:dogwalk>"
+    DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
+  add_dependencies(dogwalk_tests dogwalk)
+  gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+if(DOGWALK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB DOGWALK_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
+  foreach(src ${DOGWALK_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE dogwalk_core benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,68 @@
+// dogwalk: thin command-line front end over the dogwalk_core library.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "dogwalk/common/diagnostic.h"
+
+namespace dogwalk {
+
+int NotBuiltYet(const char* subcommand) {
+  fmt::print(stderr, "dogwalk: '{}' is not built yet in this version\n", subcommand);
+  return kExitNotBuilt;
+}
+
+namespace {
+
+int Main(int argc, char** argv) {
+  CLI::App app{"dogwalk: renders a speed-over-time script as a walking, trotting and galloping "
+               "wireframe dog (PNG or EXR frames)",
+               "dogwalk"};
+  app.set_version_flag("--version", std::string("dogwalk ") + DOGWALK_VERSION);
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 1 usage, 2 bad input, 3 output failure, 4 not built, "
+             "130/143 interrupted.\nRun 'dogwalk COMMAND --help' for a command's options.");
+  CommandRunner run;
+  AddRenderCommand(app, run);
+  AddCheckCommand(app, run);
+  AddTraceCommand(app, run);
+  AddDiagramCommand(app, run);
+  AddExportCommand(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp& e) {
+    std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    // --help on a subcommand and --version also arrive here, with code 0.
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    return run ? run() : kExitUsage;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kExitInput;
+  } catch (const OutputError& e) {
+    fmt::print(stderr, "dogwalk: {}\n", e.what());
+    return kExitOutput;
+  }
+}
+
+}  // namespace
+}  // namespace dogwalk
+
+int main(int argc, char** argv) {
+  try {
+    return dogwalk::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dogwalk: internal error: %s\n", e.what());
+    return dogwalk::kExitInternal;
+  }
+}
