@@ -46,6 +46,7 @@ struct Script {
   Setting<ImageFormat> format{ImageFormat::kPng, {}};
   Setting<std::string> output_pattern;  // e.g. "out/walk/walk.####.png"; default from path
   Setting<std::string> dog_path;        // dog definition file, relative to the script
+  Setting<bool> hud{false, {}};         // draw time, speed and gait on the frames
   std::vector<SpeedKey> keys;           // sorted by time_s
 
   // The length of the animation in seconds.

@@ -1,0 +1,51 @@
+// The whole evaluated animation of one script: the script, the dog (gait
+// parameters, skeleton, motion model) and the gait timeline, with per-frame
+// queries. Immutable once loaded, so frames can be evaluated on any thread in
+// any order and give the same result.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dogwalk/gait/gait.h"
+#include "dogwalk/script/script.h"
+#include "dogwalk/skeleton/skeleton.h"
+
+namespace dogwalk {
+
+class GaitTimeline;
+class SpeedCurve;
+class DogModel;
+
+class Animation {
+ public:
+  // Loads the dog definition the script names (default scenes/dogs/default.dog
+  // under the installed source tree), checks the script against the dog (top
+  // speed) and builds the gait timeline. Throws InputError.
+  static Animation Load(Script script);
+  ~Animation();
+  Animation(Animation&&) noexcept;
+  Animation& operator=(Animation&&) noexcept;
+
+  const Script& script() const;
+  long long FrameCount() const;          // script().FrameCount()
+  double FrameTimeS(long long frame) const;  // frame / fps
+
+  GaitSample GaitAt(long long frame) const;
+  const GaitTimeline& timeline() const;
+  const SpeedCurve& speed() const;
+
+  // Posed skeleton at a frame (world metres).
+  const Skeleton& skeleton() const;
+  Pose PoseAt(long long frame) const;
+
+ private:
+  struct Impl;
+  explicit Animation(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Path of the default dog definition.
+std::string DefaultDogPath();
+
+}  // namespace dogwalk
