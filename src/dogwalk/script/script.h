@@ -32,7 +32,7 @@ enum class ImageFormat { kPng, kExr };
 template <typename T>
 struct Setting {
   T value{};
-  FileLoc loc;  // empty file when the default was used
+  FileLoc loc;  // the value's position; empty file when the default was used
   bool set = false;
 };
 
@@ -44,8 +44,12 @@ struct Script {
   Setting<int> height{720, {}};             // pixels
   Setting<CameraKind> camera{CameraKind::kFollow, {}};
   Setting<ImageFormat> format{ImageFormat::kPng, {}};
-  Setting<std::string> output_pattern;  // e.g. "out/walk/walk.####.png"; default from path
-  Setting<std::string> dog_path;        // dog definition file, relative to the script
+  // e.g. "out/walk/walk.####.png": one run of '#' or one %d / %0Nd; as written,
+  // relative to the current folder like the command-line option; default from path.
+  Setting<std::string> output_pattern;
+  // Dog definition file. Written relative to the script's folder; stored
+  // resolved (script folder joined with it), so it opens from the current folder.
+  Setting<std::string> dog_path;
   Setting<bool> hud{false, {}};         // draw time, speed and gait on the frames
   std::vector<SpeedKey> keys;           // sorted by time_s
 
@@ -55,13 +59,27 @@ struct Script {
   // t = k / fps, so the frames cover [0, duration) and a video of them lasts
   // exactly `duration` seconds.
   long long FrameCount() const;
+  // Time shown by frame `frame_index` (0-based), seconds.
+  double FrameTimeS(long long frame_index) const {
+    return static_cast<double>(frame_index) / fps.value;
+  }
 };
 
 // Highest speed a script may ask for, m/s, when no dog limit is known.
 inline constexpr double kMaxScriptSpeedMps = 20.0;
+// Longest line accepted, in bytes (line ending excluded).
+inline constexpr size_t kMaxLineBytes = 4096;
+// Highest fps accepted.
+inline constexpr double kMaxFps = 1000.0;
+// Largest image side accepted, pixels.
+inline constexpr int kMaxImageSide = 16384;
+// Most frames a script may make (duration * fps): keeps frame lists bounded.
+inline constexpr long long kMaxFrameCount = 10'000'000;
 
-// Parses script text. `path` is only used in messages. Throws InputError with
-// every problem found (up to kMaxDiagnostics), each with line and column.
+// Parses script text (docs/script-format.md). `path` names the file in
+// messages and is the folder `dog FILE` is relative to; nothing is read from
+// disk. Throws InputError with every problem found (up to kMaxDiagnostics),
+// each `path:line:col: what is wrong, expected what`.
 Script ParseScript(std::string_view text, const std::string& path);
 
 }  // namespace dogwalk
