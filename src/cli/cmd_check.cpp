@@ -1,10 +1,52 @@
+// dogwalk check SCRIPT: validates a speed script and prints its summary.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/text_file.h"
+#include "dogwalk/script/script.h"
+#include "dogwalk/script/summary.h"
 
 namespace dogwalk {
+namespace {
+
+int RunCheck(const std::string& path) {
+  const Script script = ParseScript(ReadTextFile(path), path);
+  const std::string summary = ScriptSummary(script);
+  // Nothing is printed until the whole script is known to be good.
+  if (std::fwrite(summary.data(), 1, summary.size(), stdout) != summary.size() ||
+      std::fflush(stdout) != 0) {
+    throw OutputError(fmt::format("cannot write the summary to standard output: {}",
+                                  std::strerror(errno)));
+  }
+  return kExitOk;
+}
+
+}  // namespace
 
 void AddCheckCommand(CLI::App& app, CommandRunner& run) {
-  CLI::App* cmd = app.add_subcommand("check", "(not built yet)");
-  cmd->callback([&run] { run = [] { return NotBuiltYet("check"); }; });
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Validate a speed script and print its summary (duration, frames, speeds)");
+  auto path = std::make_shared<std::string>();
+  cmd->add_option("SCRIPT", *path, "Speed script to check (format: docs/script-format.md)")
+      ->required();
+  cmd->footer(
+      "Every problem is reported on stderr as FILE:LINE:COLUMN: message (up to 20).\n"
+      "The summary goes to stdout only when the script is valid.\n"
+      "Exit codes: 0 valid, 1 bad command line, 2 bad script, 3 stdout not writable.\n"
+      "\n"
+      "Examples:\n"
+      "  dogwalk check scenes/demo.txt\n"
+      "  dogwalk check scenes/walk.txt > walk-summary.txt\n"
+      "  for f in scenes/*.txt; do dogwalk check \"$f\" > /dev/null || echo \"bad: $f\"; done");
+  cmd->callback([&run, path] { run = [path] { return RunCheck(*path); }; });
 }
 
 }  // namespace dogwalk

@@ -1,0 +1,175 @@
+// Runs a program (by default the built dogwalk) and captures its exit code,
+// stdout and stderr separately, for CLI tests. Header-only: only *_test.cpp
+// files are compiled into the test binary.
+//
+//   RunResult r = RunDogwalk({"check", "scenes/demo.txt"});
+//   EXPECT_EQ(r.exit_code, 0); EXPECT_EQ(r.err, "");
+//
+// Both pipes are drained together with poll(), so a program that writes a lot
+// to one stream while the other fills cannot deadlock. No shell is involved:
+// arguments are passed verbatim. Tests run with the repo root as cwd.
+#pragma once
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dogwalk::testing {
+
+struct RunResult {
+  int exit_code = -1;  // the process's exit status, or 128 + signal if it was killed
+  std::string out;     // everything written to stdout
+  std::string err;     // everything written to stderr
+};
+
+struct RunOptions {
+  std::optional<std::string> stdin_text;  // fed to stdin, then closed; default: /dev/null
+  std::optional<std::string> cwd;         // working folder; default: the test's (repo root)
+  std::vector<std::string> env;           // NAME=VALUE entries set over the inherited environment
+};
+
+// Runs `program` with `args` (argv[1..]). Throws std::runtime_error if it cannot start.
+inline RunResult RunProgram(const std::string& program, const std::vector<std::string>& args,
+                            const RunOptions& options = {}) {
+  int out_pipe[2], err_pipe[2], in_pipe[2];
+  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0 || pipe(in_pipe) != 0) {
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  std::vector<std::string> argv_storage;
+  argv_storage.push_back(program);
+  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<char*> envp;
+  std::vector<std::string> env_storage = options.env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string_view inherited(*e);
+    bool overridden = false;
+    for (const std::string& entry : env_storage) {
+      const size_t eq = entry.find('=');
+      overridden = overridden || inherited.substr(0, inherited.find('=')) == entry.substr(0, eq);
+    }
+    if (!overridden) envp.push_back(*e);
+  }
+  for (std::string& entry : env_storage) envp.push_back(entry.data());
+  envp.push_back(nullptr);
+
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    // Child: only async-signal-safe calls until exec.
+    dup2(in_pipe[0], STDIN_FILENO);
+    dup2(out_pipe[1], STDOUT_FILENO);
+    dup2(err_pipe[1], STDERR_FILENO);
+    for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
+      close(fd);
+    }
+    if (options.cwd && chdir(options.cwd->c_str()) != 0) _exit(126);
+    execve(program.c_str(), argv.data(), envp.data());
+    const char message[] = "RunProgram: exec failed\n";
+    (void)!write(STDERR_FILENO, message, sizeof message - 1);
+    _exit(127);
+  }
+  close(in_pipe[0]);
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  // stdin: write it all (small inputs in tests) then close, so the child sees EOF.
+  if (options.stdin_text) {
+    signal(SIGPIPE, SIG_IGN);  // a child that does not read stdin must not kill the test
+    const std::string& text = *options.stdin_text;
+    size_t written = 0;
+    while (written < text.size()) {
+      const ssize_t n = write(in_pipe[1], text.data() + written, text.size() - written);
+      if (n <= 0) break;
+      written += static_cast<size_t>(n);
+    }
+  }
+  close(in_pipe[1]);
+
+  RunResult result;
+  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+  std::string* sinks[2] = {&result.out, &result.err};
+  int open_count = 2;
+  char buffer[65536];
+  while (open_count > 0) {
+    if (poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
+      if (n > 0) {
+        sinks[i]->append(buffer, static_cast<size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_count;
+      }
+    }
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status)) {
+    result.exit_code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    result.exit_code = 128 + WTERMSIG(status);
+  }
+  return result;
+}
+
+// Runs the dogwalk binary under test (DOGWALK_BINARY, set by CMake).
+inline RunResult RunDogwalk(const std::vector<std::string>& args, const RunOptions& options = {}) {
+  return RunProgram(DOGWALK_BINARY, args, options);
+}
+
+// A fresh empty folder under the system temp folder, removed with its
+// contents when this object goes out of scope.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "dogwalk-test-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+    }
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  // Writes `bytes` verbatim to `name` inside the folder; returns the full path.
+  std::string Write(const std::string& name, const std::string& bytes) const {
+    const std::filesystem::path file = path_ / name;
+    std::filesystem::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << bytes;
+    return file.string();
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace dogwalk::testing
