@@ -81,6 +81,9 @@ TEST(CheckCliTest, MissingFileAndFolder) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "scenes: is a folder, expected a text file\n");
+  r = RunDogwalk({"check", ""});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "the file name is empty, expected the path of a text file\n");
 }
 
 TEST(CheckCliTest, BinaryAndNonUtf8Files) {

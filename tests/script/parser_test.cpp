@@ -426,3 +426,75 @@ TEST(ParserTest, AMillionKeyframes) {
 
 }  // namespace
 }  // namespace dogwalk
+
+namespace dogwalk {
+namespace {
+
+// Random scripts from a vocabulary of good and bad words: the parser either
+// returns a script that keeps every rule or throws InputError with at most
+// kMaxDiagnostics positioned messages; it never crashes or loops.
+TEST(ParserPropertyTest, RandomScriptsKeepTheRules) {
+  const std::vector<std::string> words = {
+      "0", "1", "1.5s", "2", "-1", "25", "3km/h", "500ms", "0.1min", "nan", "1e400", "ease",
+      "hold", "linear", "fast", "duration", "fps", "size", "1280x720", "0x0", "camera", "follow",
+      "format", "exr", "output", "a.####.exr", "dog", "d.dog", "hud", "on", "#", "# c", "m/s",
+      "s", "\t", "\r", "é", "12xx", "x", ",", "30", "1000", "1001"};
+  uint64_t state = 12345;
+  const auto next = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<uint32_t>(state >> 33);
+  };
+  int parsed = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    // Mostly well-formed keyframes with rising times, some settings, some
+    // random words: both outcomes are common.
+    std::string text;
+    const int lines = 1 + static_cast<int>(next() % 8);
+    int time_ms = 0;
+    for (int l = 0; l < lines; ++l) {
+      const uint32_t kind = next() % 10;
+      if (kind < 6) {
+        time_ms += static_cast<int>(next() % 1500);
+        text += next() % 2 ? std::to_string(time_ms) + "ms " : std::to_string(time_ms / 1000.0) + " ";
+        text += std::to_string(next() % 22) + (next() % 3 == 0 ? "km/h" : "");
+        if (next() % 3 == 0) text += next() % 2 ? " ease" : " hold";
+      } else if (kind < 8) {
+        const std::string setting = words[15 + next() % 4 * 2];  // duration, size, format, dog...
+        text += setting + " " + words[next() % words.size()];
+      } else {
+        const int count = static_cast<int>(next() % 5);
+        for (int w = 0; w < count; ++w) text += words[next() % words.size()] + " ";
+      }
+      text += next() % 4 == 0 ? "\r\n" : "\n";
+    }
+    try {
+      const Script s = ParseScript(text, "r.txt");
+      ++parsed;
+      ASSERT_GT(s.DurationS(), 0.0) << text;
+      ASSERT_GE(s.FrameCount(), 1) << text;
+      ASSERT_LE(s.FrameCount(), kMaxFrameCount) << text;
+      for (size_t i = 0; i < s.keys.size(); ++i) {
+        ASSERT_GE(s.keys[i].speed_mps, 0.0) << text;
+        ASSERT_LE(s.keys[i].speed_mps, kMaxScriptSpeedMps) << text;
+        ASSERT_LE(s.keys[i].time_s, s.DurationS()) << text;
+        if (i > 0) {
+          ASSERT_GT(s.keys[i].time_s, s.keys[i - 1].time_s) << text;
+        }
+      }
+    } catch (const InputError& e) {
+      ASSERT_FALSE(e.diagnostics().empty());
+      ASSERT_LE(e.diagnostics().size(), kMaxDiagnostics);
+      for (const Diagnostic& d : e.diagnostics()) {
+        ASSERT_EQ(d.loc.file, "r.txt");
+        ASSERT_LE(d.loc.line, lines) << text;
+        ASSERT_FALSE(d.message.empty());
+      }
+    }
+  }
+  std::printf("%d of 5000 random scripts parsed\n", parsed);
+  EXPECT_GT(parsed, 500);  // both outcomes are exercised
+  EXPECT_LT(parsed, 4500);
+}
+
+}  // namespace
+}  // namespace dogwalk

@@ -63,6 +63,9 @@ void CheckIsText(const std::string& text, const std::string& path) {
 
 std::string ReadTextFile(const std::string& path) {
   namespace fs = std::filesystem;
+  if (path.empty()) {
+    throw InputError({}, "the file name is empty, expected the path of a text file");
+  }
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) {
