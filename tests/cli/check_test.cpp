@@ -92,7 +92,7 @@ TEST(CheckCliTest, BinaryAndNonUtf8Files) {
   RunResult r = RunDogwalk({"check", binary});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, binary + ":1:1: invalid UTF-8 byte 0x89, expected a UTF-8 text file\n");
+  EXPECT_EQ(r.err, binary + ":3:1: this is a binary file (it contains a NUL byte), expected a text file\n");
   const std::string nul = dir.Write("nul.txt", std::string("duration 1\n0 \0", 14));
   r = RunDogwalk({"check", nul});
   EXPECT_EQ(r.exit_code, 2);

@@ -60,3 +60,21 @@ TEST(TextFileTest, MissingFileAndFolder) {
 
 }  // namespace
 }  // namespace dogwalk
+
+namespace dogwalk {
+namespace {
+
+TEST(TextFileTest, NulIsReportedAsBinaryEvenAfterBadUtf8) {
+  // A PNG starts with byte 0x89 (not UTF-8) and has NUL bytes a few bytes on.
+  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
+  try {
+    CheckIsText(png, "frame.png");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "frame.png:3:1: this is a binary file (it contains a NUL byte), expected a text file");
+  }
+}
+
+}  // namespace
+}  // namespace dogwalk

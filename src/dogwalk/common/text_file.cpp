@@ -35,16 +35,34 @@ size_t Utf8SequenceLength(const std::string& text, size_t i) {
   return len;
 }
 
+// Line and column (1-based, counting UTF-8 sequences as one column where they
+// are well formed) of byte `offset`.
+FileLoc LocOfByte(const std::string& text, size_t offset, const std::string& path) {
+  int line = 1;
+  int column = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+      ++column;
+    }
+  }
+  return {path, line, column};
+}
+
 }  // namespace
 
 void CheckIsText(const std::string& text, const std::string& path) {
+  // A NUL anywhere means binary (an image, an archive) even where bad UTF-8
+  // comes first, so look for it before decoding.
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw InputError(LocOfByte(text, nul, path),
+                     "this is a binary file (it contains a NUL byte), expected a text file");
+  }
   int line = 1;
   int column = 1;
   for (size_t i = 0; i < text.size();) {
-    if (text[i] == '\0') {
-      throw InputError({path, line, column},
-                       "this is a binary file (it contains a NUL byte), expected a text file");
-    }
     const size_t len = Utf8SequenceLength(text, i);
     if (len == 0) {
       throw InputError({path, line, column},
