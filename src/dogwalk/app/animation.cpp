@@ -1,0 +1,47 @@
+#include "dogwalk/app/animation.h"
+
+#include <fmt/format.h>
+
+#include "dogwalk/app/animation_impl.h"
+#include "dogwalk/dog/dog_file.h"
+
+namespace dogwalk {
+
+std::string DefaultDogPath() { return DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"; }
+
+Animation Animation::Load(Script script) {
+  // The parser stores `dog FILE` already joined with the script's folder.
+  const std::string dog_path = script.dog_path.set ? script.dog_path.value : DefaultDogPath();
+  const DogFile dog = DogFile::Load(dog_path);
+  DiagnosticList errors;
+  const GaitParams gait = LoadGaitParams(dog, errors);
+  // Every stage's loader must have run before this, or its keys look unknown.
+  dog.CheckAllRead(errors);
+  errors.ThrowIfAny();
+  for (const SpeedKey& key : script.keys) {
+    if (key.speed_mps > gait.top_speed_mps) {
+      errors.Add(key.loc, fmt::format("speed {} m/s is above the dog's top speed {} m/s (set "
+                                      "at {}:{})",
+                                      key.speed_mps, gait.top_speed_mps, gait.top_speed_loc.file,
+                                      gait.top_speed_loc.line));
+    }
+  }
+  errors.ThrowIfAny();
+  auto impl = std::make_unique<Impl>(std::move(script), gait);
+  impl->dog_path = dog_path;
+  return Animation(std::move(impl));
+}
+
+Animation::Animation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Animation::~Animation() = default;
+Animation::Animation(Animation&&) noexcept = default;
+Animation& Animation::operator=(Animation&&) noexcept = default;
+
+const Script& Animation::script() const { return impl_->script; }
+long long Animation::FrameCount() const { return impl_->script.FrameCount(); }
+double Animation::FrameTimeS(long long frame) const { return impl_->script.FrameTimeS(frame); }
+GaitSample Animation::GaitAt(long long frame) const { return impl_->timeline.At(FrameTimeS(frame)); }
+const GaitTimeline& Animation::timeline() const { return impl_->timeline; }
+const SpeedCurve& Animation::speed() const { return impl_->speed; }
+
+}  // namespace dogwalk

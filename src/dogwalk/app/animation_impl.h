@@ -1,0 +1,26 @@
+// Animation's private state, shared by animation.cpp (script, dog file, gait)
+// and animation_pose.cpp (skeleton and pose). Not for use outside src/dogwalk/app.
+#pragma once
+
+#include "dogwalk/app/animation.h"
+#include "dogwalk/gait/gait_params.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/script/speed_curve.h"
+
+namespace dogwalk {
+
+struct Animation::Impl {
+  Impl(Script s, const GaitParams& gait_params)
+      : script(std::move(s)),
+        gait(gait_params),
+        speed(script.keys),
+        timeline(gait, speed, script.DurationS()) {}
+
+  Script script;
+  std::string dog_path;  // the dog definition that was loaded
+  GaitParams gait;
+  SpeedCurve speed;
+  GaitTimeline timeline;
+};
+
+}  // namespace dogwalk

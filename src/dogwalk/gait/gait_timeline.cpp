@@ -1,0 +1,362 @@
+#include "dogwalk/gait/gait_timeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "dogwalk/common/check.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Phase at touch-down and while standing stays inside (0, 1) so the stance
+// that follows still runs forward to 1 at the next lift-off.
+constexpr double kMinKnotPhase = 0.01;
+constexpr double kMaxKnotPhase = 0.99;
+// A leg standing since the script began has no cycle; it holds mid-cycle.
+constexpr double kInitialStandPhase = 0.5;
+// How far past duration_s the simulation may run to close the last segments.
+constexpr double kMaxOverrunS = 60.0;
+
+double Frac(double x) { return x - std::floor(x); }
+
+// Signed circular difference a - b, in [-0.5, 0.5).
+double CircularDiff(double a, double b) { return Frac(a - b + 0.5) - 0.5; }
+
+template <typename T, typename Key>
+size_t LastAtOrBefore(const std::vector<T>& items, double time_s, Key key) {
+  const auto it = std::upper_bound(items.begin(), items.end(), time_s,
+                                   [&](double t, const T& item) { return t < key(item); });
+  return it == items.begin() ? 0 : static_cast<size_t>(it - items.begin()) - 1;
+}
+
+}  // namespace
+
+CircularShift CircularLeastSquaresShift(const std::array<double, kLegCount>& values) {
+  std::array<double, kLegCount> sorted;
+  for (int i = 0; i < kLegCount; ++i) sorted[i] = Frac(values[i]);
+  std::sort(sorted.begin(), sorted.end());
+  CircularShift best;
+  best.cost = kInf;
+  // Cutting the circle before sorted[k] (adding 1 to the k smallest values)
+  // gives one unwrapping; its mean is the candidate. The true minimum is the
+  // mean of the unwrapping whose arc contains it, so it is among these.
+  for (int k = 0; k < kLegCount; ++k) {
+    double sum = 0;
+    for (int i = 0; i < kLegCount; ++i) sum += sorted[i] + (i < k ? 1.0 : 0.0);
+    const double shift = Frac(sum / kLegCount);
+    double cost = 0;
+    for (double v : values) cost += CircularDiff(v, shift) * CircularDiff(v, shift);
+    if (cost < best.cost - 1e-15 || (std::abs(cost - best.cost) <= 1e-15 && shift < best.shift)) {
+      best.cost = cost;
+      best.shift = shift;
+    }
+  }
+  for (int i = 0; i < kLegCount; ++i) best.residual[i] = CircularDiff(values[i], best.shift);
+  return best;
+}
+
+// Runs the fixed-step simulation and fills a GaitTimeline's tables.
+class TimelineBuilder {
+ public:
+  explicit TimelineBuilder(GaitTimeline& out) : out_(out), p_(out.params_) {}
+
+  void Run() {
+    for (int i = 0; i < kLegCount; ++i) {
+      out_.segments_[i].push_back({0.0, kInf, true, Gait::kStand});
+      out_.knots_[i].push_back({0.0, kInitialStandPhase});
+    }
+    out_.intervals_.push_back({0.0, kInf, Gait::kStand, false, Gait::kStand});
+    const double dt = GaitTimeline::kStepS;
+    for (long long k = 0;; ++k) {
+      const double t_a = static_cast<double>(k) * dt;
+      const double v_a = out_.speed_.SpeedAt(t_a);
+      const Gait wanted = p_.Choose(chosen_, v_a);
+      if (wanted != chosen_) {
+        chosen_ = wanted;
+        StartTransition(t_a, wanted);
+      }
+      if (t_a >= out_.duration_s_ && Complete()) break;
+      DOGWALK_CHECK_LT(t_a, out_.duration_s_ + kMaxOverrunS);
+      const double t_b = static_cast<double>(k + 1) * dt;
+      const double clock_b = clock_ + 0.5 * (ClockRate(v_a) + ClockRate(out_.speed_.SpeedAt(t_b))) * dt;
+      Step(t_a, t_b, clock_b);
+      clock_ = clock_b;
+    }
+    RemoveEmptyIntervals();
+  }
+
+ private:
+  struct LegSim {
+    bool stance = true;
+    double touchdown_s = 0;       // while swinging: when the paw lands
+    double earliest_lift_s = 0;   // touch-down + min_stance_s
+    double lift_clock = 0;        // clock value at the last lift-off
+    double target = 0;            // clock value of the next lift-off
+    bool has_target = false;      // false while standing or stopping
+    bool entered = true;          // has lifted off in the gait being entered
+  };
+  struct Event {
+    double time_s;
+    double clock;
+    int leg;
+    bool lift_off;  // else touch-down
+  };
+
+  double ClockRate(double speed_mps) const {
+    return clock_gait_ == Gait::kStand ? 0.0 : 1.0 / p_[clock_gait_].PeriodS(speed_mps);
+  }
+
+  int PawsDown() const {
+    int n = 0;
+    for (const LegSim& leg : legs_) n += leg.stance ? 1 : 0;
+    return n;
+  }
+
+  // Every leg's segment at duration_s has ended, or the dog stands for good.
+  bool Complete() const {
+    const bool standing = entering_ == Gait::kStand && !connecting_;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (!standing && out_.segments_[i].back().start_s <= out_.duration_s_) return false;
+    }
+    return true;
+  }
+
+  // Touch-downs in (t_a, t_b] and target crossings in [clock_, clock_b], in
+  // time order (ties by leg), with the clock interpolated linearly in the step.
+  void Step(double t_a, double t_b, double clock_b) {
+    const double dt = t_b - t_a;
+    std::array<Event, kLegCount> events;
+    int n = 0;
+    for (int i = 0; i < kLegCount; ++i) {
+      const LegSim& leg = legs_[i];
+      if (!leg.stance && leg.touchdown_s > t_a && leg.touchdown_s <= t_b) {
+        const double f = (leg.touchdown_s - t_a) / dt;
+        events[n++] = {leg.touchdown_s, clock_ + f * (clock_b - clock_), i, false};
+      } else if (leg.stance && leg.has_target && leg.target >= clock_ && leg.target <= clock_b &&
+                 clock_b > clock_) {
+        const double f = (leg.target - clock_) / (clock_b - clock_);
+        events[n++] = {t_a + f * dt, leg.target, i, true};
+      }
+    }
+    // Insertion sort: at most four events, already in leg order.
+    for (int e = 1; e < n; ++e) {
+      for (int j = e; j > 0 && events[j].time_s < events[j - 1].time_s; --j) {
+        std::swap(events[j], events[j - 1]);
+      }
+    }
+    for (int e = 0; e < n; ++e) {
+      if (events[e].lift_off) {
+        TryLiftOff(events[e].leg, events[e].time_s);
+      } else {
+        TouchDown(events[e].leg, events[e].time_s, events[e].clock);
+      }
+    }
+  }
+
+  void TouchDown(int i, double time_s, double clock) {
+    LegSim& leg = legs_[i];
+    std::vector<LegSegment>& segs = out_.segments_[i];
+    const double phase = std::clamp(clock - leg.lift_clock, kMinKnotPhase, kMaxKnotPhase);
+    out_.knots_[i].push_back({time_s, phase});
+    segs.push_back({time_s, kInf, true, segs.back().curve_gait});
+    leg.stance = true;
+    leg.earliest_lift_s = time_s + p_.min_stance_s;
+    if (entering_ == Gait::kStand && connecting_ && PawsDown() == kLegCount) {
+      EnterStand(time_s, clock);
+    }
+  }
+
+  void TryLiftOff(int i, double time_s) {
+    LegSim& leg = legs_[i];
+    // Not yet allowed (still landing, or planted too briefly), or a walk would
+    // be left on fewer than two paws: wait one cycle, keeping the phase relation.
+    if (time_s < leg.earliest_lift_s || (entering_ == Gait::kWalk && PawsDown() - 1 < 2)) {
+      leg.target += 1.0;
+      return;
+    }
+    std::vector<LegSegment>& segs = out_.segments_[i];
+    std::vector<PhaseKnot>& knots = out_.knots_[i];
+    const bool was_standing = segs.back().curve_gait == Gait::kStand;
+    knots.push_back({time_s, was_standing ? knots.back().phase : 1.0});
+    knots.push_back({time_s, 0.0});
+    segs.back().end_s = time_s;
+    const double swing_s = p_[entering_].swing_s;
+    segs.push_back({time_s, time_s + swing_s, false, entering_});
+    leg.stance = false;
+    leg.touchdown_s = time_s + swing_s;
+    leg.lift_clock = leg.target;
+    leg.target += 1.0;
+    if (connecting_ && !leg.entered) {
+      leg.entered = true;
+      if (std::all_of(legs_.begin(), legs_.end(), [](const LegSim& l) { return l.entered; })) {
+        out_.intervals_.back().end_s = time_s;
+        out_.intervals_.push_back({time_s, kInf, entering_, false, entering_});
+        connecting_ = false;
+      }
+    }
+  }
+
+  // Paper 5.3 generalized: a connecting state from whatever the legs are doing
+  // now into `to` (docs/gait.md, "Connecting states").
+  void StartTransition(double t0, Gait to) {
+    const Gait from = entering_;
+    out_.intervals_.back().end_s = t0;
+    out_.intervals_.push_back({t0, kInf, to, true, from});
+    entering_ = to;
+    connecting_ = true;
+    if (to == Gait::kStand) {
+      // Stopping: nobody lifts again; swinging legs land, then the dog stands.
+      for (LegSim& leg : legs_) leg.has_target = false;
+      if (PawsDown() == kLegCount) EnterStand(t0, clock_);
+      return;
+    }
+    std::array<double, kLegCount> remaining{};  // clock cycles to each leg's next lift-off
+    for (int i = 0; i < kLegCount; ++i) {
+      const double r = legs_[i].target - clock_;
+      remaining[i] = r - std::ceil(r) + 1.0;  // in (0, 1]: the next lift-off, undeferred
+    }
+    const std::array<double, kLegCount>& offsets = p_[to].lift_off_phase;
+    if (from == Gait::kStand) {
+      // Starting (or restarting while still stopping): LF lifts first, the
+      // others follow the new gait's offsets within one cycle.
+      for (int i = 0; i < kLegCount; ++i) legs_[i].target = clock_ + offsets[i];
+    } else {
+      // Step 1: the shift s of the new gait's offsets that is closest, in the
+      // circular least-squares sense, to when each leg would lift off anyway.
+      std::array<double, kLegCount> wanted{};
+      for (int i = 0; i < kLegCount; ++i) wanted[i] = Frac(offsets[i] - remaining[i]);
+      const CircularShift shift = CircularLeastSquaresShift(wanted);
+      // Step 2: each leg's stance is stretched or shrunk by its residual, so it
+      // lifts off exactly where the shifted new gait wants it.
+      for (int i = 0; i < kLegCount; ++i) {
+        double r = remaining[i] + shift.residual[i];
+        if (r < 0) r += 1.0;
+        legs_[i].target = clock_ + r;
+      }
+    }
+    for (LegSim& leg : legs_) {
+      leg.has_target = true;
+      leg.entered = false;
+    }
+    clock_gait_ = to;
+  }
+
+  // All four paws are down after a stop: from now on every leg is a stand.
+  void EnterStand(double time_s, double clock) {
+    out_.intervals_.back().end_s = time_s;
+    out_.intervals_.push_back({time_s, kInf, Gait::kStand, false, Gait::kStand});
+    connecting_ = false;
+    clock_gait_ = Gait::kStand;
+    for (int i = 0; i < kLegCount; ++i) {
+      std::vector<LegSegment>& segs = out_.segments_[i];
+      std::vector<PhaseKnot>& knots = out_.knots_[i];
+      if (segs.back().curve_gait == Gait::kStand) continue;  // never moved: already a stand
+      if (segs.back().start_s == time_s) {  // landed just now: its stance is the stand
+        segs.back().curve_gait = Gait::kStand;
+        continue;
+      }
+      const double phase =
+          std::clamp(clock - legs_[i].lift_clock, knots.back().phase, kMaxKnotPhase);
+      knots.push_back({time_s, phase});
+      segs.back().end_s = time_s;
+      segs.push_back({time_s, kInf, true, Gait::kStand});
+    }
+  }
+
+  void RemoveEmptyIntervals() {
+    std::vector<GaitInterval>& in = out_.intervals_;
+    in.erase(std::remove_if(in.begin(), in.end(),
+                            [](const GaitInterval& g) { return g.end_s <= g.start_s; }),
+             in.end());
+    // Two steady pieces of one gait can meet when an empty connecting state
+    // between them is gone; merge them.
+    std::vector<GaitInterval> merged;
+    for (const GaitInterval& g : in) {
+      if (!merged.empty() && !g.connecting && !merged.back().connecting &&
+          merged.back().gait == g.gait) {
+        merged.back().end_s = g.end_s;
+      } else {
+        merged.push_back(g);
+      }
+    }
+    in = std::move(merged);
+  }
+
+  GaitTimeline& out_;
+  const GaitParams& p_;
+  std::array<LegSim, kLegCount> legs_{};
+  Gait chosen_ = Gait::kStand;      // hysteresis state: the gait last chosen
+  Gait entering_ = Gait::kStand;    // the current interval's gait
+  bool connecting_ = false;
+  Gait clock_gait_ = Gait::kStand;  // whose period drives the clock; stand: stopped
+  double clock_ = 0;                // integrated phase, cycles: d(clock)/dt = 1/T(v)
+};
+
+GaitTimeline::GaitTimeline(const GaitParams& params, const SpeedCurve& speed, double duration_s)
+    : params_(params), speed_(speed), duration_s_(duration_s) {
+  DOGWALK_CHECK(duration_s >= 0 && std::isfinite(duration_s));
+  TimelineBuilder(*this).Run();
+}
+
+GaitSample GaitTimeline::At(double time_s) const {
+  const double t = std::max(time_s, 0.0);
+  GaitSample s;
+  s.time_s = time_s;
+  s.speed_mps = speed_.SpeedAt(t);
+  const GaitInterval& in =
+      intervals_[LastAtOrBefore(intervals_, t, [](const GaitInterval& g) { return g.start_s; })];
+  s.gait = in.gait;
+  s.connecting = in.connecting;
+  for (int i = 0; i < kLegCount; ++i) {
+    const std::vector<LegSegment>& segs = segments_[i];
+    const LegSegment& seg =
+        segs[LastAtOrBefore(segs, t, [](const LegSegment& g) { return g.start_s; })];
+    const std::vector<PhaseKnot>& knots = knots_[i];
+    const size_t k = LastAtOrBefore(knots, t, [](const PhaseKnot& g) { return g.time_s; });
+    double phase = knots[k].phase;
+    if (k + 1 < knots.size()) {
+      const PhaseKnot& a = knots[k];
+      const PhaseKnot& b = knots[k + 1];
+      phase = a.phase + (b.phase - a.phase) * ((t - a.time_s) / (b.time_s - a.time_s));
+    }
+    LegState& leg = s.legs[i];
+    leg.phase = phase;
+    leg.stance = seg.stance;
+    leg.segment_start_s = seg.start_s;
+    leg.segment_end_s = seg.end_s;
+    leg.u = std::isinf(seg.end_s)
+                ? 0.0
+                : std::clamp((t - seg.start_s) / (seg.end_s - seg.start_s), 0.0, 1.0);
+    leg.curve_gait = seg.curve_gait;
+  }
+  return s;
+}
+
+size_t GaitTimeline::MemoryBytes() const {
+  size_t bytes = intervals_.capacity() * sizeof(GaitInterval);
+  for (int i = 0; i < kLegCount; ++i) {
+    bytes += segments_[i].capacity() * sizeof(LegSegment) + knots_[i].capacity() * sizeof(PhaseKnot);
+  }
+  return bytes;
+}
+
+std::string FormatGaitTimeline(const GaitTimeline& timeline) {
+  std::string text;
+  for (const GaitInterval& g : timeline.intervals()) {
+    if (g.start_s >= timeline.duration_s() && !text.empty()) break;
+    const double end_s = std::min(g.end_s, timeline.duration_s());
+    if (g.connecting) {
+      text += fmt::format("{:8.3f} - {:8.3f} s  {} -> {} (connecting)\n", g.start_s, end_s,
+                          GaitName(g.from_gait), GaitName(g.gait));
+    } else {
+      text += fmt::format("{:8.3f} - {:8.3f} s  {}\n", g.start_s, end_s, GaitName(g.gait));
+    }
+  }
+  return text;
+}
+
+}  // namespace dogwalk
