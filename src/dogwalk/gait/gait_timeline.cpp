@@ -129,20 +129,22 @@ class TimelineBuilder {
   // time order (ties by leg), with the clock interpolated linearly in the step.
   void Step(double t_a, double t_b, double clock_b) {
     const double dt = t_b - t_a;
-    std::array<Event, kLegCount> events;
+    std::array<Event, 2 * kLegCount> events;
     int n = 0;
     for (int i = 0; i < kLegCount; ++i) {
       const LegSim& leg = legs_[i];
       if (!leg.stance && leg.touchdown_s > t_a && leg.touchdown_s <= t_b) {
         const double f = (leg.touchdown_s - t_a) / dt;
         events[n++] = {leg.touchdown_s, clock_ + f * (clock_b - clock_), i, false};
-      } else if (leg.stance && leg.has_target && leg.target >= clock_ && leg.target <= clock_b &&
-                 clock_b > clock_) {
+      }
+      // Crossings are seen whether the leg stands or swings: a swinging leg
+      // cannot take its lift-off and waits a cycle.
+      if (leg.has_target && leg.target >= clock_ && leg.target <= clock_b && clock_b > clock_) {
         const double f = (leg.target - clock_) / (clock_b - clock_);
         events[n++] = {t_a + f * dt, leg.target, i, true};
       }
     }
-    // Insertion sort: at most four events, already in leg order.
+    // Insertion sort: at most eight events, already in leg order.
     for (int e = 1; e < n; ++e) {
       for (int j = e; j > 0 && events[j].time_s < events[j - 1].time_s; --j) {
         std::swap(events[j], events[j - 1]);
@@ -174,7 +176,8 @@ class TimelineBuilder {
     LegSim& leg = legs_[i];
     // Not yet allowed (still landing, or planted too briefly), or a walk would
     // be left on fewer than two paws: wait one cycle, keeping the phase relation.
-    if (time_s < leg.earliest_lift_s || (entering_ == Gait::kWalk && PawsDown() - 1 < 2)) {
+    if (!leg.stance || time_s < leg.earliest_lift_s ||
+        (entering_ == Gait::kWalk && PawsDown() - 1 < 2)) {
       leg.target += 1.0;
       return;
     }
@@ -184,6 +187,7 @@ class TimelineBuilder {
     knots.push_back({time_s, was_standing ? knots.back().phase : 1.0});
     knots.push_back({time_s, 0.0});
     segs.back().end_s = time_s;
+    if (segs.back().start_s == time_s) segs.pop_back();  // a stand that never lasted (t = 0)
     const double swing_s = p_[entering_].swing_s;
     segs.push_back({time_s, time_s + swing_s, false, entering_});
     leg.stance = false;
