@@ -1,0 +1,38 @@
+// Writing an output file all at once or not at all: data goes to a temporary
+// file in the same folder, which is renamed over the target only when
+// complete, so a failure or an interruption never leaves a partial file.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+namespace dogwalk {
+
+// A unique temporary path in the same folder as `path` (so rename is atomic).
+std::string TempPathBeside(const std::string& path);
+// Renames `temp_path` to `path`; on failure removes the temp file and throws
+// OutputError naming `path`.
+void CommitTempFile(const std::string& temp_path, const std::string& path);
+
+// A text output file: write to stream(), then Commit(). Destroyed without a
+// Commit(), it removes the temporary file. Throws OutputError when the
+// temporary file cannot be created (e.g. the folder is missing).
+class AtomicTextFile {
+ public:
+  explicit AtomicTextFile(std::string path);
+  ~AtomicTextFile();
+  AtomicTextFile(const AtomicTextFile&) = delete;
+  AtomicTextFile& operator=(const AtomicTextFile&) = delete;
+
+  std::ostream& stream() { return stream_; }
+  // Flushes, checks for write errors and renames into place.
+  void Commit();
+
+ private:
+  std::string path_;
+  std::string temp_path_;
+  std::ofstream stream_;
+  bool committed_ = false;
+};
+
+}  // namespace dogwalk
