@@ -1,12 +1,73 @@
+// dogwalk diagram SCRIPT -o FILE: the footfall (Hildebrand) diagram of a
+// script's gait timeline as an image.
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/text_file.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/output/footfall_diagram.h"
+#include "dogwalk/script/script.h"
 
 namespace dogwalk {
+namespace {
+
+struct DiagramOptions {
+  std::string script_path;
+  std::string output_path;
+  double start_s = 0;
+  double end_s = -1;
+  int width_px = 1600;
+};
+
+int RunDiagram(const DiagramOptions& o) {
+  const Animation animation =
+      Animation::Load(ParseScript(ReadTextFile(o.script_path), o.script_path));
+  const double duration_s = animation.timeline().duration_s();
+  const double end_s = o.end_s < 0 ? duration_s : o.end_s;
+  if (o.start_s < 0 || end_s <= o.start_s) {
+    throw InputError({"--start", 0, 0},
+                     fmt::format("the time range {} .. {} s is empty; --start must be >= 0 and "
+                                 "below --end", o.start_s, end_s));
+  }
+  FootfallDiagramOptions options;
+  options.start_s = o.start_s;
+  options.end_s = end_s;
+  options.width_px = o.width_px;
+  options.title = o.script_path;
+  WriteFootfallDiagram(animation.timeline(), options, o.output_path);
+  return kExitOk;
+}
+
+}  // namespace
 
 void AddDiagramCommand(CLI::App& app, CommandRunner& run) {
   CLI::App* cmd = app.add_subcommand(
-      "diagram", "Draw the gait diagram (footfall timeline) of a script as an image (not built yet)");
-  cmd->allow_extras();  // so `dogwalk diagram ARGS...` says "not built yet", not "bad usage"
-  cmd->callback([&run] { run = [] { return NotBuiltYet("diagram"); }; });
+      "diagram", "Draw the footfall (Hildebrand) diagram of a script's gaits as an image");
+  auto o = std::make_shared<DiagramOptions>();
+  cmd->add_option("SCRIPT", o->script_path, "Speed script (format: docs/script-format.md)")
+      ->required();
+  cmd->add_option("-o,--output", o->output_path, "Image to write; the extension picks the format (.png)")
+      ->required();
+  cmd->add_option("--start", o->start_s, "First time shown, seconds (default 0)");
+  cmd->add_option("--end", o->end_s, "Last time shown, seconds (default: the script's duration)");
+  cmd->add_option("--width", o->width_px, "Image width in pixels (default 1600)")
+      ->check(CLI::Range(400, 20000));
+  cmd->footer(
+      "One bar per leg (LF, RF, LH, RH): filled while the paw is on the ground. Gait\n"
+      "intervals are tinted and named under the bars; connecting states are striped in\n"
+      "the old and new gait's tints. Below: the speed curve and the time axis.\n"
+      "The image is written whole or not at all.\n"
+      "\n"
+      "Examples:\n"
+      "  dogwalk diagram scenes/demo.txt -o out/footfall.png\n"
+      "  dogwalk diagram scenes/demo.txt -o out/start.png --start 0 --end 4 --width 1200");
+  cmd->callback([&run, o] { run = [o] { return RunDiagram(*o); }; });
 }
 
 }  // namespace dogwalk

@@ -16,8 +16,10 @@ namespace dogwalk {
 std::string TempPathBeside(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path p(path);
-  const std::string name = fmt::format(".{}.tmp-{}-{}", p.filename().string(),
-                                       static_cast<long>(getpid()), counter++);
+  // The file's own name stays at the end, so its extension (which picks the
+  // image format) is kept.
+  const std::string name = fmt::format(".tmp-{}-{}.{}", static_cast<long>(getpid()), counter++,
+                                       p.filename().string());
   return (p.parent_path() / name).string();
 }
 

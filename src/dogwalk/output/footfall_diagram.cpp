@@ -1,0 +1,323 @@
+#include "dogwalk/output/footfall_diagram.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <fmt/format.h>
+
+#include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/check.h"
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/gait/gait_timeline.h"
+
+namespace dogwalk {
+namespace {
+
+namespace IBA = OIIO::ImageBufAlgo;
+using Color = std::array<float, 3>;
+
+// Layout, pixels.
+constexpr int kMarginLeft = 64;
+constexpr int kMarginRight = 28;
+constexpr int kBarsTop = 70;
+constexpr int kRowHeight = 40;
+constexpr int kBarInset = 7;  // space above and below each stance bar in its row
+constexpr int kNamesHeight = 26;
+constexpr int kConnectingNamesHeight = 20;
+constexpr int kSpeedHeight = 84;
+constexpr int kAxisGap = 14;
+constexpr int kHeight = 470;
+
+// Colours: stance bars near black as in Hildebrand's diagrams, each gait a
+// light tint behind them, so bars stay readable.
+constexpr Color kWhite{1.0f, 1.0f, 1.0f};
+constexpr Color kInk{0.12f, 0.12f, 0.13f};
+constexpr Color kGrid{0.80f, 0.80f, 0.80f};
+constexpr Color kBoundary{0.55f, 0.55f, 0.55f};
+constexpr Color kSpeedLine{0.10f, 0.32f, 0.75f};
+constexpr Color kMuted{0.35f, 0.35f, 0.35f};
+
+Color Tint(Gait gait) {
+  switch (gait) {
+    case Gait::kStand: return {0.90f, 0.90f, 0.90f};
+    case Gait::kWalk: return {0.80f, 0.92f, 0.80f};
+    case Gait::kTrot: return {0.80f, 0.87f, 0.97f};
+    case Gait::kGallop: return {0.98f, 0.86f, 0.74f};
+  }
+  return kWhite;
+}
+
+class Canvas {
+ public:
+  Canvas(int width, int height, std::string font)
+      : buf_(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)), font_(std::move(font)) {
+    IBA::fill(buf_, kWhite);
+  }
+  OIIO::ImageBuf& buf() { return buf_; }
+
+  void Fill(int x0, int x1, int y0, int y1, const Color& c) {
+    x0 = std::max(x0, 0);
+    x1 = std::min(x1, buf_.spec().width);
+    if (x1 <= x0 || y1 <= y0) return;
+    IBA::fill(buf_, c, OIIO::ROI(x0, x1, y0, y1));
+  }
+
+  // Fills [x0, x1) with fractional ends: edge columns get their coverage.
+  void FillSpan(double x0, double x1, int y0, int y1, const Color& c) {
+    if (x1 <= x0) return;
+    const int first = static_cast<int>(std::floor(x0));  // pixels touched: first..last
+    const int last = static_cast<int>(std::ceil(x1)) - 1;
+    if (first == last) {
+      Blend(first, y0, y1, c, static_cast<float>(x1 - x0));
+      return;
+    }
+    int full0 = first;
+    int full1 = last + 1;
+    const double first_cover = first + 1.0 - x0;
+    const double last_cover = x1 - last;
+    if (first_cover < 1.0) {
+      Blend(first, y0, y1, c, static_cast<float>(first_cover));
+      full0 = first + 1;
+    }
+    if (last_cover < 1.0) {
+      Blend(last, y0, y1, c, static_cast<float>(last_cover));
+      full1 = last;
+    }
+    Fill(full0, full1, y0, y1, c);
+  }
+
+  void Blend(int x, int y0, int y1, const Color& c, float alpha) {
+    if (x < 0 || x >= buf_.spec().width) return;
+    for (int y = y0; y < y1; ++y) {
+      float px[3];
+      buf_.getpixel(x, y, px, 3);
+      for (int k = 0; k < 3; ++k) px[k] = px[k] * (1 - alpha) + c[k] * alpha;
+      buf_.setpixel(x, y, px, 3);
+    }
+  }
+
+  // Diagonal stripes of two colours, 6 px wide: a connecting state.
+  void Hatch(int x0, int x1, int y0, int y1, const Color& a, const Color& b) {
+    x0 = std::max(x0, 0);
+    x1 = std::min(x1, buf_.spec().width);
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const Color& c = ((x + y) / 6) % 2 == 0 ? a : b;
+        buf_.setpixel(x, y, c.data(), 3);
+      }
+    }
+  }
+
+  void Line(int x0, int y0, int x1, int y1, const Color& c) {
+    IBA::render_line(buf_, x0, y0, x1, y1, c);
+  }
+
+  // Text with `align` around x; y is the baseline. Returns the text width.
+  int Text(int x, int y, std::string_view text, int size_px, const Color& c,
+           OIIO::ImageBufAlgo::TextAlignX align = OIIO::ImageBufAlgo::TextAlignX::Left) {
+    IBA::render_text(buf_, x, y, text, size_px, font_, c, align);
+    return TextWidth(text, size_px);
+  }
+  int TextWidth(std::string_view text, int size_px) const {
+    return IBA::text_size(text, size_px, font_).width();
+  }
+
+ private:
+  OIIO::ImageBuf buf_;
+  std::string font_;
+};
+
+// Tick spacing giving at least `min_px` between labels.
+double NiceStep(double px_per_unit, double min_px) {
+  for (double step : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0,
+                      1200.0, 1800.0, 3600.0}) {
+    if (step * px_per_unit >= min_px) return step;
+  }
+  return 7200.0;
+}
+
+void CheckFont(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw OutputError(fmt::format("the diagram font {} is missing; install the fonts-dejavu-core "
+                                  "package (scripts/setup.sh does)",
+                                  path));
+  }
+}
+
+}  // namespace
+
+double FootfallLayout::XOfTime(double time_s) const {
+  return plot_left_px + (time_s - start_s) / (end_s - start_s) * (plot_right_px - plot_left_px);
+}
+
+FootfallLayout LayoutFootfallDiagram(const GaitTimeline& timeline,
+                                     const FootfallDiagramOptions& options) {
+  DOGWALK_CHECK(options.width_px >= 400 && options.width_px <= 20000);
+  FootfallLayout l;
+  l.width_px = options.width_px;
+  l.height_px = kHeight;
+  l.plot_left_px = kMarginLeft;
+  l.plot_right_px = options.width_px - kMarginRight;
+  l.start_s = options.start_s;
+  l.end_s = options.end_s < 0 ? timeline.duration_s() : options.end_s;
+  if (l.end_s <= l.start_s) l.end_s = l.start_s + 1.0;  // an empty script still gets an axis
+  for (int i = 0; i < kLegCount; ++i) {
+    l.bar_top_px[i] = kBarsTop + i * kRowHeight + kBarInset;
+    l.bar_bottom_px[i] = kBarsTop + (i + 1) * kRowHeight - kBarInset;
+  }
+  l.names_top_px = kBarsTop + kLegCount * kRowHeight;
+  l.speed_top_px = l.names_top_px + kNamesHeight + kConnectingNamesHeight + 16;
+  l.speed_bottom_px = l.speed_top_px + kSpeedHeight;
+  l.axis_y_px = l.speed_bottom_px + kAxisGap;
+  return l;
+}
+
+RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options) {
+  CheckFont(options.font_path);
+  const FootfallLayout l = LayoutFootfallDiagram(timeline, options);
+  Canvas canvas(l.width_px, l.height_px, options.font_path);
+  const int band_top = kBarsTop;
+  const int band_bottom = l.names_top_px + kNamesHeight + kConnectingNamesHeight;
+  auto clip_x = [&](double t) {
+    return std::clamp(l.XOfTime(t), static_cast<double>(l.plot_left_px),
+                      static_cast<double>(l.plot_right_px));
+  };
+
+  // Gait intervals as tinted columns; connecting states striped old/new gait.
+  for (const GaitInterval& g : timeline.intervals()) {
+    if (g.end_s <= l.start_s || g.start_s >= l.end_s) continue;
+    const int x0 = static_cast<int>(std::lround(clip_x(g.start_s)));
+    const int x1 = static_cast<int>(std::lround(clip_x(g.end_s)));
+    if (g.connecting) {
+      canvas.Hatch(x0, x1, band_top, band_bottom, Tint(g.from_gait), Tint(g.gait));
+    } else {
+      canvas.Fill(x0, x1, band_top, band_bottom, Tint(g.gait));
+    }
+  }
+  // Interval boundaries, under the bars.
+  for (const GaitInterval& g : timeline.intervals()) {
+    if (g.start_s <= l.start_s || g.start_s >= l.end_s) continue;
+    const int x = static_cast<int>(std::lround(clip_x(g.start_s)));
+    canvas.Fill(x, x + 1, band_top, band_bottom, kBoundary);
+  }
+  // Each leg's row: a faint centre line (swing), then its stances as bars.
+  for (int i = 0; i < kLegCount; ++i) {
+    const int mid = (l.bar_top_px[i] + l.bar_bottom_px[i]) / 2;
+    canvas.Fill(l.plot_left_px, l.plot_right_px, mid, mid + 1, kBoundary);
+    for (const LegSegment& s : timeline.segments(static_cast<Leg>(i))) {
+      if (!s.stance || s.end_s <= l.start_s || s.start_s >= l.end_s) continue;
+      canvas.FillSpan(clip_x(s.start_s), clip_x(s.end_s), l.bar_top_px[i], l.bar_bottom_px[i], kInk);
+    }
+    canvas.Text(l.plot_left_px - 12, mid + 6, LegName(static_cast<Leg>(i)), 16, kInk,
+                IBA::TextAlignX::Right);
+  }
+  // Gait names under the bars.
+  for (const GaitInterval& g : timeline.intervals()) {
+    if (g.end_s <= l.start_s || g.start_s >= l.end_s) continue;
+    const double x0 = clip_x(g.start_s);
+    const double x1 = clip_x(g.end_s);
+    const int centre = static_cast<int>(std::lround(0.5 * (x0 + x1)));
+    const double room = x1 - x0 - 6;
+    if (!g.connecting) {
+      const std::string name(GaitName(g.gait));
+      if (canvas.TextWidth(name, 15) <= room) {
+        canvas.Text(centre, l.names_top_px + 19, name, 15, kInk, IBA::TextAlignX::Center);
+      }
+    } else {
+      const int y = l.names_top_px + kNamesHeight + 15;
+      const std::string full = fmt::format("{}->{}", GaitName(g.from_gait), GaitName(g.gait));
+      const std::string brief = fmt::format("->{}", GaitName(g.gait));
+      if (canvas.TextWidth(full, 12) <= room) {
+        canvas.Text(centre, y, full, 12, kMuted, IBA::TextAlignX::Center);
+      } else if (canvas.TextWidth(brief, 12) <= room) {
+        canvas.Text(centre, y, brief, 12, kMuted, IBA::TextAlignX::Center);
+      }
+    }
+  }
+
+  // Speed strip: grid, labels and the script's speed curve.
+  double top_speed = 0;
+  const int plot_w = l.plot_right_px - l.plot_left_px;
+  std::vector<double> speed(static_cast<size_t>(plot_w) + 1);
+  for (int x = 0; x <= plot_w; ++x) {
+    const double t = l.start_s + (l.end_s - l.start_s) * x / plot_w;
+    speed[x] = timeline.At(t).speed_mps;
+    top_speed = std::max(top_speed, speed[x]);
+  }
+  const double speed_max = std::max(1.0, std::ceil(top_speed));
+  const double speed_px_per_mps = kSpeedHeight / speed_max;
+  const double speed_step = NiceStep(speed_px_per_mps, 18);
+  for (double v = 0; v <= speed_max + 1e-9; v += speed_step) {
+    const int y = l.speed_bottom_px - static_cast<int>(std::lround(v * speed_px_per_mps));
+    canvas.Fill(l.plot_left_px, l.plot_right_px, y, y + 1, v == 0 ? kBoundary : kGrid);
+    canvas.Text(l.plot_left_px - 8, y + 4, fmt::format("{:g}", v), 11, kMuted,
+                IBA::TextAlignX::Right);
+  }
+  canvas.Text(6, l.speed_top_px - 4, "speed (m/s)", 12, kMuted);
+  auto speed_y = [&](double v) {
+    return l.speed_bottom_px - static_cast<int>(std::lround(v * speed_px_per_mps));
+  };
+  for (int x = 1; x <= plot_w; ++x) {
+    canvas.Line(l.plot_left_px + x - 1, speed_y(speed[x - 1]), l.plot_left_px + x,
+                speed_y(speed[x]), kSpeedLine);
+  }
+
+  // Time axis with labelled ticks.
+  canvas.Fill(l.plot_left_px, l.plot_right_px + 1, l.axis_y_px, l.axis_y_px + 1, kInk);
+  const double px_per_s = plot_w / (l.end_s - l.start_s);
+  const double step = NiceStep(px_per_s, 60);
+  for (double t = std::ceil(l.start_s / step - 1e-9) * step; t <= l.end_s + 1e-9; t += step) {
+    const int x = static_cast<int>(std::lround(l.XOfTime(t)));
+    canvas.Fill(x, x + 1, l.axis_y_px, l.axis_y_px + 6, kInk);
+    canvas.Fill(x, x + 1, band_top, band_top + 4, kMuted);
+    const double label = std::round(t * 1000) / 1000 + 0.0;  // + 0.0: no "-0"
+    canvas.Text(x, l.axis_y_px + 21, fmt::format("{:g}", label == 0 ? 0.0 : label), 13, kInk,
+                IBA::TextAlignX::Center);
+  }
+  canvas.Text((l.plot_left_px + l.plot_right_px) / 2, l.axis_y_px + 44, "time (s)", 14, kInk,
+              IBA::TextAlignX::Center);
+
+  // Title and legend.
+  canvas.Text(l.plot_left_px, 28, options.title.empty() ? "Footfall diagram"
+                                                        : "Footfall diagram: " + options.title,
+              18, kInk);
+  int x = l.plot_left_px;
+  const int legend_y = 54;
+  canvas.Fill(x, x + 22, legend_y - 10, legend_y, kInk);
+  x += 28 + canvas.Text(x + 28, legend_y, "paw on the ground (stance)", 13, kInk) + 22;
+  for (Gait g : {Gait::kStand, Gait::kWalk, Gait::kTrot, Gait::kGallop}) {
+    canvas.Fill(x, x + 22, legend_y - 10, legend_y, Tint(g));
+    x += 28 + canvas.Text(x + 28, legend_y, GaitName(g), 13, kInk) + 16;
+  }
+  canvas.Hatch(x + 6, x + 28, legend_y - 10, legend_y, Tint(Gait::kWalk), Tint(Gait::kTrot));
+  canvas.Text(x + 34, legend_y, "connecting state (old -> new gait)", 13, kInk);
+
+  OIIO::ImageBuf& buf = canvas.buf();
+  if (buf.has_error()) throw OutputError(fmt::format("drawing the diagram failed: {}", buf.geterror()));
+  RgbImage image;
+  image.width = l.width_px;
+  image.height = l.height_px;
+  image.rgb.resize(static_cast<size_t>(image.width) * image.height * 3);
+  buf.get_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
+                 image.rgb.data());
+  return image;
+}
+
+void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,
+                          const std::string& path) {
+  const RgbImage image = DrawFootfallDiagram(timeline, options);
+  OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8),
+                     const_cast<uint8_t*>(image.rgb.data()));
+  const std::string temp = TempPathBeside(path);
+  if (!buf.write(temp, OIIO::TypeDesc::UINT8)) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw OutputError(fmt::format("{}: could not write the diagram: {}", path, buf.geterror()));
+  }
+  CommitTempFile(temp, path);
+}
+
+}  // namespace dogwalk
