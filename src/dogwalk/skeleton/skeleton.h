@@ -16,6 +16,9 @@ struct Joint {
   std::string name;     // trace/BVH name, e.g. "pelvis", "LF_j0", "tail_tip"
   int parent = -1;      // index of the parent joint (< own index), -1 for the root
   BodySide side = BodySide::kCenter;
+  // Rest position relative to the parent, in the parent's frame, metres (the
+  // BVH OFFSET). The root's is its rest position in the world.
+  Vec3 offset_m{};
 };
 
 struct Skeleton {

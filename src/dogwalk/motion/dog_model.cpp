@@ -1,0 +1,368 @@
+#include "dogwalk/motion/dog_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "dogwalk/common/check.h"
+#include "dogwalk/dog/dog_file.h"
+#include "dogwalk/motion/leg_ik.h"
+#include "dogwalk/script/speed_curve.h"
+#include "dogwalk/skeleton/forward_kinematics.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// How far before a segment's start the previous segment is looked up.
+constexpr double kLookBackS = 1e-7;
+// Planted paws are kept within this fraction of the leg's full length.
+constexpr double kReachFraction = 0.985;
+
+double Smoother(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10 + u * (-15 + 6 * u));
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+double ClampedDistance(const SpeedCurve& speed, double t) {
+  return Finite(t) ? speed.DistanceAt(t) : speed.DistanceAt(0.0);
+}
+
+// The segment that ended just before `s` began, or s itself if there is none.
+LegState Previous(const GaitSampler& gait, int leg, const LegState& s) {
+  if (!Finite(s.segment_start_s)) return s;
+  LegState p = gait.At(s.segment_start_s - kLookBackS).legs[leg];
+  if (!(p.segment_start_s < s.segment_start_s)) return s;
+  return p;
+}
+
+}  // namespace
+
+struct DogModel::LegCurvePose {
+  std::array<double, kLegSegments> angle{};  // curve angles after blending, rad
+  double rx = 0, ry = 0;                     // paw relative to j0 from them, m
+  double weight = 0;                         // how much this leg carries the trunk
+  LegState prev;                             // the previous segment
+};
+
+struct DogModel::Trunk {
+  double hip_y = 0, shoulder_y = 0, arch_rad = 0;
+};
+
+BodyParams BodyParams::Read(const DogFile& file, DiagnosticList& errors) {
+  BodyParams b;
+  if (file.HasSection("stand")) {
+    const std::vector<double> f = file.Numbers("stand", "fore_deg", 3, -170, 170, errors);
+    const std::vector<double> h = file.Numbers("stand", "hind_deg", 3, -170, 170, errors);
+    for (int k = 0; k < 3; ++k) {
+      b.stand_deg[0][k] = f[k];
+      b.stand_deg[1][k] = h[k];
+    }
+    b.stand_blend_s = file.NumberOr("stand", "blend_s", b.stand_blend_s, 0.01, 5, errors);
+  }
+  const std::string s = "body";
+  b.rest_weight = file.NumberOr(s, "rest_weight", b.rest_weight, 0.001, 100, errors);
+  b.bob_gain = file.NumberOr(s, "bob_gain", b.bob_gain, 0, 3, errors);
+  b.arch_per_gather_deg_per_m =
+      file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
+  b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);
+  b.neck_deg = file.NumberOr(s, "neck_deg", b.neck_deg, -30, 89, errors);
+  b.skull_deg = file.NumberOr(s, "skull_deg", b.skull_deg, -89, 60, errors);
+  b.head_steadiness = file.NumberOr(s, "head_steadiness", b.head_steadiness, 0, 1, errors);
+  if (file.Find(s, "tail_deg") != nullptr) {
+    const std::vector<double> t = file.Numbers(s, "tail_deg", 3, -120, 120, errors);
+    for (int k = 0; k < 3; ++k) b.tail_deg[k] = t[k];
+  }
+  b.tail_lag_s = file.NumberOr(s, "tail_lag_s", b.tail_lag_s, 0, 1, errors);
+  b.tail_pitch_gain = file.NumberOr(s, "tail_pitch_gain", b.tail_pitch_gain, -10, 10, errors);
+  b.tail_bob_deg_per_m = file.NumberOr(s, "tail_bob_deg_per_m", b.tail_bob_deg_per_m, -5000, 5000, errors);
+  return b;
+}
+
+DogModel DogModel::Load(const DogFile& file, DiagnosticList& errors) {
+  const SkeletonProportions proportions = SkeletonProportions::Read(file, errors);
+  const BodyParams body = BodyParams::Read(file, errors);
+  RawLegCycles cycles;
+  const DogEntry* data = file.Find("curves", "file");
+  if (data == nullptr) {
+    errors.Add(file.SectionLoc("curves").line ? file.SectionLoc("curves") : FileLoc{file.path(), 0, 0},
+               "section '[curves]' needs 'file', the digitized leg cycles (e.g. leg-cycles.txt)");
+  } else if (data->values.size() != 1) {
+    errors.Add(data->loc, fmt::format("'file' takes 1 path, got {}", data->values.size()));
+  } else {
+    std::filesystem::path path = data->values[0].text;
+    if (path.is_relative()) path = std::filesystem::path(file.Folder()) / path;
+    try {
+      const DogFile cycle_file = DogFile::Load(path.string());
+      cycles = ReadLegCycles(cycle_file, errors);
+      cycle_file.CheckAllRead(errors);
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) errors.Add(d.loc, d.message);
+    }
+  }
+  if (!errors.empty()) return DogModel{};
+  return Build(proportions, cycles, body);
+}
+
+DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCycles& cycles,
+                         const BodyParams& body) {
+  DogModel m;
+  m.proportions_ = proportions;
+  m.body_ = body;
+  m.skeleton_ = BuildDogSkeleton(proportions, &m.joints_);
+  DOGWALK_CHECK_LE(m.skeleton_.joints.size(), static_cast<size_t>(kMaxDogJoints));
+  m.curves_ = LegCurves::Fit(cycles, body.stand_deg);
+  const double trunk_len = proportions.pelvis_to_spine_m + proportions.spine_to_withers_m;
+  m.rest_pitch_rad_ =
+      std::asin(std::clamp((proportions.withers_height_m - proportions.hip_height_m) / trunk_len, -0.9, 0.9));
+  // Rest pose FK: trunk at its rest pitch, legs straight down.
+  std::array<double, kMaxDogJoints> local{}, world_angle{};
+  std::array<Vec3, kMaxDogJoints> world{};
+  local[m.joints_.pelvis] = m.rest_pitch_rad_;
+  ForwardKinematics(m.skeleton_, {0, proportions.hip_height_m, 0}, local, world, world_angle);
+  m.rest_neck_y_m_ = world[m.joints_.neck].y;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    m.j0_rest_m_[leg] = world[m.joints_.leg[leg][0]];
+    const auto& len = proportions.leg_m[fore ? 0 : 1];
+    double x = 0, y = 0;
+    LegEnd(len, m.curves_.AnglesRad(Gait::kStand, fore, true, 0), x, y);
+    m.stand_paw_x_m_[leg] = x;
+    for (int g = 0; g < kMovingGaits; ++g) {
+      LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.5), x, y);
+      m.mid_stance_paw_x_m_[leg][g] = x;
+    }
+  }
+  return m;
+}
+
+DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, const LegState& s,
+                                           double time_s) const {
+  const bool fore = IsFore(static_cast<Leg>(leg));
+  LegCurvePose p;
+  p.prev = Previous(gait, leg, s);
+  p.angle = curves_.AnglesRad(s.curve_gait, fore, s.stance, s.u);
+  const bool finite = Finite(s.segment_end_s) && Finite(s.segment_start_s) &&
+                      s.segment_end_s > s.segment_start_s;
+  const double b = finite ? s.u
+                   : Finite(s.segment_start_s)
+                       ? std::clamp((time_s - s.segment_start_s) / body_.stand_blend_s, 0.0, 1.0)
+                       : 1.0;
+  const bool has_prev = p.prev.segment_start_s < s.segment_start_s;
+  if (has_prev && (p.prev.curve_gait != s.curve_gait || p.prev.stance == s.stance)) {
+    // The curves changed at this segment's start: ease from where the previous
+    // segment ended into this segment's curve.
+    const auto from = curves_.AnglesRad(p.prev.curve_gait, fore, p.prev.stance, 1.0);
+    const auto to0 = curves_.AnglesRad(s.curve_gait, fore, s.stance, 0.0);
+    const double w = 1 - Smoother(b);
+    for (int k = 0; k < kLegSegments; ++k) p.angle[k] += w * (from[k] - to0[k]);
+  }
+  LegEnd(proportions_.leg_m[fore ? 0 : 1], p.angle, p.rx, p.ry);
+  if (s.stance) {
+    const double sn = finite ? std::sin(std::numbers::pi * s.u) : std::sin(0.5 * std::numbers::pi * b);
+    p.weight = sn * sn;
+  }
+  return p;
+}
+
+double DogModel::PlantX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
+                        const LegState& stance) const {
+  // A stance that follows a stance (a stop cutting a step short) keeps the paw
+  // where the first of them planted it.
+  LegState first = stance;
+  for (int guard = 0; guard < 16; ++guard) {
+    const LegState p = Previous(gait, leg, first);
+    if (!(p.segment_start_s < first.segment_start_s) || !p.stance) break;
+    first = p;
+  }
+  const double d0 = ClampedDistance(speed, first.segment_start_s);
+  const bool finite = Finite(first.segment_end_s) && Finite(first.segment_start_s);
+  const double travel = finite ? speed.DistanceAt(first.segment_end_s) - d0 : 0.0;
+  const double mid = first.curve_gait == Gait::kStand
+                         ? stand_paw_x_m_[leg]
+                         : mid_stance_paw_x_m_[leg][static_cast<int>(first.curve_gait) - 1];
+  // Centre the stance's sweep under j0 where the filmed stance centres it.
+  return d0 + j0_rest_m_[leg].x + mid + 0.5 * travel;
+}
+
+DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
+                                  const std::array<LegCurvePose, kLegCount>& legs) const {
+  Trunk t;
+  const double rest_fore = j0_rest_m_[0].y, rest_hind = j0_rest_m_[2].y;
+  double fn = body_.rest_weight * rest_fore, fd = body_.rest_weight;
+  double hn = body_.rest_weight * rest_hind, hd = body_.rest_weight;
+  double fore_x = 0, hind_x = 0;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegCurvePose& p = legs[leg];
+    if (IsFore(static_cast<Leg>(leg))) {
+      fn += p.weight * -p.ry;
+      fd += p.weight;
+      fore_x += 0.5 * p.rx;
+    } else {
+      hn += p.weight * -p.ry;
+      hd += p.weight;
+      hind_x += 0.5 * p.rx;
+    }
+  }
+  t.shoulder_y = rest_fore + body_.bob_gain * (fn / fd - rest_fore);
+  t.hip_y = rest_hind + body_.bob_gain * (hn / hd - rest_hind);
+  const double stand_gather = 0.5 * (stand_paw_x_m_[2] + stand_paw_x_m_[3]) -
+                              0.5 * (stand_paw_x_m_[0] + stand_paw_x_m_[1]);
+  const double gather = hind_x - fore_x - stand_gather;
+  const double max_arch = body_.max_arch_deg * kDeg;
+  t.arch_rad = std::clamp(body_.arch_per_gather_deg_per_m * kDeg * gather, -max_arch, max_arch);
+  return t;
+}
+
+void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double time_s,
+                        MotionFrame& out) const {
+  const GaitSample sample = gait.At(time_s);
+  const double dist = speed.DistanceAt(time_s);
+  std::array<LegCurvePose, kLegCount> legs;
+  for (int leg = 0; leg < kLegCount; ++leg) legs[leg] = CurvePose(gait, leg, sample.legs[leg], time_s);
+  Trunk trunk = TrunkAt(gait, sample, time_s, legs);
+
+  // Paw targets: planted for stance, carried from plant to plant in swing.
+  std::array<double, kLegCount> target_x{}, target_y{};
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegState& s = sample.legs[leg];
+    const LegCurvePose& p = legs[leg];
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    const double j0x = j0_rest_m_[leg].x;
+    if (s.stance) {
+      target_x[leg] = PlantX(gait, speed, leg, s);
+      target_y[leg] = 0;
+      out.paw_planted[leg] = true;
+      continue;
+    }
+    out.paw_planted[leg] = false;
+    // Curve paw path at the swing's ends (blend done at u = 1, started at u = 0).
+    const auto& len = proportions_.leg_m[fore ? 0 : 1];
+    double r0x = 0, r0y = 0, r1x = 0, r1y = 0;
+    {
+        const auto a0 = p.prev.segment_start_s < s.segment_start_s &&
+                              (p.prev.curve_gait != s.curve_gait || p.prev.stance == s.stance)
+                          ? curves_.AnglesRad(p.prev.curve_gait, fore, p.prev.stance, 1.0)
+                          : curves_.AnglesRad(s.curve_gait, fore, false, 0.0);
+      LegEnd(len, a0, r0x, r0y);
+      LegEnd(len, curves_.AnglesRad(s.curve_gait, fore, false, 1.0), r1x, r1y);
+    }
+    const double start_x = p.prev.stance && p.prev.segment_start_s < s.segment_start_s
+                               ? PlantX(gait, speed, leg, p.prev)
+                               : ClampedDistance(speed, s.segment_start_s) + j0x + r0x;
+    LegState next = gait.At(s.segment_end_s).legs[leg];
+    if (!next.stance) next = gait.At(s.segment_end_s + kLookBackS).legs[leg];
+    const double d_end = speed.DistanceAt(s.segment_end_s);
+    const double end_x = next.stance ? PlantX(gait, speed, leg, next) : d_end + j0x + r1x;
+    const double c0 = start_x - ClampedDistance(speed, s.segment_start_s) - j0x - r0x;
+    const double c1 = end_x - d_end - j0x - r1x;
+    const double sg = Smoother(s.u);
+    target_x[leg] = dist + j0x + p.rx + (1 - sg) * c0 + sg * c1;
+    target_y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
+  }
+
+  // Lower the trunk where a planted paw would be out of reach.
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    if (!sample.legs[leg].stance) continue;
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    const auto& len = proportions_.leg_m[fore ? 0 : 1];
+    const double reach = kReachFraction * (len[0] + len[1] + len[2]);
+    const double dx = target_x[leg] - (dist + j0_rest_m_[leg].x);
+    const double max_y = std::sqrt(std::max(0.0, reach * reach - dx * dx));
+    double& y = fore ? trunk.shoulder_y : trunk.hip_y;
+    y = std::min(y, max_y);
+  }
+
+  // Trunk pose: pitch from the heights at the hip and shoulder joints.
+  const DogJoints& J = joints_;
+  const Vec3 q0 = {j0_rest_m_[0].x, j0_rest_m_[0].y - j0_rest_m_[2].y, 0};  // shoulder rel pelvis
+  // q0 is at the rest pitch; its angle in the trunk frame:
+  const double q_len = std::hypot(q0.x, q0.y);
+  const double q_angle_trunk = std::atan2(q0.y, q0.x) - rest_pitch_rad_;
+  const double rise = std::clamp((trunk.shoulder_y - trunk.hip_y) / q_len, -0.8, 0.8);
+  const double pitch = std::asin(rise) - q_angle_trunk;
+  auto& local = out.local_angle_rad;
+  local.fill(0);
+  local[J.pelvis] = pitch + 0.5 * trunk.arch_rad;
+  local[J.spine] = -trunk.arch_rad;
+  local[J.withers] = 0.5 * trunk.arch_rad;
+  out.root_m = {dist, trunk.hip_y, 0};
+  ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+
+  // Legs.
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    const auto& idx = J.leg[leg];
+    const Vec3& j0 = out.world_m[idx[0]];
+    LegIkInput in;
+    in.j0_x = j0.x;
+    in.j0_y = j0.y;
+    in.target_x = target_x[leg];
+    in.target_y = target_y[leg];
+    in.length_m = proportions_.leg_m[fore ? 0 : 1];
+    in.curve_rad = legs[leg].angle;
+    in.bend = fore ? 1 : -1;
+    const LegIkResult r = SolveLegIk(in);
+    out.ik_reached[leg] = r.reached;
+    const int parent = skeleton_.joints[idx[0]].parent;
+    local[idx[0]] = r.angle_rad[0] - out.world_angle_rad[parent];
+    local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];
+    local[idx[2]] = r.angle_rad[2] - r.angle_rad[1];
+  }
+
+  // Neck and head: the poll is held steadier than the withers.
+  {
+    const double neck_base_y = out.world_m[J.neck].y;
+    const double rest_y = rest_neck_y_m_;
+    const double want = rest_y + proportions_.neck_m * std::sin(body_.neck_deg * kDeg) +
+                        (1 - body_.head_steadiness) * (neck_base_y - rest_y);
+    const double sn = std::clamp((want - neck_base_y) / proportions_.neck_m, -0.95, 0.95);
+    const double neck_world = std::asin(sn);
+    local[J.neck] = neck_world - out.world_angle_rad[J.withers];
+    local[J.head] = body_.skull_deg * kDeg - neck_world;
+  }
+
+  // Tail: each segment follows the pelvis as it was a little earlier.
+  {
+    double prev_world = out.world_angle_rad[J.pelvis];
+    for (int k = 0; k < 3; ++k) {
+      const double t_k = time_s - k * body_.tail_lag_s;
+      double pelvis_angle = 0, hip_y = 0;
+      if (k == 0) {
+        pelvis_angle = local[J.pelvis];
+        hip_y = trunk.hip_y;
+      } else {
+        const GaitSample ls = gait.At(t_k);
+        std::array<LegCurvePose, kLegCount> lp;
+        for (int leg = 0; leg < kLegCount; ++leg) lp[leg] = CurvePose(gait, leg, ls.legs[leg], t_k);
+        const Trunk lt = TrunkAt(gait, ls, t_k, lp);
+        const double lr = std::clamp((lt.shoulder_y - lt.hip_y) / q_len, -0.8, 0.8);
+        pelvis_angle = std::asin(lr) - q_angle_trunk + 0.5 * lt.arch_rad;
+        hip_y = lt.hip_y;
+      }
+      // Droop = rotation of the backward-pointing segment toward -y (+ angle).
+      const double world = body_.tail_deg[k] * kDeg + rest_pitch_rad_ +
+                           body_.tail_pitch_gain * (pelvis_angle - rest_pitch_rad_) +
+                           body_.tail_bob_deg_per_m * kDeg * (trunk.hip_y - hip_y);
+      local[J.tail[k]] = world - prev_world;
+      prev_world = world;
+    }
+  }
+  ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+}
+
+Pose DogModel::PoseAt(const GaitSampler& gait, const SpeedCurve& speed, double time_s) const {
+  MotionFrame frame;
+  Evaluate(gait, speed, time_s, frame);
+  Pose pose;
+  pose.world_m.assign(frame.world_m.begin(), frame.world_m.begin() + skeleton_.joints.size());
+  return pose;
+}
+
+}  // namespace dogwalk

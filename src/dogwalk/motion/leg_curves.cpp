@@ -1,0 +1,178 @@
+#include "dogwalk/motion/leg_curves.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "dogwalk/common/check.h"
+#include "dogwalk/dog/dog_file.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr const char* kGaitWords[kMovingGaits] = {"walk", "trot", "gallop"};
+constexpr const char* kLegWords[2] = {"fore", "hind"};
+constexpr const char* kSegmentWords[kLegSegments] = {"upper", "middle", "lower"};
+
+int GaitIndex(Gait gait) {
+  DOGWALK_CHECK(gait != Gait::kStand);
+  return static_cast<int>(gait) - 1;
+}
+
+void Accumulate(double err, double& sum_sq, double& max_abs) {
+  sum_sq += err * err;
+  max_abs = std::max(max_abs, std::fabs(err));
+}
+
+}  // namespace
+
+const char* SegmentName(bool fore, int segment) {
+  static constexpr const char* kFore[] = {"humerus", "radius", "metacarpus"};
+  static constexpr const char* kHind[] = {"femur", "tibia", "metatarsus"};
+  return fore ? kFore[segment] : kHind[segment];
+}
+
+RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors) {
+  RawLegCycles raw;
+  raw.path = file.path();
+  for (int g = 0; g < kMovingGaits; ++g) {
+    for (int l = 0; l < 2; ++l) {
+      const std::string section = fmt::format("cycle {} {}", kGaitWords[g], kLegWords[l]);
+      if (!file.HasSection(section)) {
+        errors.Add({file.path(), 0, 0},
+                   fmt::format("needs a '[{}]' section with that gait's digitized leg cycle", section));
+        continue;
+      }
+      RawLegCycle& c = raw.cycles[g][l];
+      c.swing_s = file.Number(section, "swing_s", 0.01, 10, errors);
+      c.stance_s = file.Number(section, "stance_s", 0.01, 10, errors);
+      for (int s = 0; s < kLegSegments; ++s) {
+        for (int phase = 0; phase < 2; ++phase) {
+          const std::string key =
+              fmt::format("{}_{}_deg", phase == 0 ? "swing" : "stance", kSegmentWords[s]);
+          const std::vector<double> v = file.Numbers(section, key, kCycleSamples, -180, 180, errors);
+          auto& dst = phase == 0 ? c.swing_deg[s] : c.stance_deg[s];
+          for (int i = 0; i < kCycleSamples; ++i) dst[i] = v[i];
+        }
+      }
+    }
+  }
+  return raw;
+}
+
+void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,
+                std::vector<double>& value_deg) {
+  const double f = cycle.swing_s / (cycle.swing_s + cycle.stance_s);
+  phase.clear();
+  value_deg.clear();
+  const auto& sw = cycle.swing_deg[segment];
+  const auto& st = cycle.stance_deg[segment];
+  // Swing u = 1 and stance u = 0 are the same filmed frame: keep stance's.
+  for (int i = 0; i < kCycleSamples - 1; ++i) {
+    phase.push_back(f * i / (kCycleSamples - 1.0));
+    value_deg.push_back(i == 0 ? 0.5 * (sw[0] + st[kCycleSamples - 1]) : sw[i]);
+  }
+  for (int i = 0; i < kCycleSamples - 1; ++i) {
+    phase.push_back(f + (1 - f) * i / (kCycleSamples - 1.0));
+    value_deg.push_back(st[i]);
+  }
+}
+
+LegCurves LegCurves::Fit(const RawLegCycles& raw,
+                         const std::array<std::array<double, kLegSegments>, 2>& stand_deg) {
+  LegCurves curves;
+  std::vector<double> x, y;
+  for (int g = 0; g < kMovingGaits; ++g) {
+    for (int l = 0; l < 2; ++l) {
+      const RawLegCycle& c = raw.cycles[g][l];
+      curves.swing_fraction_[g][l] = c.swing_s / (c.swing_s + c.stance_s);
+      for (int s = 0; s < kLegSegments; ++s) {
+        CycleKnots(c, s, x, y);
+        for (double& v : y) v *= kDegToRad;
+        curves.curves_[g][l][s] = PiecewiseQuintic::FitPeriodic(x, y, 1.0);
+      }
+    }
+  }
+  for (int l = 0; l < 2; ++l) {
+    for (int s = 0; s < kLegSegments; ++s) curves.stand_rad_[l][s] = stand_deg[l][s] * kDegToRad;
+  }
+  return curves;
+}
+
+std::array<double, kLegSegments> LegCurves::AnglesRad(Gait gait, bool fore, bool stance,
+                                                      double u) const {
+  const int l = fore ? 0 : 1;
+  if (gait == Gait::kStand) return stand_rad_[l];
+  const int g = GaitIndex(gait);
+  const double f = swing_fraction_[g][l];
+  const double phase = stance ? f + (1 - f) * u : f * u;
+  const auto& c = curves_[g][l];
+  return {c[0].Value(phase), c[1].Value(phase), c[2].Value(phase)};
+}
+
+const PiecewiseQuintic& LegCurves::Curve(Gait gait, bool fore, int segment) const {
+  return curves_[GaitIndex(gait)][fore ? 0 : 1][segment];
+}
+
+double LegCurves::SwingFraction(Gait gait, bool fore) const {
+  return swing_fraction_[GaitIndex(gait)][fore ? 0 : 1];
+}
+
+std::vector<CurveFitError> MeasureCurveFit(const RawLegCycles& raw) {
+  std::vector<CurveFitError> out;
+  std::vector<double> x, y, xl, yl;
+  for (int g = 0; g < kMovingGaits; ++g) {
+    for (int l = 0; l < 2; ++l) {
+      const RawLegCycle& c = raw.cycles[g][l];
+      for (int s = 0; s < kLegSegments; ++s) {
+        CurveFitError e;
+        e.gait = static_cast<Gait>(g + 1);
+        e.fore = l == 0;
+        e.segment = s;
+        e.wrap_mismatch_deg = c.stance_deg[s][kCycleSamples - 1] - c.swing_deg[s][0];
+        CycleKnots(c, s, x, y);
+        const int n = static_cast<int>(x.size());
+        double sw_sq = 0, st_sq = 0;
+        int sw_n = 0, st_n = 0;
+        for (int k = 0; k < n; ++k) {
+          xl.clear();
+          yl.clear();
+          for (int i = 0; i < n; ++i) {
+            if (i == k) continue;
+            xl.push_back(x[i]);
+            yl.push_back(y[i]);
+          }
+          const PiecewiseQuintic fit = PiecewiseQuintic::FitPeriodic(xl, yl, 1.0);
+          // The lift-off knot is an average; judge it against both filmed values.
+          const double err = fit.Value(x[k]) - y[k];
+          if (k < n / 2) {
+            Accumulate(err, sw_sq, e.swing_max_deg);
+            ++sw_n;
+          } else {
+            Accumulate(err, st_sq, e.stance_max_deg);
+            ++st_n;
+          }
+        }
+        e.swing_rms_deg = std::sqrt(sw_sq / sw_n);
+        e.stance_rms_deg = std::sqrt(st_sq / st_n);
+        // Single pinned quintic per phase, in u.
+        std::array<double, kCycleSamples> u{};
+        for (int i = 0; i < kCycleSamples; ++i) u[i] = i / (kCycleSamples - 1.0);
+        for (int phase = 0; phase < 2; ++phase) {
+          const auto& v = phase == 0 ? c.swing_deg[s] : c.stance_deg[s];
+          const std::array<double, 6> q = FitPinnedQuintic(u, v);
+          double sq = 0, mx = 0;
+          for (int i = 0; i < kCycleSamples; ++i) Accumulate(EvalPolynomial(q, u[i]) - v[i], sq, mx);
+          (phase == 0 ? e.single_swing_rms_deg : e.single_stance_rms_deg) = std::sqrt(sq / kCycleSamples);
+          (phase == 0 ? e.single_swing_max_deg : e.single_stance_max_deg) = mx;
+        }
+        out.push_back(e);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace dogwalk

@@ -1,0 +1,88 @@
+// Joint-angle curves of the legs (paper 5.1): digitized samples of one swing
+// and one stance per gait and leg type (scenes/dogs/leg-cycles.txt), fitted
+// into periodic functions of the leg's phase. raw (file data) -> fitted curves.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/gait/gait.h"
+#include "dogwalk/motion/curve_fit.h"
+
+namespace dogwalk {
+
+class DogFile;
+
+inline constexpr int kCycleSamples = 11;  // u = 0, 0.1, ..., 1
+inline constexpr int kLegSegments = 3;    // upper (humerus/femur), middle, lower (to the paw)
+inline constexpr int kMovingGaits = 3;    // walk, trot, gallop
+
+// One gait's digitized cycle for one leg type. Angles are sagittal segment
+// angles in degrees from the downward vertical, + = distal end forward.
+struct RawLegCycle {
+  double swing_s = 0;   // filmed swing duration, places the samples in time
+  double stance_s = 0;  // filmed stance duration
+  std::array<std::array<double, kCycleSamples>, kLegSegments> swing_deg{};
+  std::array<std::array<double, kCycleSamples>, kLegSegments> stance_deg{};
+};
+
+struct RawLegCycles {
+  std::string path;  // where they were read from
+  // [gait: walk, trot, gallop][0 = fore, 1 = hind]
+  std::array<std::array<RawLegCycle, 2>, kMovingGaits> cycles{};
+};
+
+// Reads `[cycle GAIT LEG]` sections (GAIT walk|trot|gallop, LEG fore|hind),
+// all six required, from a parsed file; problems go to `errors`.
+RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors);
+
+// The fitted curves. Phase parameter of a cycle: swing occupies [0, f) and
+// stance [f, 1), f = swing_s / (swing_s + stance_s) of the filmed cycle, so the
+// curve is smooth in filmed time across both joins.
+class LegCurves {
+ public:
+  // stand_deg[fore/hind][segment]: the constant stand pose.
+  static LegCurves Fit(const RawLegCycles& raw,
+                       const std::array<std::array<double, kLegSegments>, 2>& stand_deg);
+
+  // Segment angles (radians, from the downward vertical, + forward) of a leg
+  // type following `gait`'s curves at progress u (0..1) of its swing or stance.
+  std::array<double, kLegSegments> AnglesRad(Gait gait, bool fore, bool stance, double u) const;
+
+  // The curve itself, phase in [0, 1) as described above.
+  const PiecewiseQuintic& Curve(Gait gait, bool fore, int segment) const;
+  double SwingFraction(Gait gait, bool fore) const;
+
+ private:
+  std::array<std::array<std::array<PiecewiseQuintic, kLegSegments>, 2>, kMovingGaits> curves_{};
+  std::array<std::array<double, 2>, kMovingGaits> swing_fraction_{};
+  std::array<std::array<double, kLegSegments>, 2> stand_rad_{};
+};
+
+// Phase knots and sample values (degrees) that LegCurves::Fit fits for one
+// curve: 20 samples, the lift-off value being the mean of swing u = 0 and
+// stance u = 1 (the filmed cycle does not close exactly).
+void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,
+                std::vector<double>& value_deg);
+
+// Fit quality of one curve, degrees (docs/motion.md).
+struct CurveFitError {
+  Gait gait = Gait::kWalk;
+  bool fore = true;
+  int segment = 0;
+  double wrap_mismatch_deg = 0;  // stance u = 1 minus swing u = 0 in the data
+  // Leave-one-out: each sample left out of the fit in turn and predicted.
+  double swing_rms_deg = 0, swing_max_deg = 0;
+  double stance_rms_deg = 0, stance_max_deg = 0;
+  // The paper's single pinned quintic per phase, for comparison (at the samples).
+  double single_swing_rms_deg = 0, single_swing_max_deg = 0;
+  double single_stance_rms_deg = 0, single_stance_max_deg = 0;
+};
+std::vector<CurveFitError> MeasureCurveFit(const RawLegCycles& raw);
+
+// "humerus", "radius", "metacarpus" / "femur", "tibia", "metatarsus".
+const char* SegmentName(bool fore, int segment);
+
+}  // namespace dogwalk

@@ -1,0 +1,85 @@
+#include "dogwalk/motion/leg_ik.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dogwalk {
+namespace {
+
+// Segment angle of a vector: from the downward vertical, + toward +x.
+double SegmentAngle(double dx, double dy) { return std::atan2(dx, -dy); }
+
+double WrapPi(double a) {
+  return a - 2 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2 * std::numbers::pi));
+}
+
+}  // namespace
+
+LegIkResult SolveLegIk(const LegIkInput& in) {
+  const double l1 = in.length_m[0], l2 = in.length_m[1], l3 = in.length_m[2];
+  const double d_max = (l1 + l2) * (1 - 1e-9);
+  const double d_min = std::fabs(l1 - l2) + 0.05 * std::min(l1, l2);
+  LegIkResult out;
+  double a3 = in.curve_rad[2];
+  double wx = in.target_x - l3 * std::sin(a3) - in.j0_x;  // j2 relative to j0
+  double wy = in.target_y + l3 * std::cos(a3) - in.j0_y;
+  double d = std::hypot(wx, wy);
+  if (d > d_max || d < d_min) {
+    // Turn the lower segment about the paw so that j2 lands at distance r from
+    // j0: intersect the circle (paw, l3) with the circle (j0, r).
+    const double r = std::clamp(d, d_min, d_max);
+    const double px = in.target_x - in.j0_x, py = in.target_y - in.j0_y;
+    const double dp = std::hypot(px, py);
+    if (dp > r + l3 || dp < std::fabs(r - l3) || dp == 0) {
+      // Unreachable: point the whole leg at the target, as straight as allowed.
+      out.reached = false;
+      const double dir = SegmentAngle(px, py);
+      a3 = dir;
+      wx = (dp - l3) * std::sin(dir);
+      wy = -(dp - l3) * std::cos(dir);
+      if (dp - l3 > d_max) {
+        wx *= d_max / (dp - l3);
+        wy *= d_max / (dp - l3);
+      }
+      d = std::hypot(wx, wy);
+      if (d < d_min) {  // target inside the folded leg: keep the curve's lower angle
+        a3 = in.curve_rad[2];
+        wx = d_min * std::sin(dir);
+        wy = -d_min * std::cos(dir);
+        d = d_min;
+      }
+    } else {
+      // Points j2 = j0 + r * e(phi): along the j0->paw line at distance a, offset h.
+      const double a = (r * r - l3 * l3 + dp * dp) / (2 * dp);
+      const double h = std::sqrt(std::max(0.0, r * r - a * a));
+      const double ux = px / dp, uy = py / dp;
+      double best = 1e9;
+      for (double sgn : {1.0, -1.0}) {
+        const double cx = a * ux - sgn * h * uy, cy = a * uy + sgn * h * ux;
+        const double cand = SegmentAngle(px - cx, py - cy);
+        const double change = std::fabs(WrapPi(cand - in.curve_rad[2]));
+        if (change < best) {
+          best = change;
+          a3 = cand;
+          wx = cx;
+          wy = cy;
+        }
+      }
+      d = r;
+    }
+  }
+  // Two links j0 -> j1 -> j2 reaching w.
+  const double cos_alpha = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
+  const double alpha = std::acos(cos_alpha);
+  const double a1 = SegmentAngle(wx, wy) - in.bend * alpha;
+  const double j1x = l1 * std::sin(a1), j1y = -l1 * std::cos(a1);
+  const double a2 = SegmentAngle(wx - j1x, wy - j1y);
+  // Keep the solution on the curve's branch of the angle (no 2*pi jumps).
+  out.angle_rad = {in.curve_rad[0] + WrapPi(a1 - in.curve_rad[0]),
+                   in.curve_rad[1] + WrapPi(a2 - in.curve_rad[1]),
+                   in.curve_rad[2] + WrapPi(a3 - in.curve_rad[2])};
+  return out;
+}
+
+}  // namespace dogwalk

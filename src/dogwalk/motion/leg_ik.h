@@ -1,0 +1,46 @@
+// Sagittal inverse kinematics of one three-segment leg (upper, middle, lower
+// segment; j0 -> j1 -> j2 -> paw). Keeps the curves' angles where it can: the
+// lower segment keeps its curve angle and the upper two are solved exactly
+// (two-link, bending the way the curve bends); only when that cannot reach is
+// the lower segment turned, by the least angle that makes the target
+// reachable. Allocates nothing.
+#pragma once
+
+#include <array>
+
+namespace dogwalk {
+
+struct LegIkInput {
+  double j0_x = 0, j0_y = 0;          // hip or shoulder joint, world sagittal plane (m)
+  double target_x = 0, target_y = 0;  // where the paw should be
+  std::array<double, 3> length_m{};   // segment lengths
+  std::array<double, 3> curve_rad{};  // segment angles from the curves
+  // +1 when the middle segment's angle exceeds the upper's (fore leg: elbow
+  // points back), -1 otherwise (hind leg: stifle points forward).
+  double bend = 1;
+};
+
+struct LegIkResult {
+  std::array<double, 3> angle_rad{};  // segment angles from the downward vertical, + forward
+  bool reached = true;                // false: target out of reach, leg stretched toward it
+};
+
+LegIkResult SolveLegIk(const LegIkInput& in);
+
+// Paw position relative to j0 for segment angles (x forward, y up).
+inline void LegEnd(const std::array<double, 3>& length_m, const std::array<double, 3>& angle_rad,
+                   double& x, double& y);
+
+}  // namespace dogwalk
+
+#include <cmath>
+
+inline void dogwalk::LegEnd(const std::array<double, 3>& length_m,
+                            const std::array<double, 3>& angle_rad, double& x, double& y) {
+  x = 0;
+  y = 0;
+  for (int k = 0; k < 3; ++k) {
+    x += length_m[k] * std::sin(angle_rad[k]);
+    y -= length_m[k] * std::cos(angle_rad[k]);
+  }
+}

@@ -1,0 +1,111 @@
+#include "dogwalk/skeleton/dog_skeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "dogwalk/common/check.h"
+#include "dogwalk/dog/dog_file.h"
+
+namespace dogwalk {
+
+SkeletonProportions SkeletonProportions::Read(const DogFile& file, DiagnosticList& errors) {
+  SkeletonProportions p;
+  const std::string s = "skeleton";
+  auto len = [&](const char* key, double& v) { v = file.NumberOr(s, key, v, 0.001, 5.0, errors); };
+  len("humerus_m", p.leg_m[0][0]);
+  len("radius_m", p.leg_m[0][1]);
+  len("metacarpus_m", p.leg_m[0][2]);
+  len("femur_m", p.leg_m[1][0]);
+  len("tibia_m", p.leg_m[1][1]);
+  len("metatarsus_m", p.leg_m[1][2]);
+  len("scapula_m", p.scapula_m);
+  len("pelvis_to_spine_m", p.pelvis_to_spine_m);
+  len("spine_to_withers_m", p.spine_to_withers_m);
+  len("neck_m", p.neck_m);
+  len("muzzle_m", p.muzzle_m);
+  len("withers_height_m", p.withers_height_m);
+  len("shoulder_height_m", p.shoulder_height_m);
+  len("hip_height_m", p.hip_height_m);
+  len("shoulder_half_width_m", p.shoulder_half_width_m);
+  len("hip_half_width_m", p.hip_half_width_m);
+  p.tail_base_back_m = file.NumberOr(s, "tail_base_back_m", p.tail_base_back_m, -1, 1, errors);
+  p.tail_base_up_m = file.NumberOr(s, "tail_base_up_m", p.tail_base_up_m, -1, 1, errors);
+  len("tail_segment_m", p.tail_segment_m);
+  const double drop = p.withers_height_m - p.shoulder_height_m;
+  if (errors.empty() && !(drop > 0 && drop < p.scapula_m)) {
+    const DogEntry* e = file.Find(s, "shoulder_height_m");
+    errors.Add(e ? e->loc : FileLoc{file.path(), 0, 0},
+               fmt::format("the shoulder joints must lie below the withers by less than the "
+                           "scapula ({} m), got {} m",
+                           p.scapula_m, drop));
+  }
+  return p;
+}
+
+Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
+  Skeleton sk;
+  DogJoints j;
+  auto add = [&](std::string name, int parent, BodySide side, Vec3 offset) {
+    sk.joints.push_back({std::move(name), parent, side, offset});
+    return static_cast<int>(sk.joints.size()) - 1;
+  };
+  // Trunk frame: x along the line from the hip joints to the withers.
+  const double trunk_rise = p.withers_height_m - p.hip_height_m;
+  const double trunk_len = p.pelvis_to_spine_m + p.spine_to_withers_m;
+  const double rest_pitch = std::asin(std::clamp(trunk_rise / trunk_len, -0.9, 0.9));
+  j.pelvis = add("pelvis", -1, BodySide::kCenter, {0, p.hip_height_m, 0});
+  auto add_leg = [&](Leg leg, int parent, Vec3 offset) {
+    const BodySide side = IsLeft(leg) ? BodySide::kLeft : BodySide::kRight;
+    const auto& len = p.leg_m[IsFore(leg) ? 0 : 1];
+    const std::string n(LegName(leg));
+    auto& idx = j.leg[static_cast<int>(leg)];
+    idx[0] = add(n + "_j0", parent, side, offset);
+    idx[1] = add(n + "_j1", idx[0], side, {0, -len[0], 0});
+    idx[2] = add(n + "_j2", idx[1], side, {0, -len[1], 0});
+    idx[3] = add(n + "_j3", idx[2], side, {0, -len[2], 0});
+  };
+  add_leg(Leg::kLH, j.pelvis, {0, 0, p.hip_half_width_m});
+  add_leg(Leg::kRH, j.pelvis, {0, 0, -p.hip_half_width_m});
+  j.tail[0] = add("tail_base", j.pelvis, BodySide::kCenter, {-p.tail_base_back_m, p.tail_base_up_m, 0});
+  j.tail[1] = add("tail_1", j.tail[0], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
+  j.tail[2] = add("tail_2", j.tail[1], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
+  j.tail[3] = add("tail_tip", j.tail[2], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
+  (void)rest_pitch;
+  j.spine = add("spine", j.pelvis, BodySide::kCenter, {p.pelvis_to_spine_m, 0, 0});
+  j.withers = add("withers", j.spine, BodySide::kCenter, {p.spine_to_withers_m, 0, 0});
+  // The shoulder joint lies below and in front of the withers, a scapula away.
+  const double drop = p.withers_height_m - p.shoulder_height_m;
+  const double ahead = std::sqrt(std::max(0.0, p.scapula_m * p.scapula_m - drop * drop));
+  add_leg(Leg::kLF, j.withers, {ahead, -drop, p.shoulder_half_width_m});
+  add_leg(Leg::kRF, j.withers, {ahead, -drop, -p.shoulder_half_width_m});
+  j.neck = add("neck", j.withers, BodySide::kCenter, {0.02, 0, 0});
+  j.head = add("head", j.neck, BodySide::kCenter, {p.neck_m, 0, 0});
+  j.muzzle = add("muzzle", j.head, BodySide::kCenter, {p.muzzle_m, 0, 0});
+  if (out) *out = j;
+  return sk;
+}
+
+std::vector<int> TraceJointOrder(const Skeleton& skeleton) {
+  std::vector<int> order;
+  std::vector<bool> used(skeleton.joints.size(), false);
+  auto take = [&](const std::string& name) {
+    const int i = skeleton.Find(name);
+    if (i >= 0 && !used[i]) {
+      order.push_back(i);
+      used[i] = true;
+    }
+  };
+  for (Leg leg : {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH}) {
+    for (int k = 0; k < 4; ++k) take(fmt::format("{}_j{}", LegName(leg), k));
+  }
+  for (const char* n : {"pelvis", "withers", "head", "tail_tip"}) take(n);
+  for (size_t i = 0; i < skeleton.joints.size(); ++i) {
+    if (!used[i]) order.push_back(static_cast<int>(i));
+  }
+  return order;
+}
+
+}  // namespace dogwalk

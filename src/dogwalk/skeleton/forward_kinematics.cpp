@@ -1,0 +1,32 @@
+#include "dogwalk/skeleton/forward_kinematics.h"
+
+#include <cmath>
+
+#include "dogwalk/common/check.h"
+
+namespace dogwalk {
+
+void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
+                       std::span<const double> local_angle_rad, std::span<Vec3> world_m,
+                       std::span<double> world_angle_rad) {
+  const size_t n = skeleton.joints.size();
+  DOGWALK_CHECK_GE(local_angle_rad.size(), n);
+  DOGWALK_CHECK_GE(world_m.size(), n);
+  DOGWALK_CHECK_GE(world_angle_rad.size(), n);
+  for (size_t i = 0; i < n; ++i) {
+    const Joint& j = skeleton.joints[i];
+    if (j.parent < 0) {
+      world_m[i] = root_m;
+      world_angle_rad[i] = local_angle_rad[i];
+      continue;
+    }
+    const double a = world_angle_rad[j.parent];
+    const double c = std::cos(a), s = std::sin(a);
+    const Vec3& o = j.offset_m;
+    const Vec3& p = world_m[j.parent];
+    world_m[i] = {p.x + c * o.x - s * o.y, p.y + s * o.x + c * o.y, p.z + o.z};
+    world_angle_rad[i] = a + local_angle_rad[i];
+  }
+}
+
+}  // namespace dogwalk
