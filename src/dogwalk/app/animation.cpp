@@ -15,6 +15,7 @@ Animation Animation::Load(Script script) {
   const DogFile dog = DogFile::Load(dog_path);
   DiagnosticList errors;
   const GaitParams gait = LoadGaitParams(dog, errors);
+  DogModel body = DogModel::Load(dog, errors);
   // Every stage's loader must have run before this, or its keys look unknown.
   dog.CheckAllRead(errors);
   errors.ThrowIfAny();
@@ -27,7 +28,7 @@ Animation Animation::Load(Script script) {
     }
   }
   errors.ThrowIfAny();
-  auto impl = std::make_unique<Impl>(std::move(script), gait);
+  auto impl = std::make_unique<Impl>(std::move(script), gait, std::move(body));
   impl->dog_path = dog_path;
   return Animation(std::move(impl));
 }

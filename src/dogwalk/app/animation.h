@@ -38,6 +38,8 @@ class Animation {
   // Posed skeleton at a frame (world metres).
   const Skeleton& skeleton() const;
   Pose PoseAt(long long frame) const;
+  // The body model (skeleton, curves, body motion) for channel-level output (BVH).
+  const DogModel& body() const;
 
  private:
   struct Impl;

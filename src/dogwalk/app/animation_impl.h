@@ -5,22 +5,25 @@
 #include "dogwalk/app/animation.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
 
 struct Animation::Impl {
-  Impl(Script s, const GaitParams& gait_params)
+  Impl(Script s, const GaitParams& gait_params, DogModel dog_model)
       : script(std::move(s)),
         gait(gait_params),
         speed(script.keys),
-        timeline(gait, speed, script.DurationS()) {}
+        timeline(gait, speed, script.DurationS()),
+        body(std::move(dog_model)) {}
 
   Script script;
   std::string dog_path;  // the dog definition that was loaded
   GaitParams gait;
   SpeedCurve speed;
   GaitTimeline timeline;
+  DogModel body;  // skeleton, curves and body motion (animation_pose.cpp)
 };
 
 }  // namespace dogwalk

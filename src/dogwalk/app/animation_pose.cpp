@@ -1,18 +1,14 @@
-// Skeleton and pose of the Animation facade: owned by the body (skeleton and
-// motion) stage. Until that stage lands these refuse loudly rather than
-// pretend to pose a dog.
-#include <stdexcept>
-
+// Skeleton and pose of the Animation facade: the body stage (DogModel).
 #include "dogwalk/app/animation_impl.h"
 
 namespace dogwalk {
 
-const Skeleton& Animation::skeleton() const {
-  throw std::logic_error("pose evaluation not built yet");
+const Skeleton& Animation::skeleton() const { return impl_->body.skeleton(); }
+
+Pose Animation::PoseAt(long long frame) const {
+  return impl_->body.PoseAt(impl_->timeline, impl_->speed, FrameTimeS(frame));
 }
 
-Pose Animation::PoseAt(long long /*frame*/) const {
-  throw std::logic_error("pose evaluation not built yet");
-}
+const DogModel& Animation::body() const { return impl_->body; }
 
 }  // namespace dogwalk

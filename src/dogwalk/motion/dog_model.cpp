@@ -10,6 +10,7 @@
 
 #include "dogwalk/common/check.h"
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/motion/leg_ik.h"
 #include "dogwalk/script/speed_curve.h"
 #include "dogwalk/skeleton/forward_kinematics.h"
@@ -134,6 +135,7 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
     double x = 0, y = 0;
     LegEnd(len, m.curves_.AnglesRad(Gait::kStand, fore, true, 0), x, y);
     m.stand_paw_x_m_[leg] = x;
+    (fore ? m.rest_shoulder_y_m_ : m.rest_hip_y_m_) = -y;
     for (int g = 0; g < kMovingGaits; ++g) {
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.5), x, y);
       m.mid_stance_paw_x_m_[leg][g] = x;
@@ -164,8 +166,15 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
     for (int k = 0; k < kLegSegments; ++k) p.angle[k] += w * (from[k] - to0[k]);
   }
   LegEnd(proportions_.leg_m[fore ? 0 : 1], p.angle, p.rx, p.ry);
-  if (s.stance) {
-    const double sn = finite ? std::sin(std::numbers::pi * s.u) : std::sin(0.5 * std::numbers::pi * b);
+  if (s.stance && s.curve_gait != Gait::kStand) {
+    const double sn = std::sin(std::numbers::pi * s.u);
+    p.weight = sn * sn;
+  } else if (s.stance) {
+    // A stand carries the trunk fully, easing in after the stance it follows
+    // and out before the lift-off that ends it.
+    const double in = has_prev ? std::clamp((time_s - s.segment_start_s) / body_.stand_blend_s, 0.0, 1.0) : 1.0;
+    const double out = finite ? std::clamp((s.segment_end_s - time_s) / body_.stand_blend_s, 0.0, 1.0) : 1.0;
+    const double sn = std::sin(0.5 * std::numbers::pi * std::min(in, out));
     p.weight = sn * sn;
   }
   return p;
@@ -194,7 +203,7 @@ double DogModel::PlantX(const GaitSampler& gait, const SpeedCurve& speed, int le
 DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
                                   const std::array<LegCurvePose, kLegCount>& legs) const {
   Trunk t;
-  const double rest_fore = j0_rest_m_[0].y, rest_hind = j0_rest_m_[2].y;
+  const double rest_fore = rest_shoulder_y_m_, rest_hind = rest_hip_y_m_;
   double fn = body_.rest_weight * rest_fore, fd = body_.rest_weight;
   double hn = body_.rest_weight * rest_hind, hd = body_.rest_weight;
   double fore_x = 0, hind_x = 0;
@@ -355,6 +364,17 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     }
   }
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+}
+
+GaitSample TimelineSampler::At(double time_s) const { return timeline_.At(time_s); }
+
+Pose DogModel::PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, double time_s) const {
+  return PoseAt(TimelineSampler(gait), speed, time_s);
+}
+
+void DogModel::Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
+                        MotionFrame& out) const {
+  Evaluate(TimelineSampler(gait), speed, time_s, out);
 }
 
 Pose DogModel::PoseAt(const GaitSampler& gait, const SpeedCurve& speed, double time_s) const {

@@ -26,6 +26,7 @@ namespace dogwalk {
 
 class DogFile;
 class SpeedCurve;
+class GaitTimeline;
 
 // Where each leg is in its cycle at any time: the gait timeline, or a
 // synthetic one in tests. Must be a pure function of time.
@@ -35,10 +36,20 @@ class GaitSampler {
   virtual GaitSample At(double time_s) const = 0;
 };
 
+// The gait engine's timeline as a GaitSampler.
+class TimelineSampler final : public GaitSampler {
+ public:
+  explicit TimelineSampler(const GaitTimeline& timeline) : timeline_(timeline) {}
+  GaitSample At(double time_s) const override;
+
+ private:
+  const GaitTimeline& timeline_;
+};
+
 // Body-motion parameters: [stand] and [body] sections (docs/dog-format.md).
 struct BodyParams {
   // Stand pose segment angles, degrees: [fore/hind][upper, middle, lower].
-  std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-30, 10, 20}, {40, -40, 5}}};
+  std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-50, 15, 35}, {45, -40, 5}}};
   double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
   double rest_weight = 0.15;       // pull of the rest height against the stance legs
   double bob_gain = 1.0;           // scale of the trunk's rise and fall from the legs
@@ -87,8 +98,11 @@ class DogModel {
   // The posed skeleton at time_s. Pure and thread-safe; allocates only the
   // returned Pose.
   Pose PoseAt(const GaitSampler& gait, const SpeedCurve& speed, double time_s) const;
+  Pose PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, double time_s) const;
   // The same frame with its channels. Allocates nothing.
   void Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double time_s,
+                MotionFrame& out) const;
+  void Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
                 MotionFrame& out) const;
 
   // Where a stance beginning at a leg's touch-down plants its paw (world x, m).
@@ -109,6 +123,9 @@ class DogModel {
   BodyParams body_;
   double rest_pitch_rad_ = 0;
   double rest_neck_y_m_ = 0;  // height of the neck joint at rest
+  // Heights of the shoulder and hip joints over the stand pose's paws: where
+  // the trunk rests when no leg carries it.
+  double rest_shoulder_y_m_ = 0, rest_hip_y_m_ = 0;
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
