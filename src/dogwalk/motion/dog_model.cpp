@@ -22,7 +22,15 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // How far before a segment's start the previous segment is looked up.
 constexpr double kLookBackS = 1e-7;
 // Planted paws are kept within this fraction of the leg's full length.
-constexpr double kReachFraction = 0.985;
+constexpr double kReachFraction = 0.98;
+// A swing leg's height limit rises this far above its plants' limits mid-swing.
+constexpr double kLimitEaseM = 0.3;
+// Width of the smooth minimum between the legs' height and the reach limit.
+constexpr double kSoftMinM = 0.01;
+
+double SoftMin(double a, double b) {
+  return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
+}
 
 double Smoother(double u) {
   u = std::clamp(u, 0.0, 1.0);
@@ -69,6 +77,7 @@ BodyParams BodyParams::Read(const DogFile& file, DiagnosticList& errors) {
   }
   const std::string s = "body";
   b.rest_weight = file.NumberOr(s, "rest_weight", b.rest_weight, 0.001, 100, errors);
+  b.min_height_fraction = file.NumberOr(s, "min_height_fraction", b.min_height_fraction, 0.3, 1, errors);
   b.bob_gain = file.NumberOr(s, "bob_gain", b.bob_gain, 0, 3, errors);
   b.arch_per_gather_deg_per_m =
       file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
@@ -139,9 +148,29 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
     for (int g = 0; g < kMovingGaits; ++g) {
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.5), x, y);
       m.mid_stance_paw_x_m_[leg][g] = x;
+      double x0 = 0, x1 = 0;
+      LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.0), x0, y);
+      LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
+      m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
     }
+    const double reach = kReachFraction * (len[0] + len[1] + len[2]);
+    const double low = body.min_height_fraction * (fore ? m.rest_shoulder_y_m_ : m.rest_hip_y_m_);
+    m.max_sweep_m_[leg] = 2 * std::sqrt(std::max(0.0, reach * reach - low * low));
   }
   return m;
+}
+
+double DogModel::TrunkPitch(double rise_m, double arch_rad) const {
+  // Shoulder joint relative to the pelvis is Rz(pitch) v, v from the trunk's
+  // offsets with the spine arched (pelvis turned +arch/2, spine -arch/2).
+  const Vec3& sp = skeleton_.joints[joints_.spine].offset_m;
+  const Vec3& wi = skeleton_.joints[joints_.withers].offset_m;
+  const Vec3& sh = skeleton_.joints[joints_.leg[0][0]].offset_m;
+  const double ch = std::cos(0.5 * arch_rad), sh_ = std::sin(0.5 * arch_rad);
+  const double vx = ch * sp.x - sh_ * sp.y + ch * wi.x + sh_ * wi.y + sh.x;
+  const double vy = sh_ * sp.x + ch * sp.y - sh_ * wi.x + ch * wi.y + sh.y;
+  const double len = std::hypot(vx, vy);
+  return std::asin(std::clamp(rise_m / len, -0.8, 0.8)) - std::atan2(vy, vx);
 }
 
 DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, const LegState& s,
@@ -180,24 +209,62 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
   return p;
 }
 
-double DogModel::PlantX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                        const LegState& stance) const {
+double DogModel::PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
+                      const LegState& stance, double time_s) const {
   // A stance that follows a stance (a stop cutting a step short) keeps the paw
   // where the first of them planted it.
-  LegState first = stance;
+  LegState first, last;
+  StanceChain(gait, leg, stance, first, last);
+  const double d0 = ClampedDistance(speed, first.segment_start_s);
+  const double travel = ClampedDistance(speed, ChainEndS(speed, first, last)) - d0;
+  double mid = stand_paw_x_m_[leg];
+  if (first.curve_gait != Gait::kStand) {
+    const int g = static_cast<int>(first.curve_gait) - 1;
+    // Centre the sweep where the filmed stance centres it; a sweep longer
+    // than the filmed one is centred closer under j0, where the leg reaches
+    // furthest both ways.
+    mid = mid_stance_paw_x_m_[leg][g] * stance_sweep_m_[leg][g] /
+          std::max(stance_sweep_m_[leg][g], std::fabs(travel));
+  }
+  const double j0x = j0_rest_m_[leg].x;
+  const double half = 0.5 * max_sweep_m_[leg];
+  const double planted = d0 + j0x + mid + std::min(0.5 * travel, half);
+  // A stance longer than the leg can sweep drags its paw once it is a
+  // half-sweep behind j0 (docs/motion.md, "Planted paws").
+  const double dragged = ClampedDistance(speed, time_s) + j0x + mid - half;
+  return std::max(planted, dragged);
+}
+
+double DogModel::ChainEndS(const SpeedCurve& speed, const LegState& first, const LegState& last) {
+  if (Finite(last.segment_end_s)) return last.segment_end_s;
+  // A stand that never ends: the body stops moving at the script's last key.
+  const double last_key_s = speed.keys().empty() ? 0.0 : speed.keys().back().time_s;
+  return std::max(Finite(first.segment_start_s) ? first.segment_start_s : 0.0, last_key_s);
+}
+
+void DogModel::StanceChain(const GaitSampler& gait, int leg, const LegState& stance,
+                           LegState& first, LegState& last) const {
+  first = stance;
   for (int guard = 0; guard < 16; ++guard) {
     const LegState p = Previous(gait, leg, first);
     if (!(p.segment_start_s < first.segment_start_s) || !p.stance) break;
     first = p;
   }
-  const double d0 = ClampedDistance(speed, first.segment_start_s);
-  const bool finite = Finite(first.segment_end_s) && Finite(first.segment_start_s);
-  const double travel = finite ? speed.DistanceAt(first.segment_end_s) - d0 : 0.0;
-  const double mid = first.curve_gait == Gait::kStand
-                         ? stand_paw_x_m_[leg]
-                         : mid_stance_paw_x_m_[leg][static_cast<int>(first.curve_gait) - 1];
-  // Centre the stance's sweep under j0 where the filmed stance centres it.
-  return d0 + j0_rest_m_[leg].x + mid + 0.5 * travel;
+  last = stance;
+  for (int guard = 0; guard < 16 && Finite(last.segment_end_s); ++guard) {
+    const LegState n = gait.At(last.segment_end_s + kLookBackS).legs[leg];
+    if (!n.stance || !(n.segment_start_s > last.segment_start_s)) break;
+    last = n;
+  }
+}
+
+bool DogModel::StanceFits(const GaitSampler& gait, const SpeedCurve& speed, int leg,
+                          const LegState& stance) const {
+  LegState first, last;
+  StanceChain(gait, leg, stance, first, last);
+  return ClampedDistance(speed, ChainEndS(speed, first, last)) -
+             ClampedDistance(speed, first.segment_start_s) <=
+         max_sweep_m_[leg] + 1e-12;
 }
 
 DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
@@ -239,13 +306,14 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
 
   // Paw targets: planted for stance, carried from plant to plant in swing.
   std::array<double, kLegCount> target_x{}, target_y{};
+  std::array<double, kLegCount> swing_start_x{}, swing_end_x{};
   for (int leg = 0; leg < kLegCount; ++leg) {
     const LegState& s = sample.legs[leg];
     const LegCurvePose& p = legs[leg];
     const bool fore = IsFore(static_cast<Leg>(leg));
     const double j0x = j0_rest_m_[leg].x;
     if (s.stance) {
-      target_x[leg] = PlantX(gait, speed, leg, s);
+      target_x[leg] = PawX(gait, speed, leg, s, time_s);
       target_y[leg] = 0;
       out.paw_planted[leg] = true;
       continue;
@@ -263,12 +331,14 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
       LegEnd(len, curves_.AnglesRad(s.curve_gait, fore, false, 1.0), r1x, r1y);
     }
     const double start_x = p.prev.stance && p.prev.segment_start_s < s.segment_start_s
-                               ? PlantX(gait, speed, leg, p.prev)
+                               ? PawX(gait, speed, leg, p.prev, s.segment_start_s)
                                : ClampedDistance(speed, s.segment_start_s) + j0x + r0x;
     LegState next = gait.At(s.segment_end_s).legs[leg];
     if (!next.stance) next = gait.At(s.segment_end_s + kLookBackS).legs[leg];
     const double d_end = speed.DistanceAt(s.segment_end_s);
-    const double end_x = next.stance ? PlantX(gait, speed, leg, next) : d_end + j0x + r1x;
+    const double end_x = next.stance ? PawX(gait, speed, leg, next, s.segment_end_s) : d_end + j0x + r1x;
+    swing_start_x[leg] = start_x;
+    swing_end_x[leg] = end_x;
     const double c0 = start_x - ClampedDistance(speed, s.segment_start_s) - j0x - r0x;
     const double c1 = end_x - d_end - j0x - r1x;
     const double sg = Smoother(s.u);
@@ -276,26 +346,35 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     target_y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
   }
 
-  // Lower the trunk where a planted paw would be out of reach.
+  // Lower the trunk where a planted paw would be out of reach: each leg
+  // limits the height of its j0 over the ground; a swing leg eases from the
+  // limit of the plant it left to the limit of the plant it is heading for.
+  double shoulder_limit = 1e3, hip_limit = 1e3;
   for (int leg = 0; leg < kLegCount; ++leg) {
-    if (!sample.legs[leg].stance) continue;
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& len = proportions_.leg_m[fore ? 0 : 1];
     const double reach = kReachFraction * (len[0] + len[1] + len[2]);
-    const double dx = target_x[leg] - (dist + j0_rest_m_[leg].x);
-    const double max_y = std::sqrt(std::max(0.0, reach * reach - dx * dx));
-    double& y = fore ? trunk.shoulder_y : trunk.hip_y;
-    y = std::min(y, max_y);
+    auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
+    const double j0x = j0_rest_m_[leg].x;
+    double lim = 0;
+    if (sample.legs[leg].stance) {
+      lim = limit(target_x[leg] - (dist + j0x));
+    } else {
+      const LegState& s = sample.legs[leg];
+      const double sg = Smoother(s.u);
+      const double lim_lo = limit(swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
+      const double lim_td = limit(swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x));
+      lim = std::min(lim_lo + sg * kLimitEaseM, lim_td + (1 - sg) * kLimitEaseM);
+    }
+    double& l = fore ? shoulder_limit : hip_limit;
+    l = std::min(l, lim);
   }
+  trunk.shoulder_y = SoftMin(trunk.shoulder_y, shoulder_limit);
+  trunk.hip_y = SoftMin(trunk.hip_y, hip_limit);
 
   // Trunk pose: pitch from the heights at the hip and shoulder joints.
   const DogJoints& J = joints_;
-  const Vec3 q0 = {j0_rest_m_[0].x, j0_rest_m_[0].y - j0_rest_m_[2].y, 0};  // shoulder rel pelvis
-  // q0 is at the rest pitch; its angle in the trunk frame:
-  const double q_len = std::hypot(q0.x, q0.y);
-  const double q_angle_trunk = std::atan2(q0.y, q0.x) - rest_pitch_rad_;
-  const double rise = std::clamp((trunk.shoulder_y - trunk.hip_y) / q_len, -0.8, 0.8);
-  const double pitch = std::asin(rise) - q_angle_trunk;
+  const double pitch = TrunkPitch(trunk.shoulder_y - trunk.hip_y, trunk.arch_rad);
   auto& local = out.local_angle_rad;
   local.fill(0);
   local[J.pelvis] = pitch + 0.5 * trunk.arch_rad;
@@ -319,6 +398,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     in.bend = fore ? 1 : -1;
     const LegIkResult r = SolveLegIk(in);
     out.ik_reached[leg] = r.reached;
+    if (!r.reached && getenv("DOGWALK_DEBUG2")) fprintf(stderr, "t %.4f leg %d j0 %.4f %.4f target %.4f %.4f dist %.4f j0rest %.4f shoulder_y %.4f hip_y %.4f stance %d\n", time_s, leg, j0.x, j0.y, in.target_x, in.target_y, dist, j0_rest_m_[leg].x, trunk.shoulder_y, trunk.hip_y, (int)sample.legs[leg].stance);
     const int parent = skeleton_.joints[idx[0]].parent;
     local[idx[0]] = r.angle_rad[0] - out.world_angle_rad[parent];
     local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];
@@ -351,8 +431,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
         std::array<LegCurvePose, kLegCount> lp;
         for (int leg = 0; leg < kLegCount; ++leg) lp[leg] = CurvePose(gait, leg, ls.legs[leg], t_k);
         const Trunk lt = TrunkAt(gait, ls, t_k, lp);
-        const double lr = std::clamp((lt.shoulder_y - lt.hip_y) / q_len, -0.8, 0.8);
-        pelvis_angle = std::asin(lr) - q_angle_trunk + 0.5 * lt.arch_rad;
+        pelvis_angle = TrunkPitch(lt.shoulder_y - lt.hip_y, lt.arch_rad) + 0.5 * lt.arch_rad;
         hip_y = lt.hip_y;
       }
       // Droop = rotation of the backward-pointing segment toward -y (+ angle).

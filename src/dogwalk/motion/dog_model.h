@@ -52,6 +52,7 @@ struct BodyParams {
   std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-50, 15, 35}, {45, -40, 5}}};
   double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
   double rest_weight = 0.15;       // pull of the rest height against the stance legs
+  double min_height_fraction = 0.75;  // lowest the trunk crouches to keep paws planted
   double bob_gain = 1.0;           // scale of the trunk's rise and fall from the legs
   double arch_per_gather_deg_per_m = 60;  // spine arch per metre of leg gathering
   double max_arch_deg = 18;
@@ -105,14 +106,30 @@ class DogModel {
   void Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
                 MotionFrame& out) const;
 
-  // Where a stance beginning at a leg's touch-down plants its paw (world x, m).
-  double PlantX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                const LegState& stance) const;
+  // World x (m) of a leg's paw at time_s during `stance`: where it was planted
+  // at touch-down, unless the stance travels further than the leg can sweep
+  // (max_sweep_m), when the paw is dragged for the rest of it.
+  double PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg, const LegState& stance,
+              double time_s) const;
+  // Whether the body's travel during `stance` fits the leg's sweep (no drag).
+  // Stances that follow each other without a swing (a stop, a stand) count as one.
+  bool StanceFits(const GaitSampler& gait, const SpeedCurve& speed, int leg,
+                  const LegState& stance) const;
+  // Longest body travel a stance paw can stay planted through, m.
+  double max_sweep_m(int leg) const { return max_sweep_m_[leg]; }
 
  private:
   struct LegCurvePose;
+  // The first and last of the stances without a swing between them around `stance`.
+  void StanceChain(const GaitSampler& gait, int leg, const LegState& stance, LegState& first,
+                   LegState& last) const;
+  // When the chain's paw stops being carried: its last lift-off, or for a stand
+  // without end the script's last key.
+  static double ChainEndS(const SpeedCurve& speed, const LegState& first, const LegState& last);
   struct Trunk;
   LegCurvePose CurvePose(const GaitSampler& gait, int leg, const LegState& s, double time_s) const;
+  // Pelvis-to-withers pitch that puts the shoulder joints rise_m above the hips.
+  double TrunkPitch(double rise_m, double arch_rad) const;
   Trunk TrunkAt(const GaitSampler& gait, const GaitSample& sample, double time_s,
                 const std::array<LegCurvePose, kLegCount>& legs) const;
 
@@ -129,6 +146,8 @@ class DogModel {
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
+  std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
+  std::array<double, kLegCount> max_sweep_m_{};
 };
 
 }  // namespace dogwalk

@@ -1,0 +1,104 @@
+// Shared fixture for body-motion tests: the default dog, random speed scripts
+// and the paw measures of dog-locomotion.md (slide, penetration, clearance).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "dogwalk/dog/dog_file.h"
+#include "dogwalk/gait/gait_params.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/script/speed_curve.h"
+
+namespace dogwalk::testing {
+
+struct DefaultDog {
+  DogFile file = DogFile::Load("scenes/dogs/default.dog");
+  GaitParams gait;
+  DogModel model;
+  DefaultDog() {
+    DiagnosticList errors;
+    gait = LoadGaitParams(file, errors);
+    model = DogModel::Load(file, errors);
+    errors.ThrowIfAny();
+  }
+};
+
+// Keys every 0.6-2 s with speeds drawn from stand / walk / trot / gallop
+// ranges, random segment kinds; starts and ends standing.
+inline std::vector<SpeedKey> RandomKeys(unsigned seed, double duration_s, double top_mps) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<SpeedKey> keys;
+  keys.push_back({0, 0, Segment::kLinear, {}});
+  double t = 0.5 + unit(rng);
+  keys.push_back({t, 0, Segment::kEase, {}});
+  while (t + 2.0 < duration_s - 1.5) {
+    t += 0.6 + 1.4 * unit(rng);
+    const double pick = unit(rng);
+    double v = pick < 0.1 ? 0 : pick < 0.45 ? 0.3 + 1.0 * unit(rng)
+             : pick < 0.75 ? 1.3 + 1.6 * unit(rng) : 3.0 + (top_mps - 3.0) * unit(rng);
+    const double seg = unit(rng);
+    keys.push_back({t, v, seg < 0.5 ? Segment::kLinear : seg < 0.85 ? Segment::kEase : Segment::kHold, {}});
+  }
+  keys.push_back({duration_s - 1.5, 0, Segment::kLinear, {}});
+  return keys;
+}
+
+struct PawMeasures {
+  double max_slide_m = 0;  // largest horizontal paw travel within one stance that fits the leg
+  double max_drag_stance_slide_m = 0;  // the same over stances longer than the leg's sweep
+  double min_paw_y_m = std::numeric_limits<double>::infinity();
+  double min_swing_peak_m = std::numeric_limits<double>::infinity();  // lowest swing apex
+  int stances = 0, long_stances = 0, swings = 0;
+};
+
+// Measures every stance and swing of every leg that starts and ends inside
+// [0, duration_s], sampling each at `samples` + 1 evenly spaced times.
+inline void MeasurePaws(const DogModel& model, const GaitTimeline& timeline, const SpeedCurve& speed,
+                        double duration_s, int samples, PawMeasures& m) {
+  MotionFrame f;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const int paw = model.joints().leg[leg][3];
+    for (const LegSegment& seg : timeline.segments(static_cast<Leg>(leg))) {
+      if (!(seg.end_s <= duration_s) || seg.end_s <= seg.start_s) continue;
+      double x0 = 0, z0 = 0, slide = 0, peak = -1;
+      for (int i = 0; i <= samples; ++i) {
+        // Inset from the ends so each sample falls inside the segment.
+        const double t = seg.start_s + (seg.end_s - seg.start_s) * (1e-6 + (1 - 2e-6) * i / samples);
+        model.Evaluate(timeline, speed, t, f);
+        const Vec3 p = f.world_m[paw];
+        m.min_paw_y_m = std::min(m.min_paw_y_m, p.y);
+        if (i == 0) {
+          x0 = p.x;
+          z0 = p.z;
+        }
+        slide = std::max(slide, std::hypot(p.x - x0, p.z - z0));
+        peak = std::max(peak, p.y);
+      }
+      if (seg.stance) {
+        LegState st;
+        st.stance = true;
+        st.segment_start_s = seg.start_s;
+        st.segment_end_s = seg.end_s;
+        if (getenv("DOGWALK_DEBUG3")) fprintf(stderr, "STANCE leg %d %.3f-%.3f dur %.3f travel %.3f gait %d fits %d slide %.4f v0 %.2f v1 %.2f\n", leg, seg.start_s, seg.end_s, seg.end_s-seg.start_s, speed.DistanceAt(seg.end_s)-speed.DistanceAt(seg.start_s), (int)seg.curve_gait, (int)model.StanceFits(TimelineSampler(timeline), speed, leg, st), slide, speed.SpeedAt(seg.start_s), speed.SpeedAt(seg.end_s));
+        if (model.StanceFits(TimelineSampler(timeline), speed, leg, st)) {
+          m.max_slide_m = std::max(m.max_slide_m, slide);
+          ++m.stances;
+        } else {
+          m.max_drag_stance_slide_m = std::max(m.max_drag_stance_slide_m, slide);
+          ++m.long_stances;
+        }
+      } else {
+        m.min_swing_peak_m = std::min(m.min_swing_peak_m, peak);
+        ++m.swings;
+      }
+    }
+  }
+}
+
+}  // namespace dogwalk::testing
