@@ -14,6 +14,7 @@
 #include "cli/run_binary.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
 
 namespace dogwalk {
 namespace {
@@ -41,11 +42,24 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
+// The gait and leg columns, before the body stage's joint columns.
+constexpr std::string_view kGaitHeader =
+    "frame,time_s,speed_mps,gait,connecting,LF_phase,LF_stance,RF_phase,RF_stance,"
+    "LH_phase,LH_stance,RH_phase,RH_stance";
+
+// The first `n` comma-separated cells of a line.
+std::string FirstCells(const std::string& line, int n) {
+  size_t end = 0;
+  for (int i = 0; i < n; ++i) {
+    end = line.find(',', i == 0 ? 0 : end + 1);
+    if (end == std::string::npos) return line;
+  }
+  return line.substr(0, end);
+}
+
 TEST(Trace, HeaderIsTheDocumentedColumns) {
   const Animation a = Animation::Load(DemoLikeScript());
-  EXPECT_EQ(Lines(Trace(a, {}))[0],
-            "frame,time_s,speed_mps,gait,connecting,LF_phase,LF_stance,RF_phase,RF_stance,"
-            "LH_phase,LH_stance,RH_phase,RH_stance");
+  EXPECT_EQ(FirstCells(Lines(Trace(a, {}))[0], 13), kGaitHeader);
 }
 
 TEST(Trace, RowsFollowTheTimelineWithFixedFormatting) {
@@ -53,11 +67,12 @@ TEST(Trace, RowsFollowTheTimelineWithFixedFormatting) {
   EXPECT_EQ(a.FrameCount(), 480);
   const std::vector<std::string> lines = Lines(Trace(a, {0, 240}));
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[1], "0,0.000000,0.000000,stand,0,0.500000,1,0.500000,1,0.500000,1,0.500000,1");
+  EXPECT_EQ(FirstCells(lines[1], 13),
+            "0,0.000000,0.000000,stand,0,0.500000,1,0.500000,1,0.500000,1,0.500000,1");
   const GaitSample s = a.GaitAt(240);
   std::string expected = fmt::format("240,8.000000,2.400000,trot,{}", s.connecting ? 1 : 0);
   for (const LegState& l : s.legs) expected += fmt::format(",{:.6f},{}", l.phase, l.stance ? 1 : 0);
-  EXPECT_EQ(lines[2], expected);
+  EXPECT_EQ(FirstCells(lines[2], 13), expected);
 }
 
 TEST(Trace, AnyFramesRowIsTheSameWhicheverRangeIsAsked) {
@@ -128,6 +143,10 @@ TEST(Animation, LoadsTheDogTheScriptNames) {
   const std::string from = "top_speed_mps 9.0";
   text.replace(text.find(from), from.size(), "top_speed_mps 8.5");
   Script s = DemoLikeScript();
+  // The dog's leg-cycle data sits beside it.
+  std::ifstream cycles(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt");
+  dir.Write("leg-cycles.txt", std::string((std::istreambuf_iterator<char>(cycles)),
+                                          std::istreambuf_iterator<char>()));
   s.dog_path = {dir.Write("slow.dog", text), {}, true};
   const Animation a = Animation::Load(s);
   EXPECT_EQ(a.timeline().params().top_speed_mps, 8.5);
@@ -142,9 +161,15 @@ TEST(Animation, LoadsTheDogTheScriptNames) {
   }
 }
 
-TEST(Animation, PoseIsNotPretendedBeforeTheBodyStageExists) {
+TEST(Animation, PoseIsTheBodyModelsPoseAtTheFramesTime) {
   const Animation a = Animation::Load(DemoLikeScript());
-  EXPECT_THROW(a.PoseAt(0), std::logic_error);
+  EXPECT_EQ(a.skeleton().joints.size(), a.body().skeleton().joints.size());
+  for (long long frame : {0LL, 100LL, 333LL}) {
+    const Pose p = a.PoseAt(frame);
+    const Pose q = a.body().PoseAt(a.timeline(), a.speed(), a.FrameTimeS(frame));
+    ASSERT_EQ(p.world_m.size(), a.skeleton().joints.size());
+    EXPECT_EQ(p.world_m, q.world_m);
+  }
 }
 
 }  // namespace

@@ -63,8 +63,8 @@ TraceColumnGroup LegColumns() {
   return group;
 }
 
-std::vector<TraceColumnGroup> TraceColumns(const Animation& /*animation*/) {
-  return {GaitColumns(), LegColumns()};
+std::vector<TraceColumnGroup> TraceColumns(const Animation& animation) {
+  return {GaitColumns(), LegColumns(), JointColumns(animation)};
 }
 
 void WriteTrace(const Animation& animation, const std::vector<long long>& frames,

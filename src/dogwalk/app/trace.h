@@ -51,6 +51,10 @@ struct TraceColumnGroup {
 TraceColumnGroup GaitColumns();
 // L_phase,L_stance for L in LF, RF, LH, RH.
 TraceColumnGroup LegColumns();
+// NAME_x,NAME_y,NAME_z (world metres) for every joint of the posed skeleton:
+// LF_j0..LF_j3, RF_*, LH_*, RH_* (j3 = paw), then pelvis, withers, head,
+// tail_tip, then the other joints in skeleton order (trace_joints.cpp).
+TraceColumnGroup JointColumns(const Animation& animation);
 // Every group `dogwalk trace` writes, in order. Later stages append theirs here.
 std::vector<TraceColumnGroup> TraceColumns(const Animation& animation);
 
