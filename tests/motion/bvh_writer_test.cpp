@@ -1,0 +1,175 @@
+// BVH export round trip: parse the file back with a small reader, run its FK
+// (general Rz * Rx * Ry per joint) and compare with the poses the trace shows.
+#include "dogwalk/motion/bvh_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/run_binary.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/common/text_file.h"
+#include "dogwalk/skeleton/dog_skeleton.h"
+
+namespace dogwalk {
+namespace {
+
+struct BvhJoint {
+  std::string name;
+  int parent = -1;
+  std::array<double, 3> offset{};
+  std::vector<std::string> channels;
+};
+
+struct Bvh {
+  std::vector<BvhJoint> joints;  // channel order
+  long long frames = 0;
+  std::string frame_time;
+  std::vector<std::vector<double>> motion;
+};
+
+Bvh ParseBvh(const std::string& text) {
+  std::istringstream in(text);
+  Bvh bvh;
+  std::string word;
+  std::vector<int> stack;
+  bool end_site = false;
+  in >> word;
+  EXPECT_EQ(word, "HIERARCHY");
+  while (in >> word) {
+    if (word == "ROOT" || word == "JOINT") {
+      BvhJoint j;
+      in >> j.name;
+      j.parent = stack.empty() ? -1 : stack.back();
+      bvh.joints.push_back(j);
+    } else if (word == "End") {
+      in >> word;  // Site
+      end_site = true;
+    } else if (word == "{") {
+      stack.push_back(end_site ? -2 : static_cast<int>(bvh.joints.size()) - 1);
+      end_site = false;
+    } else if (word == "}") {
+      stack.pop_back();
+    } else if (word == "OFFSET") {
+      std::array<double, 3> o{};
+      in >> o[0] >> o[1] >> o[2];
+      if (stack.back() >= 0) bvh.joints[stack.back()].offset = o;
+    } else if (word == "CHANNELS") {
+      int n = 0;
+      in >> n;
+      for (int i = 0; i < n; ++i) {
+        in >> word;
+        bvh.joints.back().channels.push_back(word);
+      }
+    } else if (word == "MOTION") {
+      break;
+    }
+  }
+  // Stack entries of End Sites are -2; parents are always real joints.
+  in >> word >> bvh.frames;  // Frames:
+  in >> word >> word >> bvh.frame_time;  // Frame Time:
+  size_t values = 0;
+  for (const BvhJoint& j : bvh.joints) values += j.channels.size();
+  for (long long f = 0; f < bvh.frames; ++f) {
+    std::vector<double> row(values);
+    for (double& v : row) in >> v;
+    bvh.motion.push_back(row);
+  }
+  return bvh;
+}
+
+using Mat = std::array<std::array<double, 3>, 3>;
+Mat Mul(const Mat& a, const Mat& b) {
+  Mat c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
+  return c;
+}
+Mat Rot(char axis, double deg) {
+  const double a = deg * std::numbers::pi / 180, c = std::cos(a), s = std::sin(a);
+  if (axis == 'X') return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+  if (axis == 'Y') return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+  return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+}
+
+// World joint positions of one frame by the BVH's own FK.
+std::vector<Vec3> BvhPositions(const Bvh& bvh, const std::vector<double>& row) {
+  std::vector<Vec3> pos(bvh.joints.size());
+  std::vector<Mat> rot(bvh.joints.size());
+  size_t c = 0;
+  for (size_t j = 0; j < bvh.joints.size(); ++j) {
+    const BvhJoint& joint = bvh.joints[j];
+    Vec3 p{joint.offset[0], joint.offset[1], joint.offset[2]};
+    Mat r = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    for (const std::string& ch : joint.channels) {
+      const double v = row[c++];
+      if (ch == "Xposition") p.x += v;
+      else if (ch == "Yposition") p.y += v;
+      else if (ch == "Zposition") p.z += v;
+      else r = Mul(r, Rot(ch[0], v));
+    }
+    if (joint.parent >= 0) {
+      const Mat& pr = rot[joint.parent];
+      const Vec3& pp = pos[joint.parent];
+      p = {pp.x + pr[0][0] * p.x + pr[0][1] * p.y + pr[0][2] * p.z,
+           pp.y + pr[1][0] * p.x + pr[1][1] * p.y + pr[1][2] * p.z,
+           pp.z + pr[2][0] * p.x + pr[2][1] * p.y + pr[2][2] * p.z};
+      r = Mul(pr, r);
+    }
+    pos[j] = p;
+    rot[j] = r;
+  }
+  return pos;
+}
+
+TEST(BvhExportTest, ExportedMotionReproducesThePosesOfEveryFrame) {
+  testing::TempDir dir;
+  const std::string script = dir.Write("run.txt", "duration 6\n0 0\n1 0\n2 1.0\n3 2.4\n4.5 6\n6 6\n");
+  const std::string bvh_path = (dir.path() / "run.bvh").string();
+  const testing::RunResult r = testing::RunDogwalk({"export", script, "-o", bvh_path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const Bvh bvh = ParseBvh(ReadTextFile(bvh_path));
+  const Animation a = Animation::Load(ParseScript(ReadTextFile(script), script));
+  ASSERT_EQ(bvh.frames, a.FrameCount());
+  EXPECT_EQ(bvh.frame_time, "0.033333333");
+  ASSERT_EQ(bvh.joints.size(), a.skeleton().joints.size());
+  EXPECT_EQ(bvh.joints[0].channels,
+            (std::vector<std::string>{"Xposition", "Yposition", "Zposition", "Zrotation",
+                                      "Xrotation", "Yrotation"}));
+  double worst = 0;
+  for (long long f = 0; f < a.FrameCount(); f += 7) {
+    const std::vector<Vec3> got = BvhPositions(bvh, bvh.motion[f]);
+    const Pose want = a.PoseAt(f);
+    for (size_t j = 0; j < bvh.joints.size(); ++j) {
+      const int k = a.skeleton().Find(bvh.joints[j].name);
+      ASSERT_GE(k, 0) << bvh.joints[j].name;
+      worst = std::max(worst, Length(got[j] - want.world_m[k]));
+    }
+  }
+  // Six decimals of metres and degrees: errors of a few micrometres.
+  EXPECT_LT(worst, 2e-5);
+  for (const char* name : {"LF_j3", "RH_j3", "pelvis", "withers", "head", "tail_tip"}) {
+    EXPECT_GE(a.skeleton().Find(name), 0) << name;
+  }
+}
+
+TEST(BvhExportTest, UnwritableOutputFailsWithoutLeavingAFile) {
+  testing::TempDir dir;
+  const std::string script = dir.Write("s.txt", "duration 1\n0 0\n");
+  const std::string out = (dir.path() / "missing" / "m.bvh").string();
+  const testing::RunResult r = testing::RunDogwalk({"export", script, "-o", out});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace dogwalk
