@@ -134,6 +134,17 @@ std::vector<CurveFitError> MeasureCurveFit(const RawLegCycles& raw) {
         e.wrap_mismatch_deg = c.stance_deg[s][kCycleSamples - 1] - c.swing_deg[s][0];
         CycleKnots(c, s, x, y);
         const int n = static_cast<int>(x.size());
+        {
+          const PiecewiseQuintic full = PiecewiseQuintic::FitPeriodic(x, y, 1.0);
+          const double f = c.swing_s / (c.swing_s + c.stance_s);
+          double sq = 0;
+          for (int i = 0; i < kCycleSamples; ++i) {
+            const double u = i / (kCycleSamples - 1.0);
+            Accumulate(full.Value(f * u) - c.swing_deg[s][i], sq, e.sample_max_deg);
+            Accumulate(full.Value(f + (1 - f) * u) - c.stance_deg[s][i], sq, e.sample_max_deg);
+          }
+          e.sample_rms_deg = std::sqrt(sq / (2 * kCycleSamples));
+        }
         double sw_sq = 0, st_sq = 0;
         int sw_n = 0, st_n = 0;
         for (int k = 0; k < n; ++k) {

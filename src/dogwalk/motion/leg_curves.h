@@ -73,6 +73,9 @@ struct CurveFitError {
   bool fore = true;
   int segment = 0;
   double wrap_mismatch_deg = 0;  // stance u = 1 minus swing u = 0 in the data
+  // The fit against all 22 tabulated values (0 except at lift-off, where the
+  // curve passes midway between the two filmed values).
+  double sample_rms_deg = 0, sample_max_deg = 0;
   // Leave-one-out: each sample left out of the fit in turn and predicted.
   double swing_rms_deg = 0, swing_max_deg = 0;
   double stance_rms_deg = 0, stance_max_deg = 0;

@@ -1,0 +1,84 @@
+#include "dogwalk/skeleton/forward_kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "dogwalk/skeleton/dog_skeleton.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void ExpectNear(const Vec3& a, const Vec3& b, double tol = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+TEST(ForwardKinematicsTest, ChainOfThreeMatchesAHandComputedPose) {
+  // Root at (1, 2, 0.5); a 1 m bone along +x, then 0.5 m down, a branch in z.
+  Skeleton sk;
+  sk.joints = {{"root", -1, BodySide::kCenter, {}},
+               {"a", 0, BodySide::kCenter, {1, 0, 0}},
+               {"b", 1, BodySide::kCenter, {0, -0.5, 0}},
+               {"side", 0, BodySide::kLeft, {0, 0, 0.2}}};
+  const std::array<double, 4> local = {kPi / 2, -kPi / 2, 0.3, 0};
+  std::array<Vec3, 4> world{};
+  std::array<double, 4> world_angle{};
+  ForwardKinematics(sk, {1, 2, 0.5}, local, world, world_angle);
+  // Root turned 90 deg: its +x offset points up.
+  ExpectNear(world[0], {1, 2, 0.5});
+  ExpectNear(world[1], {1, 3, 0.5});
+  // 'a' turns back by 90 deg: world angle 0, so (0, -0.5) stays (0, -0.5).
+  ExpectNear(world[2], {1, 2.5, 0.5});
+  ExpectNear(world[3], {1, 2, 0.7});
+  EXPECT_NEAR(world_angle[2], 0.3, 1e-15);
+}
+
+TEST(ForwardKinematicsTest, DogRestPoseHasTheDefinedHeightsAndLengths) {
+  const SkeletonProportions p;
+  DogJoints j;
+  const Skeleton sk = BuildDogSkeleton(p, &j);
+  ASSERT_EQ(sk.joints.size(), 26u);
+  for (size_t i = 0; i < sk.joints.size(); ++i) EXPECT_LT(sk.joints[i].parent, static_cast<int>(i));
+  std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
+  std::vector<Vec3> world(sk.joints.size());
+  // Trunk on the hip-to-withers line: root pitched by asin(rise / length).
+  local[j.pelvis] = std::asin((p.withers_height_m - p.hip_height_m) / (p.pelvis_to_spine_m + p.spine_to_withers_m));
+  ForwardKinematics(sk, {0, p.hip_height_m, 0}, local, world, angle);
+  EXPECT_NEAR(world[j.withers].y, p.withers_height_m, 1e-12);
+  EXPECT_NEAR(world[j.leg[0][0]].y, p.shoulder_height_m, 2e-3);  // scapula turns with the trunk
+  EXPECT_NEAR(world[j.leg[2][0]].y, p.hip_height_m, 1e-12);
+  EXPECT_NEAR(world[j.leg[1][0]].z, -p.shoulder_half_width_m, 1e-12);
+  // Random leg angles keep bone lengths.
+  for (int k = 0; k < 26; ++k) local[k] += 0.37 * std::sin(3.1 * k);
+  ForwardKinematics(sk, {5, 0.3, 0}, local, world, angle);
+  const auto& fore = j.leg[0];
+  EXPECT_NEAR(Length(world[fore[1]] - world[fore[0]]), p.leg_m[0][0], 1e-12);
+  EXPECT_NEAR(Length(world[fore[2]] - world[fore[1]]), p.leg_m[0][1], 1e-12);
+  EXPECT_NEAR(Length(world[fore[3]] - world[fore[2]]), p.leg_m[0][2], 1e-12);
+  const auto& hind = j.leg[3];
+  EXPECT_NEAR(Length(world[hind[3]] - world[hind[2]]), p.leg_m[1][2], 1e-12);
+}
+
+TEST(DogSkeletonTest, TraceOrderListsLegsThenNamedTrunkJointsThenTheRest) {
+  const Skeleton sk = BuildDogSkeleton(SkeletonProportions{});
+  std::vector<std::string> names;
+  for (int i : TraceJointOrder(sk)) names.push_back(sk.joints[i].name);
+  ASSERT_EQ(names.size(), sk.joints.size());
+  const std::vector<std::string> first = {"LF_j0", "LF_j1", "LF_j2", "LF_j3", "RF_j0", "RF_j1",
+                                          "RF_j2", "RF_j3", "LH_j0", "LH_j1", "LH_j2", "LH_j3",
+                                          "RH_j0", "RH_j1", "RH_j2", "RH_j3", "pelvis", "withers",
+                                          "head", "tail_tip"};
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 20), first);
+  EXPECT_EQ(std::vector<std::string>(names.begin() + 20, names.end()),
+            (std::vector<std::string>{"tail_base", "tail_1", "tail_2", "spine", "neck", "muzzle"}));
+}
+
+}  // namespace
+}  // namespace dogwalk
