@@ -46,7 +46,7 @@ double ClampedDistance(const SpeedCurve& speed, double t) {
 // The segment that ended just before `s` began, or s itself if there is none.
 LegState Previous(const GaitSampler& gait, int leg, const LegState& s) {
   if (!Finite(s.segment_start_s)) return s;
-  LegState p = gait.At(s.segment_start_s - kLookBackS).legs[leg];
+  LegState p = gait.LegAt(leg, s.segment_start_s - kLookBackS);
   if (!(p.segment_start_s < s.segment_start_s)) return s;
   return p;
 }
@@ -252,7 +252,7 @@ void DogModel::StanceChain(const GaitSampler& gait, int leg, const LegState& sta
   }
   last = stance;
   for (int guard = 0; guard < 16 && Finite(last.segment_end_s); ++guard) {
-    const LegState n = gait.At(last.segment_end_s + kLookBackS).legs[leg];
+    const LegState n = gait.LegAt(leg, last.segment_end_s + kLookBackS);
     if (!n.stance || !(n.segment_start_s > last.segment_start_s)) break;
     last = n;
   }
@@ -298,7 +298,9 @@ DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
 
 void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double time_s,
                         MotionFrame& out) const {
-  const GaitSample sample = gait.At(time_s);
+  GaitSample sample;
+  sample.time_s = time_s;
+  for (int leg = 0; leg < kLegCount; ++leg) sample.legs[leg] = gait.LegAt(leg, time_s);
   const double dist = speed.DistanceAt(time_s);
   std::array<LegCurvePose, kLegCount> legs;
   for (int leg = 0; leg < kLegCount; ++leg) legs[leg] = CurvePose(gait, leg, sample.legs[leg], time_s);
@@ -333,8 +335,8 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     const double start_x = p.prev.stance && p.prev.segment_start_s < s.segment_start_s
                                ? PawX(gait, speed, leg, p.prev, s.segment_start_s)
                                : ClampedDistance(speed, s.segment_start_s) + j0x + r0x;
-    LegState next = gait.At(s.segment_end_s).legs[leg];
-    if (!next.stance) next = gait.At(s.segment_end_s + kLookBackS).legs[leg];
+    LegState next = gait.LegAt(leg, s.segment_end_s);
+    if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
     const double end_x = next.stance ? PawX(gait, speed, leg, next, s.segment_end_s) : d_end + j0x + r1x;
     swing_start_x[leg] = start_x;
@@ -427,7 +429,8 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
         pelvis_angle = local[J.pelvis];
         hip_y = trunk.hip_y;
       } else {
-        const GaitSample ls = gait.At(t_k);
+        GaitSample ls;
+        for (int leg = 0; leg < kLegCount; ++leg) ls.legs[leg] = gait.LegAt(leg, t_k);
         std::array<LegCurvePose, kLegCount> lp;
         for (int leg = 0; leg < kLegCount; ++leg) lp[leg] = CurvePose(gait, leg, ls.legs[leg], t_k);
         const Trunk lt = TrunkAt(gait, ls, t_k, lp);
@@ -446,6 +449,23 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
 }
 
 GaitSample TimelineSampler::At(double time_s) const { return timeline_.At(time_s); }
+
+LegState TimelineSampler::LegAt(int leg, double time_s) const {
+  // GaitTimeline::At for one leg without its phase: the last segment that
+  // starts at or before the time (times clamp to >= 0 as in At).
+  const double t = std::max(time_s, 0.0);
+  const std::vector<LegSegment>& segs = timeline_.segments(static_cast<Leg>(leg));
+  auto it = std::upper_bound(segs.begin(), segs.end(), t,
+                             [](double v, const LegSegment& g) { return v < g.start_s; });
+  const LegSegment& seg = it == segs.begin() ? segs.front() : *(it - 1);
+  LegState l;
+  l.stance = seg.stance;
+  l.segment_start_s = seg.start_s;
+  l.segment_end_s = seg.end_s;
+  l.u = std::isinf(seg.end_s) ? 0.0 : std::clamp((t - seg.start_s) / (seg.end_s - seg.start_s), 0.0, 1.0);
+  l.curve_gait = seg.curve_gait;
+  return l;
+}
 
 Pose DogModel::PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, double time_s) const {
   return PoseAt(TimelineSampler(gait), speed, time_s);

@@ -34,6 +34,9 @@ class GaitSampler {
  public:
   virtual ~GaitSampler() = default;
   virtual GaitSample At(double time_s) const = 0;
+  // One leg's state; the model reads only stance, u, segment times and
+  // curve_gait, so an override may leave phase unset.
+  virtual LegState LegAt(int leg, double time_s) const { return At(time_s).legs[leg]; }
 };
 
 // The gait engine's timeline as a GaitSampler.
@@ -41,6 +44,7 @@ class TimelineSampler final : public GaitSampler {
  public:
   explicit TimelineSampler(const GaitTimeline& timeline) : timeline_(timeline) {}
   GaitSample At(double time_s) const override;
+  LegState LegAt(int leg, double time_s) const override;
 
  private:
   const GaitTimeline& timeline_;
