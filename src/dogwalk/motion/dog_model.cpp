@@ -25,6 +25,8 @@ constexpr double kLookBackS = 1e-7;
 constexpr double kReachFraction = 0.98;
 // A swing leg's height limit rises this far above its plants' limits mid-swing.
 constexpr double kLimitEaseM = 0.3;
+// Least fraction of the curve's swing bulge kept on a long stride.
+constexpr double kMinBulge = 0.3;
 // Width of the smooth minimum between the legs' height and the reach limit.
 constexpr double kSoftMinM = 0.01;
 
@@ -341,10 +343,18 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     const double end_x = next.stance ? PawX(gait, speed, leg, next, s.segment_end_s) : d_end + j0x + r1x;
     swing_start_x[leg] = start_x;
     swing_end_x[leg] = end_x;
-    const double c0 = start_x - ClampedDistance(speed, s.segment_start_s) - j0x - r0x;
-    const double c1 = end_x - d_end - j0x - r1x;
+    // The curve's paw path relative to j0 splits into its chord (lift-off to
+    // touch-down) and its bulge about the chord. The chord is replaced by the
+    // one between the plants (each relative to j0 at its time); the bulge is
+    // kept, and shrunk when the plants are further apart than the filmed
+    // chord, so a long stride does not swing the paw out of reach.
+    const double start_rel = start_x - ClampedDistance(speed, s.segment_start_s) - j0x;
+    const double end_rel = end_x - d_end - j0x;
     const double sg = Smoother(s.u);
-    target_x[leg] = dist + j0x + p.rx + (1 - sg) * c0 + sg * c1;
+    const double curve_chord = std::fabs(r1x - r0x), chord = std::fabs(end_rel - start_rel);
+    const double bulge_scale = chord > curve_chord ? std::max(kMinBulge, curve_chord / chord) : 1.0;
+    const double bulge = p.rx - (r0x + (r1x - r0x) * sg);
+    target_x[leg] = dist + j0x + start_rel + (end_rel - start_rel) * sg + bulge_scale * bulge;
     target_y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
   }
 
