@@ -66,8 +66,9 @@ TEST(LegIkTest, FarTargetTurnsTheLowerSegmentJustEnough) {
   EXPECT_TRUE(r.reached);
   ExpectReaches(in, r);
   EXPECT_NE(r.angle_rad[2], in.curve_rad[2]);
-  // Upper two segments fully stretched: they are in line.
-  EXPECT_NEAR(r.angle_rad[0], r.angle_rad[1], 1e-3);
+  // Upper two segments nearly stretched (the soft reach limit keeps a little bend).
+  EXPECT_NEAR(r.angle_rad[0], r.angle_rad[1], 0.02);
+  EXPECT_LT(r.angle_rad[0], r.angle_rad[1]);
 }
 
 TEST(LegIkTest, UnreachableTargetStretchesTowardItAndSaysSo) {

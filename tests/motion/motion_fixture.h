@@ -85,7 +85,6 @@ inline void MeasurePaws(const DogModel& model, const GaitTimeline& timeline, con
         st.stance = true;
         st.segment_start_s = seg.start_s;
         st.segment_end_s = seg.end_s;
-        if (getenv("DOGWALK_DEBUG3")) fprintf(stderr, "STANCE leg %d %.3f-%.3f dur %.3f travel %.3f gait %d fits %d slide %.4f v0 %.2f v1 %.2f\n", leg, seg.start_s, seg.end_s, seg.end_s-seg.start_s, speed.DistanceAt(seg.end_s)-speed.DistanceAt(seg.start_s), (int)seg.curve_gait, (int)model.StanceFits(TimelineSampler(timeline), speed, leg, st), slide, speed.SpeedAt(seg.start_s), speed.SpeedAt(seg.end_s));
         if (model.StanceFits(TimelineSampler(timeline), speed, leg, st)) {
           m.max_slide_m = std::max(m.max_slide_m, slide);
           ++m.stances;

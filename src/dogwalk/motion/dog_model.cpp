@@ -410,7 +410,6 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     in.bend = fore ? 1 : -1;
     const LegIkResult r = SolveLegIk(in);
     out.ik_reached[leg] = r.reached;
-    if (!r.reached && getenv("DOGWALK_DEBUG2")) fprintf(stderr, "t %.4f leg %d j0 %.4f %.4f target %.4f %.4f dist %.4f j0rest %.4f shoulder_y %.4f hip_y %.4f stance %d\n", time_s, leg, j0.x, j0.y, in.target_x, in.target_y, dist, j0_rest_m_[leg].x, trunk.shoulder_y, trunk.hip_y, (int)sample.legs[leg].stance);
     const int parent = skeleton_.joints[idx[0]].parent;
     local[idx[0]] = r.angle_rad[0] - out.world_angle_rad[parent];
     local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];

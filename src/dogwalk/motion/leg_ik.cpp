@@ -10,6 +10,9 @@ namespace {
 // Segment angle of a vector: from the downward vertical, + toward +x.
 double SegmentAngle(double dx, double dy) { return std::atan2(dx, -dy); }
 
+// Fraction of the upper two segments' length where the soft reach limit begins.
+constexpr double kSoftReach = 0.96;
+
 double WrapPi(double a) {
   return a - 2 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2 * std::numbers::pi));
 }
@@ -25,10 +28,15 @@ LegIkResult SolveLegIk(const LegIkInput& in) {
   double wx = in.target_x - l3 * std::sin(a3) - in.j0_x;  // j2 relative to j0
   double wy = in.target_y + l3 * std::cos(a3) - in.j0_y;
   double d = std::hypot(wx, wy);
-  if (d > d_max || d < d_min) {
+  // Near full stretch the elbow/stifle would whip (d alpha / d d is infinite
+  // there), so beyond d_soft the upper two segments approach d_max smoothly
+  // and the lower segment turns to make up the rest.
+  const double d_soft = kSoftReach * d_max;
+  if (d > d_soft || d < d_min) {
     // Turn the lower segment about the paw so that j2 lands at distance r from
     // j0: intersect the circle (paw, l3) with the circle (j0, r).
-    const double r = std::clamp(d, d_min, d_max);
+    const double r = d < d_min ? d_min
+                               : d_soft + (d_max - d_soft) * std::tanh((d - d_soft) / (d_max - d_soft));
     const double px = in.target_x - in.j0_x, py = in.target_y - in.j0_y;
     const double dp = std::hypot(px, py);
     if (dp > r + l3 || dp < std::fabs(r - l3) || dp == 0) {

@@ -1,0 +1,254 @@
+// The body in motion over the gait engine's timeline: smooth through
+// connecting states, natural stand/start/stop, trunk/head/tail behaviour.
+#include "dogwalk/motion/dog_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "motion/motion_fixture.h"
+
+namespace dogwalk::testing {
+namespace {
+
+std::vector<SpeedKey> DemoKeys() {
+  const double k[][2] = {{0, 0},     {1, 0},      {2.5, 0.9},  {5, 0.9},  {6.5, 2.4}, {8.5, 2.4},
+                         {9.5, 6.5}, {11.5, 6.5}, {12.5, 0.9}, {14, 0.9}, {15, 0}};
+  std::vector<SpeedKey> keys;
+  for (const auto& v : k) keys.push_back({v[0], v[1], Segment::kLinear, {}});
+  return keys;
+}
+
+struct MotionRun {
+  const DefaultDog& dog;
+  SpeedCurve speed;
+  GaitTimeline timeline;
+  MotionRun(const DefaultDog& d, std::vector<SpeedKey> keys, double duration_s)
+      : dog(d), speed(std::move(keys)), timeline(d.gait, speed, duration_s) {}
+  MotionFrame At(double t) const {
+    MotionFrame f;
+    dog.model.Evaluate(timeline, speed, t, f);
+    return f;
+  }
+};
+
+const DefaultDog& Dog() {
+  static const DefaultDog dog;
+  return dog;
+}
+
+TEST(DogModelTest, TimelineSamplerLegAtAgreesWithTheTimeline) {
+  const MotionRun run(Dog(), DemoKeys(), 16);
+  const TimelineSampler sampler(run.timeline);
+  for (double t = 0; t < 16; t += 0.0137) {
+    const GaitSample s = run.timeline.At(t);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      const LegState a = sampler.LegAt(leg, t), b = s.legs[leg];
+      EXPECT_EQ(a.stance, b.stance);
+      EXPECT_EQ(a.u, b.u);
+      EXPECT_EQ(a.segment_start_s, b.segment_start_s);
+      EXPECT_EQ(a.segment_end_s, b.segment_end_s);
+      EXPECT_EQ(a.curve_gait, b.curve_gait);
+    }
+  }
+}
+
+TEST(DogModelTest, StandingDogHasFourPawsDownAndDoesNotMove) {
+  const MotionRun run(Dog(), DemoKeys(), 16);
+  const DogJoints& J = Dog().model.joints();
+  const MotionFrame a = run.At(0), b = run.At(0.8);
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    EXPECT_NEAR(a.world_m[J.leg[leg][3]].y, 0, 1e-9);
+    EXPECT_TRUE(a.paw_planted[leg]);
+  }
+  for (size_t j = 0; j < Dog().model.skeleton().joints.size(); ++j) {
+    EXPECT_EQ(a.world_m[j], b.world_m[j]) << Dog().model.skeleton().joints[j].name;
+  }
+  // After the stop at the end: four paws down again, and still.
+  const MotionFrame c = run.At(15.9), d = run.At(15.99);
+  for (int leg = 0; leg < kLegCount; ++leg) EXPECT_NEAR(c.world_m[J.leg[leg][3]].y, 0, 1e-9);
+  for (size_t j = 0; j < Dog().model.skeleton().joints.size(); ++j) EXPECT_EQ(c.world_m[j], d.world_m[j]);
+}
+
+// Largest frame-to-frame move of any joint relative to the pelvis's travel, at
+// 30 fps, over [t0, t1), and the largest change of that move (a jump shows as
+// a spike in the second difference).
+struct Motion {
+  double step_m = 0, jerk_m = 0;
+};
+Motion MeasureMotion(const MotionRun& run, double t0, double t1) {
+  Motion m;
+  const double dt = 1.0 / 30;
+  const size_t n = Dog().model.skeleton().joints.size();
+  MotionFrame prev2 = run.At(t0 - 2 * dt), prev = run.At(t0 - dt);
+  for (double t = t0; t < t1; t += dt) {
+    const MotionFrame f = run.At(t);
+    for (size_t j = 0; j < n; ++j) {
+      auto rel = [&](const MotionFrame& g) { return g.world_m[j] - Vec3{g.root_m.x, 0, 0}; };
+      const Vec3 v1 = rel(f) - rel(prev), v0 = rel(prev) - rel(prev2);
+      m.step_m = std::max(m.step_m, Length(v1));
+      m.jerk_m = std::max(m.jerk_m, Length(v1 - v0));
+    }
+    prev2 = prev;
+    prev = f;
+  }
+  return m;
+}
+
+TEST(DogModelTest, ConnectingStatesMoveNoFasterThanTheSteadyGaitsAround) {
+  const MotionRun run(Dog(), DemoKeys(), 16);
+  const std::vector<GaitInterval>& in = run.timeline.intervals();
+  int checked = 0;
+  for (size_t i = 1; i + 1 < in.size(); ++i) {
+    if (!in[i].connecting || in[i].end_s > 16) continue;
+    // The nearest steady gaits on either side.
+    size_t b = i - 1, a = i + 1;
+    while (b > 0 && in[b].connecting) --b;
+    while (a + 1 < in.size() && in[a].connecting) ++a;
+    const GaitInterval& before = in[b];
+    const GaitInterval& after = in[a];
+    const Motion m_before = MeasureMotion(run, before.start_s + 0.1, before.end_s);
+    const Motion m_after = MeasureMotion(run, after.start_s, std::min(after.end_s, 16.0));
+    const Motion m = MeasureMotion(run, in[i].start_s, in[i].end_s);
+    const double step_bound = std::max(m_before.step_m, m_after.step_m);
+    const double jerk_bound = std::max(m_before.jerk_m, m_after.jerk_m);
+    fmt::print("{} -> {} at {:.2f}-{:.2f} s: step {:.1f} mm (steady {:.1f}), jerk {:.1f} mm (steady {:.1f})\n",
+               GaitName(in[i].from_gait), GaitName(in[i].gait), in[i].start_s, in[i].end_s,
+               m.step_m * 1e3, step_bound * 1e3, m.jerk_m * 1e3, jerk_bound * 1e3);
+    EXPECT_LE(m.step_m, 1.1 * step_bound);
+    EXPECT_LE(m.jerk_m, 1.25 * jerk_bound);
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+// Largest move of any joint between samples dt apart over [0, duration).
+double LargestStep(const MotionRun& run, double duration_s, double dt) {
+  const size_t n = Dog().model.skeleton().joints.size();
+  double worst = 0;
+  MotionFrame prev = run.At(0);
+  for (long long k = 1; k * dt < duration_s; ++k) {
+    const MotionFrame f = run.At(k * dt);
+    for (size_t j = 0; j < n; ++j) {
+      const double d = Length(f.world_m[j] - prev.world_m[j]);
+      worst = std::max(worst, d);
+    }
+    prev = f;
+  }
+  return worst;
+}
+
+TEST(DogModelTest, RandomScriptsHaveNoJointJumps) {
+  // Continuous motion: halving the time step about halves the largest step (a
+  // leg whipping straight makes it a little less). A jump would keep its size
+  // at any sampling rate.
+  for (unsigned seed = 11; seed <= 13; ++seed) {
+    const MotionRun run(Dog(), RandomKeys(seed, 8, Dog().gait.top_speed_mps), 8);
+    const double coarse = LargestStep(run, 8, 1.0 / 500), fine = LargestStep(run, 8, 1.0 / 1000);
+    fmt::print("seed {}: largest joint step {:.2f} mm at 500 Hz, {:.2f} mm at 1000 Hz\n", seed,
+               coarse * 1e3, fine * 1e3);
+    EXPECT_LT(fine, 0.75 * coarse);
+    EXPECT_LT(coarse, 0.04);  // 20 m/s
+  }
+}
+
+// Samples a steady stretch of one gait at 240 Hz.
+struct Series {
+  std::vector<double> t, pelvis_y, withers_y, head_y, tail_angle, pitch;
+};
+Series Sample(const MotionRun& run, double t0, double t1) {
+  Series s;
+  const DogJoints& J = Dog().model.joints();
+  for (double t = t0; t < t1; t += 1.0 / 240) {
+    const MotionFrame f = run.At(t);
+    s.t.push_back(t);
+    s.pelvis_y.push_back(f.world_m[J.pelvis].y);
+    s.withers_y.push_back(f.world_m[J.withers].y);
+    s.head_y.push_back(f.world_m[J.head].y);
+    s.tail_angle.push_back(f.world_angle_rad[J.tail[2]]);
+    s.pitch.push_back(f.world_angle_rad[J.withers]);
+  }
+  return s;
+}
+double Range(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
+}
+double StdDev(const std::vector<double>& v) {
+  double m = 0, q = 0;
+  for (double x : v) m += x;
+  m /= v.size();
+  for (double x : v) q += (x - m) * (x - m);
+  return std::sqrt(q / v.size());
+}
+
+std::vector<SpeedKey> Constant(double v) {
+  return {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kLinear, {}}, {1.5, v, Segment::kLinear, {}}};
+}
+
+TEST(DogModelTest, TrotTrunkRisesAndFallsTwicePerCycleAndTheHeadIsSteadier) {
+  const double v = 2.2;
+  const MotionRun run(Dog(), Constant(v), 12);
+  const double period = Dog().gait.timing[static_cast<int>(Gait::kTrot)].PeriodS(v);
+  ASSERT_EQ(run.timeline.At(6).gait, Gait::kTrot);
+  ASSERT_FALSE(run.timeline.At(6).connecting);
+  const Series s = Sample(run, 6, 6 + 4 * period);
+  // Dips: downward crossings of the mean height.
+  double mean = 0;
+  for (double y : s.withers_y) mean += y / s.withers_y.size();
+  int minima = 0;
+  for (size_t i = 1; i < s.withers_y.size(); ++i) {
+    if (s.withers_y[i - 1] >= mean && s.withers_y[i] < mean) ++minima;
+  }
+  fmt::print("trot {:.2f} m/s: {} withers minima in 4 cycles; withers range {:.1f} mm, head range {:.1f} mm\n",
+             v, minima, Range(s.withers_y) * 1e3, Range(s.head_y) * 1e3);
+  EXPECT_EQ(minima, 8);
+  EXPECT_GT(Range(s.withers_y), 0.005);
+  EXPECT_LT(StdDev(s.head_y), 0.6 * StdDev(s.withers_y));
+}
+
+TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
+  const MotionRun trot(Dog(), Constant(2.2), 10), gallop(Dog(), Constant(5.0), 10);
+  ASSERT_EQ(gallop.timeline.At(7).gait, Gait::kGallop);
+  const Series st = Sample(trot, 7, 9), sg = Sample(gallop, 7, 9);
+  fmt::print("trunk pitch range: trot {:.1f} deg, gallop {:.1f} deg\n", Range(st.pitch) * 57.3,
+             Range(sg.pitch) * 57.3);
+  EXPECT_GT(Range(sg.pitch), 2 * Range(st.pitch));
+  // The tail's swing correlates best with the pelvis's motion some time earlier.
+  auto corr = [](const std::vector<double>& a, const std::vector<double>& b, int lag) {
+    double ma = 0, mb = 0;
+    const size_t n = a.size() - lag;
+    for (size_t i = 0; i < n; ++i) {
+      ma += a[i];
+      mb += b[i + lag];
+    }
+    ma /= n;
+    mb /= n;
+    double ab = 0, aa = 0, bb = 0;
+    for (size_t i = 0; i < n; ++i) {
+      ab += (a[i] - ma) * (b[i + lag] - mb);
+      aa += (a[i] - ma) * (a[i] - ma);
+      bb += (b[i + lag] - mb) * (b[i + lag] - mb);
+    }
+    return ab / std::sqrt(aa * bb);
+  };
+  int best = 0;
+  for (int lag = 0; lag < 48; ++lag) {
+    if (corr(sg.pelvis_y, sg.tail_angle, lag) > corr(sg.pelvis_y, sg.tail_angle, best)) best = lag;
+  }
+  fmt::print("tail follows the pelvis {:.3f} s later\n", best / 240.0);
+  EXPECT_GE(best / 240.0, 0.03);
+}
+
+TEST(DogModelTest, PosesAreAPureFunctionOfTime) {
+  const MotionRun run(Dog(), DemoKeys(), 16);
+  const Pose a = Dog().model.PoseAt(run.timeline, run.speed, 9.8);
+  for (double t : {3.0, 12.1, 0.0}) (void)Dog().model.PoseAt(run.timeline, run.speed, t);
+  const Pose b = Dog().model.PoseAt(run.timeline, run.speed, 9.8);
+  EXPECT_EQ(a.world_m, b.world_m);
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
