@@ -140,6 +140,13 @@ int PiecewiseQuintic::Locate(double& x) const {
   return std::clamp(i, 0, static_cast<int>(pieces_.size()) - 1);
 }
 
+double PiecewiseQuintic::ValueInPiece(int piece, double x) const {
+  const Piece& p = pieces_[piece];
+  const double t = (x - p.x0) * p.inv_h;
+  const auto& c = p.c;
+  return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+}
+
 double PiecewiseQuintic::Value(double x) const {
   const Piece& p = pieces_[Locate(x)];
   const double t = (x - p.x0) * p.inv_h;

@@ -31,6 +31,11 @@ class PiecewiseQuintic {
   double Slope(double x) const;      // dy/dx
   double Curvature(double x) const;  // d2y/dx2
 
+  // For several curves fitted on the same knots: find the piece once
+  // (Locate wraps x in place), then evaluate each curve in it.
+  int Locate(double& x) const;
+  double ValueInPiece(int piece, double wrapped_x) const;
+
   bool periodic() const { return periodic_; }
   double period() const { return period_; }
   const std::vector<double>& knots() const { return knots_; }
@@ -40,8 +45,6 @@ class PiecewiseQuintic {
     double x0 = 0, inv_h = 1;       // piece start and 1 / its width
     std::array<double, 6> c{};      // y = sum c_k t^k, t = (x - x0) * inv_h
   };
-  // Index of the piece holding x (already wrapped) and x wrapped.
-  int Locate(double& x) const;
   static PiecewiseQuintic Build(std::span<const double> x, std::span<const double> y,
                                 bool periodic, double period);
 

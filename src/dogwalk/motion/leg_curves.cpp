@@ -109,7 +109,10 @@ std::array<double, kLegSegments> LegCurves::AnglesRad(Gait gait, bool fore, bool
   const double f = swing_fraction_[g][l];
   const double phase = stance ? f + (1 - f) * u : f * u;
   const auto& c = curves_[g][l];
-  return {c[0].Value(phase), c[1].Value(phase), c[2].Value(phase)};
+  // The three segments' curves share their knots.
+  double x = phase;
+  const int piece = c[0].Locate(x);
+  return {c[0].ValueInPiece(piece, x), c[1].ValueInPiece(piece, x), c[2].ValueInPiece(piece, x)};
 }
 
 const PiecewiseQuintic& LegCurves::Curve(Gait gait, bool fore, int segment) const {

@@ -13,19 +13,25 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
   DOGWALK_CHECK_GE(local_angle_rad.size(), n);
   DOGWALK_CHECK_GE(world_m.size(), n);
   DOGWALK_CHECK_GE(world_angle_rad.size(), n);
+  // cos and sin of each placed joint's world angle, computed once for all its
+  // children. Skeletons of up to kMaxCached joints use the stack.
+  constexpr size_t kMaxCached = 64;
+  DOGWALK_CHECK_LE(n, kMaxCached);
+  double cos_w[kMaxCached], sin_w[kMaxCached];
   for (size_t i = 0; i < n; ++i) {
     const Joint& j = skeleton.joints[i];
     if (j.parent < 0) {
       world_m[i] = root_m;
       world_angle_rad[i] = local_angle_rad[i];
-      continue;
+    } else {
+      const double c = cos_w[j.parent], s = sin_w[j.parent];
+      const Vec3& o = j.offset_m;
+      const Vec3& p = world_m[j.parent];
+      world_m[i] = {p.x + c * o.x - s * o.y, p.y + s * o.x + c * o.y, p.z + o.z};
+      world_angle_rad[i] = world_angle_rad[j.parent] + local_angle_rad[i];
     }
-    const double a = world_angle_rad[j.parent];
-    const double c = std::cos(a), s = std::sin(a);
-    const Vec3& o = j.offset_m;
-    const Vec3& p = world_m[j.parent];
-    world_m[i] = {p.x + c * o.x - s * o.y, p.y + s * o.x + c * o.y, p.z + o.z};
-    world_angle_rad[i] = a + local_angle_rad[i];
+    cos_w[i] = std::cos(world_angle_rad[i]);
+    sin_w[i] = std::sin(world_angle_rad[i]);
   }
 }
 
