@@ -36,10 +36,13 @@ SkeletonProportions SkeletonProportions::Read(const DogFile& file, DiagnosticLis
   len("tail_segment_m", p.tail_segment_m);
   const double drop = p.withers_height_m - p.shoulder_height_m;
   if (errors.empty() && !(drop > 0 && drop < p.scapula_m)) {
+    // Point at whichever of the three keys the file sets.
     const DogEntry* e = file.Find(s, "shoulder_height_m");
+    if (e == nullptr) e = file.Find(s, "scapula_m");
+    if (e == nullptr) e = file.Find(s, "withers_height_m");
     errors.Add(e ? e->loc : FileLoc{file.path(), 0, 0},
                fmt::format("the shoulder joints must lie below the withers by less than the "
-                           "scapula ({} m), got {} m",
+                           "scapula ({:.3f} m), got {:.3f} m below",
                            p.scapula_m, drop));
   }
   return p;
