@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "motion/motion_fixture.h"
+#include "motion/steady_gait.h"
 
 namespace dogwalk::testing {
 namespace {
@@ -240,6 +242,40 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
   }
   fmt::print("tail follows the pelvis {:.3f} s later\n", best / 240.0);
   EXPECT_GE(best / 240.0, 0.03);
+}
+
+TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
+  // The mocap's speeds, cycles and duty factors (fore legs), steady.
+  struct Filmed {
+    SteadyGait gait;
+    double speed_mps;
+  };
+  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62},
+                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96},
+                           {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96}};
+  for (const Filmed& f : filmed) {
+    const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});
+    MotionFrame frame;
+    double sum_sq = 0;
+    int n = 0;
+    for (double t = 3; t < 5; t += 0.005) {
+      Dog().model.Evaluate(f.gait, speed, t, frame);
+      const GaitSample s = f.gait.At(t);
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        const auto curve = Dog().model.curves().AnglesRad(s.gait, IsFore(static_cast<Leg>(leg)),
+                                                          s.legs[leg].stance, s.legs[leg].u);
+        for (int k = 0; k < 3; ++k) {
+          const double d = frame.world_angle_rad[Dog().model.joints().leg[leg][k]] - curve[k];
+          sum_sq += d * d;
+          ++n;
+        }
+      }
+    }
+    const double rms_deg = std::sqrt(sum_sq / n) * 180 / std::numbers::pi;
+    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.1f} deg rms\n",
+               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg);
+    EXPECT_LT(rms_deg, 8.0);
+  }
 }
 
 TEST(DogModelTest, PosesAreAPureFunctionOfTime) {
