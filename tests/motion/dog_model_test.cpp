@@ -159,7 +159,7 @@ TEST(DogModelTest, RandomScriptsHaveNoJointJumps) {
 
 // Samples a steady stretch of one gait at 240 Hz.
 struct Series {
-  std::vector<double> t, pelvis_y, withers_y, head_y, tail_angle, pitch;
+  std::vector<double> t, pelvis_y, pelvis_angle, withers_y, head_y, tail_angle, pitch;
 };
 Series Sample(const MotionRun& run, double t0, double t1) {
   Series s;
@@ -171,6 +171,7 @@ Series Sample(const MotionRun& run, double t0, double t1) {
     s.withers_y.push_back(f.world_m[J.withers].y);
     s.head_y.push_back(f.world_m[J.head].y);
     s.tail_angle.push_back(f.world_angle_rad[J.tail[2]]);
+    s.pelvis_angle.push_back(f.world_angle_rad[J.pelvis]);
     s.pitch.push_back(f.world_angle_rad[J.withers]);
   }
   return s;
@@ -218,7 +219,8 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
   fmt::print("trunk pitch range: trot {:.1f} deg, gallop {:.1f} deg\n", Range(st.pitch) * 57.3,
              Range(sg.pitch) * 57.3);
   EXPECT_GT(Range(sg.pitch), 2 * Range(st.pitch));
-  // The tail's swing correlates best with the pelvis's motion some time earlier.
+  // The last tail segment swings as the pelvis pitched some time earlier
+  // (two segment lags), not in step with it.
   auto corr = [](const std::vector<double>& a, const std::vector<double>& b, int lag) {
     double ma = 0, mb = 0;
     const size_t n = a.size() - lag;
@@ -236,12 +238,18 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
     }
     return ab / std::sqrt(aa * bb);
   };
+  const double period = Dog().gait.timing[static_cast<int>(Gait::kGallop)].PeriodS(5.0);
   int best = 0;
-  for (int lag = 0; lag < 48; ++lag) {
-    if (corr(sg.pelvis_y, sg.tail_angle, lag) > corr(sg.pelvis_y, sg.tail_angle, best)) best = lag;
+  for (int lag = 0; lag < period * 240 / 2; ++lag) {
+    if (corr(sg.pelvis_angle, sg.tail_angle, lag) > corr(sg.pelvis_angle, sg.tail_angle, best)) best = lag;
   }
-  fmt::print("tail follows the pelvis {:.3f} s later\n", best / 240.0);
-  EXPECT_GE(best / 240.0, 0.03);
+  fmt::print("last tail segment follows the pelvis pitch {:.3f} s later (correlation {:.2f}; "
+             "{:.2f} in step; cycle {:.3f} s)\n",
+             best / 240.0, corr(sg.pelvis_angle, sg.tail_angle, best),
+             corr(sg.pelvis_angle, sg.tail_angle, 0), period);
+  const double lag_s = Dog().model.body().tail_lag_s;
+  EXPECT_NEAR(best / 240.0, 2 * lag_s, 0.5 * lag_s);
+  EXPECT_GT(corr(sg.pelvis_angle, sg.tail_angle, best), 0.8);
 }
 
 TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
