@@ -11,6 +11,8 @@
 #include "cli/exit_codes.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/script/script.h"
 #include "dogwalk/script/summary.h"
 
@@ -18,8 +20,14 @@ namespace dogwalk {
 namespace {
 
 int RunCheck(const std::string& path) {
-  const Script script = ParseScript(ReadTextFile(path), path);
-  const std::string summary = ScriptSummary(script);
+  // Loading the animation checks the script against its dog (top speed, the
+  // dog definition itself) and gives the gait timeline.
+  const Animation animation = Animation::Load(ParseScript(ReadTextFile(path), path));
+  SummaryRows rows = ScriptSummaryRows(animation.script());
+  std::string timeline = FormatGaitTimeline(animation.timeline());
+  if (!timeline.empty() && timeline.back() == '\n') timeline.pop_back();
+  rows.emplace_back("gaits", timeline);
+  const std::string summary = FormatSummary(rows);
   // Nothing is printed until the whole script is known to be good.
   if (std::fwrite(summary.data(), 1, summary.size(), stdout) != summary.size() ||
       std::fflush(stdout) != 0) {
@@ -33,7 +41,8 @@ int RunCheck(const std::string& path) {
 
 void AddCheckCommand(CLI::App& app, CommandRunner& run) {
   CLI::App* cmd = app.add_subcommand(
-      "check", "Validate a speed script and print its summary (duration, frames, speeds)");
+      "check",
+      "Validate a speed script against its dog and print its summary and gait timeline");
   auto path = std::make_shared<std::string>();
   cmd->add_option("SCRIPT", *path, "Speed script to check (format: docs/script-format.md)")
       ->required();

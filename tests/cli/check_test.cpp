@@ -4,15 +4,32 @@
 
 #include "cli/run_binary.h"
 
+#include <sstream>
+
 namespace dogwalk::testing {
 namespace {
+
+// The steady gaits of check's "gaits" rows, in order, space separated
+// (connecting-state rows left out).
+std::string SteadyGaits(const std::string& out) {
+  std::istringstream in(out.substr(out.find("gaits")));
+  std::string line;
+  std::string gaits;
+  while (std::getline(in, line)) {
+    if (line.find("connecting") != std::string::npos) continue;
+    const size_t s = line.rfind("s  ");
+    if (s == std::string::npos) continue;
+    if (!gaits.empty()) gaits += ' ';
+    gaits.append(line, s + 3);
+  }
+  return gaits;
+}
 
 TEST(CheckCliTest, DemoSummary) {
   const RunResult r = RunDogwalk({"check", "scenes/demo.txt"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out,
-            "script     scenes/demo.txt\n"
+  EXPECT_EQ("script     scenes/demo.txt\n"
             "duration   16 s  (line 2)\n"
             "frames     480 (0-479, frame k at t = k / fps)\n"
             "fps        30  (default)\n"
@@ -23,7 +40,12 @@ TEST(CheckCliTest, DemoSummary) {
             "dog        (default)\n"
             "hud        off  (default)\n"
             "speed      0-6.5 m/s (0-23.4 km/h)\n"
-            "keyframes  11\n");
+            "keyframes  11\n",
+            r.out.substr(0, r.out.find("gaits")));
+  // The gait timeline follows: the demo's steady gaits in order, each a row
+  // "START - END s  GAIT", with connecting states between them.
+  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot gallop walk stand");
+  EXPECT_NE(r.out.find("s  stand -> walk (connecting)\n"), std::string::npos);
 }
 
 TEST(CheckCliTest, EveryExampleSceneIsValid) {
@@ -37,8 +59,7 @@ TEST(CheckCliTest, EveryExampleSceneIsValid) {
 TEST(CheckCliTest, AllFormsSummary) {
   const RunResult r = RunDogwalk({"check", "scenes/all-forms.txt"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out,
-            "script     scenes/all-forms.txt\n"
+  EXPECT_EQ("script     scenes/all-forms.txt\n"
             "duration   15 s  (line 5)\n"
             "frames     450 (0-449, frame k at t = k / fps)\n"
             "fps        30  (line 6)\n"
@@ -49,7 +70,9 @@ TEST(CheckCliTest, AllFormsSummary) {
             "dog        scenes/dogs/default.dog  (line 11)\n"
             "hud        off  (line 12)\n"
             "speed      0-2.235 m/s (0-8.047 km/h)\n"
-            "keyframes  9\n");
+            "keyframes  9\n",
+            r.out.substr(0, r.out.find("gaits")));
+  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk stand");
 }
 
 TEST(CheckCliTest, SeveralErrorsAllOnStderrNothingOnStdout) {

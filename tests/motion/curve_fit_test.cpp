@@ -85,7 +85,9 @@ TEST(LegCurvesTest, FittedCurvesPassTheSamplesAndJoinSwingToStanceSmoothly) {
         const auto sw = curves.AnglesRad(g, fore, false, i / 10.0);
         const auto st = curves.AnglesRad(g, fore, true, (i - 1) / 10.0);
         for (int s = 0; s < kLegSegments; ++s) {
-          if (i < kCycleSamples - 1) EXPECT_NEAR(sw[s], c.swing_deg[s][i] * kDeg, 1e-9);
+          if (i < kCycleSamples - 1) {
+            EXPECT_NEAR(sw[s], c.swing_deg[s][i] * kDeg, 1e-9);
+          }
           EXPECT_NEAR(st[s], c.stance_deg[s][i - 1] * kDeg, 1e-9);
         }
       }
