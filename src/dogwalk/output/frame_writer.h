@@ -1,0 +1,62 @@
+// Writes rendered frames as PNG (8-bit sRGB RGB) or EXR (half-float linear
+// RGBA + Z), atomically: encoded to a temporary name in the frame's folder,
+// then renamed, so a frame's name never holds a truncated file. This module is
+// the only one that includes OpenImageIO; none of its types appear here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dogwalk/render/image.h"
+#include "dogwalk/script/script.h"
+
+namespace dogwalk {
+
+// What a frame shows, stored as EXR metadata (docs/render.md).
+struct FrameInfo {
+  long long frame = 0;
+  double time_s = 0;
+  double fps = 30;
+  double speed_mps = 0;
+  std::string_view gait = "stand";
+  bool connecting = false;
+};
+
+inline constexpr int kDefaultPngCompression = 1;  // zlib level 0..9; 1 is the fast default
+
+struct EncodeOptions {
+  ImageFormat format = ImageFormat::kPng;
+  int png_compression = kDefaultPngCompression;  // 0 (none) .. 9 (smallest, slowest)
+};
+
+// EXR frames say when their images were made with this fixed DateTime so that
+// two runs give the same bytes.
+inline constexpr const char* kFixedDateTime = "2000:01:01 00:00:00";
+
+// One per thread: keeps its conversion buffers between frames.
+class FrameWriter {
+ public:
+  explicit FrameWriter(EncodeOptions options);
+  // Encodes image to path atomically. Throws OutputError naming the path and
+  // the reason (folder missing or read-only, disk full); leaves no temporary.
+  void Write(const Image& image, const FrameInfo& info, const std::string& path);
+
+ private:
+  void Encode(const Image& image, const FrameInfo& info, const std::string& temp_path,
+              const std::string& path);
+  EncodeOptions options_;
+  std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG
+  std::vector<uint16_t> half_;   // half floats, EXR
+};
+
+// The frames-per-second rational written to EXR: exact for integers and the
+// NTSC rates (29.97 or 30000/1001.0 -> 30000/1001), else rounded to 1/1000.
+void FpsRational(double fps, int* numerator, int* denominator);
+
+// Makes sure the folder that will hold `path` exists (creating missing
+// folders) and is writable. Throws OutputError saying which folder and why.
+void PrepareOutputFolder(const std::string& path);
+
+}  // namespace dogwalk

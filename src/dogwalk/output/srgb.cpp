@@ -1,0 +1,78 @@
+#include "dogwalk/output/srgb.h"
+
+#include <array>
+#include <cmath>
+
+#include "dogwalk/common/check.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr int kTableBits = 16;
+constexpr int kTableSize = 1 << kTableBits;
+
+struct Table {
+  std::array<uint8_t, kTableSize> code;
+  Table() {
+    for (int i = 0; i < kTableSize; ++i) {
+      code[i] = static_cast<uint8_t>(
+          std::lround(LinearToSrgb(i / double(kTableSize - 1)) * 255.0));
+    }
+  }
+};
+
+// Built once on first use (thread-safe static), read-only after.
+const Table& GetTable() {
+  static const Table table;
+  return table;
+}
+
+inline int Index(float v) {
+  // Written so NaN goes to 0: comparisons with NaN are false.
+  if (!(v > 0.0f)) return 0;
+  if (!(v < 1.0f)) return kTableSize - 1;
+  return static_cast<int>(v * float(kTableSize - 1) + 0.5f);
+}
+
+inline uint8_t Alpha8(float v) {
+  if (!(v > 0.0f)) return 0;
+  if (!(v < 1.0f)) return 255;
+  return static_cast<uint8_t>(v * 255.0f + 0.5f);
+}
+
+}  // namespace
+
+double LinearToSrgb(double l) {
+  return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055;
+}
+
+double SrgbToLinear(double e) {
+  return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+}
+
+uint8_t LinearToSrgb8(float linear) { return GetTable().code[Index(linear)]; }
+
+void LinearToSrgb8(std::span<const float> rgba, std::span<uint8_t> out, int out_channels) {
+  DOGWALK_CHECK(out_channels == 3 || out_channels == 4);
+  const size_t n = rgba.size() / 4;
+  DOGWALK_CHECK_EQ(out.size(), n * out_channels);
+  const uint8_t* code = GetTable().code.data();
+  const float* in = rgba.data();
+  uint8_t* o = out.data();
+  if (out_channels == 3) {
+    for (size_t i = 0; i < n; ++i, in += 4, o += 3) {
+      o[0] = code[Index(in[0])];
+      o[1] = code[Index(in[1])];
+      o[2] = code[Index(in[2])];
+    }
+  } else {
+    for (size_t i = 0; i < n; ++i, in += 4, o += 4) {
+      o[0] = code[Index(in[0])];
+      o[1] = code[Index(in[1])];
+      o[2] = code[Index(in[2])];
+      o[3] = Alpha8(in[3]);
+    }
+  }
+}
+
+}  // namespace dogwalk

@@ -1,0 +1,114 @@
+#include "dogwalk/render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dogwalk {
+namespace {
+
+Vec3 Normalized(Vec3 v) {
+  const double len = Length(v);
+  return len > 0 ? v * (1 / len) : v;
+}
+
+double Radians(double deg) { return deg * std::numbers::pi / 180; }
+
+}  // namespace
+
+Framing FramingOf(const Pose& pose) {
+  Framing f;
+  if (pose.world_m.empty()) return f;
+  Vec3 lo = pose.world_m[0], hi = lo;
+  for (const Vec3& p : pose.world_m) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  f.length_m = std::max(hi.x - lo.x, 0.1);
+  f.height_m = std::max(hi.y, 0.1);
+  f.center_x_m = (lo.x + hi.x) / 2;
+  f.center_z_m = (lo.z + hi.z) / 2;
+  return f;
+}
+
+Camera Camera::Orthographic(Vec3 target_m, Vec2 target_px, double pixels_per_m,
+                            double eye_distance_m) {
+  Camera c;
+  c.orthographic_ = true;
+  c.forward_ = {0, 0, -1};
+  c.right_ = {1, 0, 0};
+  c.up_ = {0, 1, 0};
+  c.eye_ = target_m + Vec3{0, 0, eye_distance_m};
+  // Shift so that target lands on target_px.
+  c.center_px_ = target_px;
+  c.eye_.x = target_m.x;
+  c.eye_.y = target_m.y;
+  c.scale_ = pixels_per_m;
+  return c;
+}
+
+Camera Camera::Perspective(Vec3 eye_m, Vec3 target_m, double vfov_rad, int width_px,
+                           int height_px) {
+  Camera c;
+  c.orthographic_ = false;
+  c.eye_ = eye_m;
+  c.forward_ = Normalized(target_m - eye_m);
+  c.right_ = Normalized(Cross(c.forward_, {0, 1, 0}));
+  c.up_ = Cross(c.right_, c.forward_);
+  c.center_px_ = {width_px / 2.0, height_px / 2.0};
+  c.scale_ = (height_px / 2.0) / std::tan(vfov_rad / 2);
+  return c;
+}
+
+Vec2 Camera::ToPixel(Vec3 p_m) const {
+  const Vec3 v = p_m - eye_;
+  const double x = Dot(v, right_), y = Dot(v, up_);
+  const double s = orthographic_ ? scale_ : scale_ / Dot(v, forward_);
+  return {center_px_.x + x * s, center_px_.y - y * s};
+}
+
+double Camera::DepthM(Vec3 p_m) const { return Dot(p_m - eye_, forward_); }
+
+double Camera::PixelsPerMetreAt(double depth_m) const {
+  return orthographic_ ? scale_ : scale_ / depth_m;
+}
+
+BodySide Camera::NearSide(double dog_center_z_m) const {
+  return eye_.z >= dog_center_z_m ? BodySide::kLeft : BodySide::kRight;
+}
+
+Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, double fixed_x_m,
+                  int width_px, int height_px, const CameraSettings& settings) {
+  const double w = width_px, h = height_px;
+  // Side views: the dog fills 1/margin of the width and at most ~60 % of the
+  // height above the ground line, whichever is tighter.
+  const double side_scale =
+      std::min(w / (settings.margin * framing.length_m),
+               h * settings.ground_from_top * 0.75 / framing.height_m);
+  const double eye_distance_m = 10 * std::max(framing.length_m, framing.height_m);
+  switch (kind) {
+    case CameraKind::kFollow:
+    case CameraKind::kFixed: {
+      const bool fixed = kind == CameraKind::kFixed;
+      const Vec3 target{fixed ? fixed_x_m : track_x_m, 0, framing.center_z_m};
+      return Camera::Orthographic(target, {w / 2, h * settings.ground_from_top},
+                                  fixed ? side_scale / 2 : side_scale, eye_distance_m);
+    }
+    case CameraKind::kThreeQuarter: {
+      const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
+      const double az = Radians(settings.three_quarter_azimuth_deg);
+      const double el = Radians(settings.three_quarter_elevation_deg);
+      const double vfov = Radians(settings.three_quarter_vfov_deg);
+      // Distance at which the dog's bounding circle spans about half the
+      // height (or the width, on tall narrow images).
+      const double radius_m = 0.5 * std::hypot(framing.length_m, framing.height_m);
+      const double fit = std::min(1.0, w / h);
+      const double distance_m = radius_m / (std::tan(vfov / 2) * 0.55 * fit);
+      const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+      return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+    }
+  }
+  return Camera::Orthographic({}, {w / 2, h / 2}, side_scale, eye_distance_m);
+}
+
+}  // namespace dogwalk

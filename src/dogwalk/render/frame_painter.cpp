@@ -1,0 +1,140 @@
+#include "dogwalk/render/frame_painter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dogwalk/common/check.h"
+#include "dogwalk/render/raster.h"
+
+namespace dogwalk {
+namespace {
+
+Rgba Mix(Rgba a, Rgba b, float t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t, 1};
+}
+
+// A world segment, clipped to the part in front of a perspective camera.
+void DrawWorldLine(Image& image, const Camera& camera, Vec3 a, Vec3 b, double width_px,
+                   Rgba color) {
+  constexpr double kNearM = 0.05;
+  double da = camera.DepthM(a), db = camera.DepthM(b);
+  if (!camera.orthographic()) {
+    if (da < kNearM && db < kNearM) return;
+    if (da < kNearM) a = a + (b - a) * ((kNearM - da) / (db - da)), da = kNearM;
+    if (db < kNearM) b = b + (a - b) * ((kNearM - db) / (da - db)), db = kNearM;
+  }
+  DrawLine(image, camera.ToPixel(a), camera.ToPixel(b), width_px, color,
+           static_cast<float>(da), static_cast<float>(db));
+}
+
+void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_m,
+                 double center_z_m, Image& image) {
+  const double w = image.width();
+  const double line_px = std::max(1.0, style.line_width_px * 0.5);
+  if (camera.orthographic()) {
+    // Side view: the ground is edge-on, a line with ruler marks below it.
+    const double ppm = camera.PixelsPerMetreAt(1);
+    const double half_view_m = (w / 2 + 2) / ppm;
+    const double z = center_z_m;
+    DrawWorldLine(image, camera, {center_x_m - half_view_m, 0, z},
+                  {center_x_m + half_view_m, 0, z}, line_px, style.ground);
+    const long long first = static_cast<long long>(std::floor((center_x_m - half_view_m) / style.ground_tick_m));
+    const long long last = static_cast<long long>(std::ceil((center_x_m + half_view_m) / style.ground_tick_m));
+    const long long per_metre = std::max(1LL, std::llround(1.0 / style.ground_tick_m));
+    for (long long k = first; k <= last; ++k) {
+      const double x = k * style.ground_tick_m;
+      const double len_m = (k % per_metre == 0 ? 0.08 : 0.035) * (image.height() / ppm) / 2.0;
+      DrawWorldLine(image, camera, {x, 0, z}, {x, -len_m, z}, line_px, style.ground);
+    }
+    return;
+  }
+  // Perspective: a grid on the ground around the dog, fading with distance
+  // from it so it has no hard edge.
+  const double step = style.ground_tick_m * 2;
+  const int n = 10;
+  const double x0 = std::floor(center_x_m / step) * step;
+  const double z0 = std::floor(center_z_m / step) * step;
+  for (int i = -n; i <= n; ++i) {
+    const float fade = 1.0f - std::abs(i) / static_cast<float>(n + 1);
+    Rgba c = style.ground;
+    c.a = 0.6f * fade;
+    const double x = x0 + i * step, z = z0 + i * step;
+    DrawWorldLine(image, camera, {x, 0, z0 - n * step}, {x, 0, z0 + n * step}, line_px, c);
+    DrawWorldLine(image, camera, {x0 - n * step, 0, z}, {x0 + n * step, 0, z}, line_px, c);
+  }
+}
+
+void PaintShadow(const Camera& camera, const FrameStyle& style,
+                 std::span<const Vec3> world_m, Image& image) {
+  if (world_m.empty()) return;
+  double lo = world_m[0].x, hi = lo, z = 0;
+  for (const Vec3& p : world_m) {
+    lo = std::min(lo, p.x);
+    hi = std::max(hi, p.x);
+    z += p.z;
+  }
+  z /= static_cast<double>(world_m.size());
+  const Vec3 center{(lo + hi) / 2, 0, z};
+  const double half_length_m = std::max((hi - lo) * 0.45, 0.05);
+  const Vec2 c = camera.ToPixel(center);
+  const double rx = std::abs(camera.ToPixel(center + Vec3{half_length_m, 0, 0}).x -
+                             camera.ToPixel(center - Vec3{half_length_m, 0, 0}).x) / 2;
+  // Edge-on in a side view; give it a little height so it reads as a shadow.
+  double ry = std::abs(camera.ToPixel(center + Vec3{0, 0, half_length_m * 0.4}).y -
+                       camera.ToPixel(center - Vec3{0, 0, half_length_m * 0.4}).y) / 2;
+  ry = std::max(ry, rx * 0.08);
+  DrawSoftEllipse(image, c, rx, ry, {0, 0, 0, 1}, style.shadow_opacity);
+}
+
+}  // namespace
+
+FrameStyle DefaultStyle(int height_px) {
+  FrameStyle s;
+  s.line_width_px = std::max(1.25, height_px / 240.0);
+  s.joint_radius_px = s.line_width_px * 0.9;
+  return s;
+}
+
+void PaintFrame(const Skeleton& skeleton, std::span<const Vec3> world_m, const Camera& camera,
+                const FrameStyle& style, Image& image) {
+  DOGWALK_CHECK_EQ(skeleton.joints.size(), world_m.size());
+  image.Clear(style.background);
+  double center_x = 0, center_z = 0;
+  if (!world_m.empty()) {
+    double lo = world_m[0].x, hi = lo;
+    for (const Vec3& p : world_m) {
+      lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+      center_z += p.z;
+    }
+    center_x = (lo + hi) / 2;
+    center_z /= static_cast<double>(world_m.size());
+  }
+  PaintGround(camera, style, center_x, center_z, image);
+  PaintShadow(camera, style, world_m, image);
+
+  const BodySide near = camera.NearSide(center_z);
+  const BodySide far = near == BodySide::kLeft ? BodySide::kRight : BodySide::kLeft;
+  const Rgba far_color = Mix(style.near_side, style.background, style.far_mix);
+  // Painter's order: far side, centre line, near side.
+  for (BodySide side : {far, BodySide::kCenter, near}) {
+    const Rgba color = side == BodySide::kCenter ? style.center
+                       : side == near            ? style.near_side
+                                                 : far_color;
+    for (size_t i = 0; i < skeleton.joints.size(); ++i) {
+      const Joint& j = skeleton.joints[i];
+      if (j.side != side) continue;
+      if (j.parent >= 0) {
+        DrawWorldLine(image, camera, world_m[j.parent], world_m[i], style.line_width_px, color);
+      }
+    }
+    for (size_t i = 0; i < skeleton.joints.size(); ++i) {
+      if (skeleton.joints[i].side != side) continue;
+      const double depth = camera.DepthM(world_m[i]);
+      if (!camera.orthographic() && depth < 0.05) continue;
+      DrawDot(image, camera.ToPixel(world_m[i]), style.joint_radius_px, color,
+              static_cast<float>(depth));
+    }
+  }
+}
+
+}  // namespace dogwalk

@@ -1,0 +1,36 @@
+// Draws one frame of the dog: background, a ground line (side views) or grid
+// (perspective) fixed in the world so it scrolls past a following camera, a soft
+// shadow under the body, then the skeleton - far side, centre, near side - as
+// lines (bones) and dots (joints). The far side is mixed halfway to the
+// background so a side view reads at a glance.
+#pragma once
+
+#include <span>
+
+#include "dogwalk/render/camera.h"
+#include "dogwalk/render/image.h"
+#include "dogwalk/skeleton/skeleton.h"
+
+namespace dogwalk {
+
+struct FrameStyle {
+  double line_width_px = 3;       // bones
+  double joint_radius_px = 2.7;   // joint dots
+  Rgba background{0.83f, 0.81f, 0.76f, 1};
+  Rgba ground{0.30f, 0.29f, 0.27f, 1};
+  Rgba center{0.035f, 0.025f, 0.02f, 1};  // spine, head, tail
+  Rgba near_side{0.20f, 0.06f, 0.015f, 1};
+  float far_mix = 0.5f;           // far side: this far from its colour towards the background
+  float shadow_opacity = 0.35f;
+  double ground_tick_m = 0.25;    // spacing of ground marks (a longer one every metre)
+};
+
+// The style for an image height: lines 3 px at 720 px, never under 1.25 px.
+FrameStyle DefaultStyle(int height_px);
+
+// Draws the skeleton posed by world_m (one point per joint) into image, which
+// must already have its size; clears it first.
+void PaintFrame(const Skeleton& skeleton, std::span<const Vec3> world_m, const Camera& camera,
+                const FrameStyle& style, Image& image);
+
+}  // namespace dogwalk

@@ -1,0 +1,65 @@
+// A frame being drawn: linear-light float RGBA (straight colour, alpha 1 on an
+// opaque background) plus a depth channel, both row-major with row 0 at the top.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace dogwalk {
+
+// A linear-light colour (not sRGB); components 0..1.
+struct Rgba {
+  float r = 0, g = 0, b = 0, a = 1;
+  bool operator==(const Rgba&) const = default;
+};
+
+// Depth where nothing was drawn: +infinity (stored as half infinity in EXR).
+inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
+
+class Image {
+ public:
+  Image() = default;
+  Image(int width_px, int height_px) { Resize(width_px, height_px); }
+
+  // Changes the size, keeping the allocation when it is big enough (frames on one
+  // thread reuse one Image). Contents are unspecified until Clear().
+  void Resize(int width_px, int height_px);
+  void Clear(Rgba background);  // every pixel to background, depth to kNoDepth
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  size_t pixel_count() const { return static_cast<size_t>(width_) * height_; }
+
+  Rgba Pixel(int x, int y) const;
+  float Depth(int x, int y) const { return depth_[Index(x, y)]; }
+  // Composites colour over the pixel with coverage 0..1 (times colour.a) and keeps
+  // the nearer depth where coverage is not zero.
+  void Blend(int x, int y, Rgba color, float coverage, float depth_m);
+
+  // Interleaved R,G,B,A floats, pixel_count() * 4 of them.
+  std::span<float> rgba() { return {rgba_.data(), pixel_count() * 4}; }
+  std::span<const float> rgba() const { return {rgba_.data(), pixel_count() * 4}; }
+  std::span<const float> depth() const { return {depth_.data(), pixel_count()}; }
+
+ private:
+  size_t Index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
+  int width_ = 0, height_ = 0;
+  std::vector<float> rgba_;
+  std::vector<float> depth_;
+};
+
+inline void Image::Blend(int x, int y, Rgba color, float coverage, float depth_m) {
+  const float c = coverage * color.a;
+  if (c <= 0) return;
+  const size_t i = Index(x, y);
+  float* p = &rgba_[i * 4];
+  p[0] += (color.r - p[0]) * c;
+  p[1] += (color.g - p[1]) * c;
+  p[2] += (color.b - p[2]) * c;
+  p[3] += (1.0f - p[3]) * c;
+  if (depth_m < depth_[i]) depth_[i] = depth_m;
+}
+
+}  // namespace dogwalk

@@ -1,0 +1,100 @@
+#include "dogwalk/render/raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dogwalk {
+namespace {
+
+// Distance from p to segment a-b, and the parameter t of the nearest point.
+double SegmentDistance(Vec2 p, Vec2 a, Vec2 b, double* t_out) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = p.x - (a.x + t * dx), ey = p.y - (a.y + t * dy);
+  *t_out = t;
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+int ClampInt(double v, int lo, int hi) {
+  if (!(v > lo)) return lo;  // also catches NaN
+  if (v > hi) return hi;
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+double CapsuleCoverage(Vec2 p, Vec2 a, Vec2 b, double half_width_px) {
+  double t;
+  return std::clamp(half_width_px + 0.5 - SegmentDistance(p, a, b, &t), 0.0, 1.0);
+}
+
+void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float depth_a_m,
+              float depth_b_m) {
+  const double r = width_px / 2;
+  const double reach = r + 0.5;  // beyond this distance coverage is 0
+  const int y0 = ClampInt(std::floor(std::min(a.y, b.y) - reach), 0, image.height());
+  const int y1 = ClampInt(std::ceil(std::max(a.y, b.y) + reach), 0, image.height());
+  const double dy = b.y - a.y;
+  for (int y = y0; y < y1; ++y) {
+    const double cy = y + 0.5;
+    // The part of the segment within `reach` of this row bounds the row's span.
+    double t0 = 0, t1 = 1;
+    if (std::abs(dy) > 1e-12) {
+      t0 = std::clamp((cy - reach - a.y) / dy, 0.0, 1.0);
+      t1 = std::clamp((cy + reach - a.y) / dy, 0.0, 1.0);
+      if (t0 > t1) std::swap(t0, t1);
+    } else if (std::abs(cy - a.y) > reach) {
+      continue;
+    }
+    const double xa = a.x + t0 * (b.x - a.x), xb = a.x + t1 * (b.x - a.x);
+    const int x0 = ClampInt(std::floor(std::min(xa, xb) - reach), 0, image.width());
+    const int x1 = ClampInt(std::ceil(std::max(xa, xb) + reach), 0, image.width());
+    for (int x = x0; x < x1; ++x) {
+      double t;
+      const double d = SegmentDistance({x + 0.5, cy}, a, b, &t);
+      const double coverage = r + 0.5 - d;
+      if (coverage <= 0) continue;
+      const float depth = depth_a_m + static_cast<float>(t) * (depth_b_m - depth_a_m);
+      image.Blend(x, y, color, static_cast<float>(std::min(coverage, 1.0)), depth);
+    }
+  }
+}
+
+void DrawDot(Image& image, Vec2 center, double radius_px, Rgba color, float depth_m) {
+  const double reach = radius_px + 0.5;
+  const int y0 = ClampInt(std::floor(center.y - reach), 0, image.height());
+  const int y1 = ClampInt(std::ceil(center.y + reach), 0, image.height());
+  const int x0 = ClampInt(std::floor(center.x - reach), 0, image.width());
+  const int x1 = ClampInt(std::ceil(center.x + reach), 0, image.width());
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const double ex = x + 0.5 - center.x, ey = y + 0.5 - center.y;
+      const double coverage = reach - std::sqrt(ex * ex + ey * ey);
+      if (coverage <= 0) continue;
+      image.Blend(x, y, color, static_cast<float>(std::min(coverage, 1.0)), depth_m);
+    }
+  }
+}
+
+void DrawSoftEllipse(Image& image, Vec2 center, double radius_x_px, double radius_y_px,
+                     Rgba color, float opacity) {
+  if (!(radius_x_px > 0 && radius_y_px > 0)) return;
+  const int y0 = ClampInt(std::floor(center.y - radius_y_px), 0, image.height());
+  const int y1 = ClampInt(std::ceil(center.y + radius_y_px), 0, image.height());
+  const int x0 = ClampInt(std::floor(center.x - radius_x_px), 0, image.width());
+  const int x1 = ClampInt(std::ceil(center.x + radius_x_px), 0, image.width());
+  for (int y = y0; y < y1; ++y) {
+    const double ny = (y + 0.5 - center.y) / radius_y_px;
+    for (int x = x0; x < x1; ++x) {
+      const double nx = (x + 0.5 - center.x) / radius_x_px;
+      const double q = nx * nx + ny * ny;
+      if (q >= 1) continue;
+      // No depth: a shadow lies on the ground, it is not a surface of the dog.
+      image.Blend(x, y, color, static_cast<float>(opacity * (1 - q) * (1 - q)), kNoDepth);
+    }
+  }
+}
+
+}  // namespace dogwalk
