@@ -34,12 +34,12 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
   if (camera.orthographic()) {
     // Side view: the ground is edge-on, a line with ruler marks below it.
     const double ppm = camera.PixelsPerMetreAt(1);
-    const double half_view_m = (w / 2 + 2) / ppm;
     const double z = center_z_m;
-    DrawWorldLine(image, camera, {center_x_m - half_view_m, 0, z},
-                  {center_x_m + half_view_m, 0, z}, line_px, style.ground);
-    const long long first = static_cast<long long>(std::floor((center_x_m - half_view_m) / style.ground_tick_m));
-    const long long last = static_cast<long long>(std::ceil((center_x_m + half_view_m) / style.ground_tick_m));
+    const double origin_px = camera.ToPixel({0, 0, z}).x;  // where x = 0 lands
+    const double left_m = (-2 - origin_px) / ppm, right_m = (w + 2 - origin_px) / ppm;
+    DrawWorldLine(image, camera, {left_m, 0, z}, {right_m, 0, z}, line_px, style.ground);
+    const long long first = static_cast<long long>(std::floor(left_m / style.ground_tick_m));
+    const long long last = static_cast<long long>(std::ceil(right_m / style.ground_tick_m));
     const long long per_metre = std::max(1LL, std::llround(1.0 / style.ground_tick_m));
     for (long long k = first; k <= last; ++k) {
       const double x = k * style.ground_tick_m;
@@ -48,16 +48,16 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
     }
     return;
   }
-  // Perspective: a grid on the ground around the dog, fading with distance
-  // from it so it has no hard edge.
+  // Perspective: a grid on the ground around the dog, fading towards its
+  // edges so it has no hard border.
   const double step = style.ground_tick_m * 2;
-  const int n = 10;
+  const int n = 8;
   const double x0 = std::floor(center_x_m / step) * step;
   const double z0 = std::floor(center_z_m / step) * step;
   for (int i = -n; i <= n; ++i) {
     const float fade = 1.0f - std::abs(i) / static_cast<float>(n + 1);
     Rgba c = style.ground;
-    c.a = 0.6f * fade;
+    c.a = 0.45f * fade;
     const double x = x0 + i * step, z = z0 + i * step;
     DrawWorldLine(image, camera, {x, 0, z0 - n * step}, {x, 0, z0 + n * step}, line_px, c);
     DrawWorldLine(image, camera, {x0 - n * step, 0, z}, {x0 + n * step, 0, z}, line_px, c);

@@ -1,0 +1,92 @@
+// The render job: draws and writes a selection of an animation's frames, in
+// parallel, with bounded memory (each thread owns one frame buffer and one
+// encoder; nothing is kept per frame). Bytes are identical for any thread count
+// or frame selection, because a frame depends only on its index.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dogwalk/gait/gait.h"
+#include "dogwalk/output/frame_writer.h"
+#include "dogwalk/output/path_pattern.h"
+#include "dogwalk/render/camera.h"
+#include "dogwalk/script/script.h"
+#include "dogwalk/skeleton/skeleton.h"
+
+namespace dogwalk {
+
+class Animation;
+
+// What the renderer needs per frame. Implementations are immutable and safe to
+// call from several threads at once.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual long long FrameCount() const = 0;
+  virtual double Fps() const = 0;
+  virtual const Skeleton& skeleton() const = 0;
+  virtual Pose PoseAt(long long frame) const = 0;
+  virtual GaitSample GaitAt(long long frame) const = 0;
+  // Distance travelled along x at a frame, metres; the cameras track it (it is
+  // smoother than any joint, which surges and bobs within a stride).
+  virtual double TravelM(long long frame) const = 0;
+};
+
+// Adapts an Animation (which must outlive it).
+class AnimationSource final : public FrameSource {
+ public:
+  explicit AnimationSource(const Animation& animation) : animation_(animation) {}
+  long long FrameCount() const override;
+  double Fps() const override;
+  const Skeleton& skeleton() const override;
+  Pose PoseAt(long long frame) const override;
+  GaitSample GaitAt(long long frame) const override;
+  double TravelM(long long frame) const override;
+
+ private:
+  const Animation& animation_;
+};
+
+enum class ExistingFrames {
+  kRefuse,     // any selected frame already on disk: OutputError before drawing anything
+  kSkip,       // keep frames already on disk, render the others
+  kOverwrite,  // replace them
+};
+
+struct RenderJobOptions {
+  std::vector<long long> frames;  // frame indices to render, each < FrameCount()
+  int width_px = 1280;
+  int height_px = 720;
+  CameraKind camera = CameraKind::kFollow;
+  EncodeOptions encode;
+  std::string pattern;            // output path pattern (output/path_pattern.h)
+  int threads = 0;                // 0: all cores
+  ExistingFrames existing = ExistingFrames::kRefuse;
+  bool hud = false;               // time, speed and gait in the top-left corner
+  double line_width_px = 0;       // 0: DefaultStyle(height_px)
+  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, no new frame starts
+};
+
+struct RenderJobResult {
+  long long rendered = 0;
+  long long skipped = 0;  // already on disk (ExistingFrames::kSkip)
+  bool cancelled = false;
+};
+
+// Called after each frame, one call at a time, with frames finished (rendered
+// or skipped) and the total selected.
+using RenderProgress = std::function<void(long long done, long long total)>;
+
+// Throws InputError for a pattern without a frame number when more than one
+// frame is selected, OutputError for existing frames (kRefuse), a folder that
+// cannot be made or written, or a failed write.
+RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& options,
+                             const RenderProgress& progress = {});
+
+// The HUD line for a frame, e.g. "t 3.47 s   2.40 m/s   trot".
+std::string HudText(const GaitSample& sample);
+
+}  // namespace dogwalk

@@ -1,0 +1,164 @@
+#include "dogwalk/app/render_job.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "dogwalk/common/diagnostic.h"
+#include "render/stick_dog.h"
+
+namespace dogwalk {
+namespace {
+namespace fs = std::filesystem;
+
+class RenderJobTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("dogwalk_job_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RenderJobOptions Options(const std::string& sub, ImageFormat format = ImageFormat::kPng) {
+    RenderJobOptions o;
+    o.frames.resize(6);
+    std::iota(o.frames.begin(), o.frames.end(), 0);
+    o.width_px = 160;
+    o.height_px = 90;
+    o.encode.format = format;
+    o.pattern = (dir_ / sub / (format == ImageFormat::kPng ? "f.####.png" : "f.####.exr")).string();
+    return o;
+  }
+  static std::string Bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  fs::path dir_;
+  testing::StickDog dog_{40, 2.0};
+};
+
+TEST_F(RenderJobTest, WritesEveryFrameUnderItsNumberAndReportsProgress) {
+  RenderJobOptions o = Options("a");
+  o.frames = {0, 3, 17};
+  std::vector<long long> seen;
+  const RenderJobResult r = RunRenderJob(dog_, o, [&](long long done, long long total) {
+    EXPECT_EQ(total, 3);
+    seen.push_back(done);
+  });
+  EXPECT_EQ(r.rendered, 3);
+  EXPECT_EQ(r.skipped, 0);
+  EXPECT_EQ(seen, (std::vector<long long>{1, 2, 3}));
+  for (const char* name : {"f.0000.png", "f.0003.png", "f.0017.png"})
+    EXPECT_TRUE(fs::exists(dir_ / "a" / name)) << name;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "a"), fs::directory_iterator()), 3);
+}
+
+TEST_F(RenderJobTest, SameBytesForAnyThreadCountAndSplit) {
+  for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kExr}) {
+    for (CameraKind camera : {CameraKind::kFollow, CameraKind::kThreeQuarter}) {
+      RenderJobOptions one = Options("one", format), two = Options("two", format),
+                       split = Options("split", format);
+      one.camera = two.camera = split.camera = camera;
+      one.threads = 1;
+      two.threads = 2;
+      one.existing = two.existing = split.existing = ExistingFrames::kOverwrite;
+      RunRenderJob(dog_, one);
+      RunRenderJob(dog_, two);
+      split.frames = {4, 5};
+      RunRenderJob(dog_, split);
+      split.frames = {0, 1, 2, 3};
+      RunRenderJob(dog_, split);
+      for (int f = 0; f < 6; ++f) {
+        const std::string name = fs::path(PathPattern::Parse(one.pattern, {}).Format(f)).filename();
+        const std::string bytes = Bytes(dir_ / "one" / name);
+        EXPECT_FALSE(bytes.empty());
+        EXPECT_EQ(bytes, Bytes(dir_ / "two" / name)) << name;
+        EXPECT_EQ(bytes, Bytes(dir_ / "split" / name)) << name;
+      }
+    }
+  }
+}
+
+TEST_F(RenderJobTest, RefusesExistingFramesUnlessToldWhatToDo) {
+  RenderJobOptions o = Options("a");
+  RunRenderJob(dog_, o);
+  const fs::path first = dir_ / "a" / "f.0000.png";
+  const auto stamp = fs::last_write_time(first);
+  try {
+    RunRenderJob(dog_, o);
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              first.string() +
+                  " already exists (and 5 more of the selected frames); pass --overwrite to "
+                  "replace existing frames or --skip-existing to keep them");
+  }
+  EXPECT_EQ(fs::last_write_time(first), stamp);
+
+  fs::remove(dir_ / "a" / "f.0002.png");
+  o.existing = ExistingFrames::kSkip;
+  RenderJobResult r = RunRenderJob(dog_, o);
+  EXPECT_EQ(r.rendered, 1);
+  EXPECT_EQ(r.skipped, 5);
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "f.0002.png"));
+  EXPECT_EQ(fs::last_write_time(first), stamp);
+
+  o.existing = ExistingFrames::kOverwrite;
+  r = RunRenderJob(dog_, o);
+  EXPECT_EQ(r.rendered, 6);
+}
+
+TEST_F(RenderJobTest, PatternWithoutFrameNumberOnlyForOneFrame) {
+  RenderJobOptions o = Options("a");
+  o.pattern = (dir_ / "poster.png").string();
+  try {
+    RunRenderJob(dog_, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--output: output pattern '" + o.pattern +
+                  "' has no frame number but 6 frames are selected; expected #### or %04d in "
+                  "the file name");
+  }
+  EXPECT_FALSE(fs::exists(dir_));
+  o.frames = {12};
+  RunRenderJob(dog_, o);
+  EXPECT_TRUE(fs::exists(o.pattern));
+}
+
+TEST_F(RenderJobTest, HudDrawsTextAndCancelStopsEarly) {
+  RenderJobOptions plain = Options("plain"), hud = Options("hud");
+  plain.frames = hud.frames = {5};
+  hud.hud = true;
+  RunRenderJob(dog_, plain);
+  RunRenderJob(dog_, hud);
+  EXPECT_NE(Bytes(dir_ / "plain" / "f.0005.png"), Bytes(dir_ / "hud" / "f.0005.png"));
+
+  std::atomic<bool> cancel{true};
+  RenderJobOptions o = Options("cancelled");
+  o.cancel = &cancel;
+  const RenderJobResult r = RunRenderJob(dog_, o);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(r.rendered, 0);
+}
+
+TEST(HudText, SaysTimeSpeedAndGait) {
+  GaitSample s;
+  s.time_s = 3.4666;
+  s.speed_mps = 2.4;
+  s.gait = Gait::kTrot;
+  EXPECT_EQ(HudText(s), "t 3.47 s   2.40 m/s   trot");
+  s.connecting = true;
+  s.gait = Gait::kGallop;
+  EXPECT_EQ(HudText(s), "t 3.47 s   2.40 m/s   to gallop");
+}
+
+}  // namespace
+}  // namespace dogwalk
