@@ -1,12 +1,270 @@
+// dogwalk render SCRIPT: draws the script's dog frame by frame and writes PNG
+// or EXR frames (docs/render.md). Options override the script's settings.
+#include <malloc.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/app/render_job.h"
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/text_file.h"
+#include "dogwalk/output/path_pattern.h"
+#include "dogwalk/script/frame_selection.h"
+#include "dogwalk/script/script.h"
 
 namespace dogwalk {
+namespace {
+
+struct RenderArgs {
+  std::string script_path;
+  std::optional<std::string> frames, size, output, format, camera;
+  std::optional<double> fps, line_width_px;
+  int threads = 0;
+  int png_compression = kDefaultPngCompression;
+  bool skip_existing = false, overwrite = false, quiet = false, hud = false;
+};
+
+std::atomic<bool> g_cancel{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void OnSignal(int sig) {
+  g_signal.store(sig);
+  g_cancel.store(true);
+}
+
+// "1280x720" -> width, height; InputError at --size otherwise.
+void ParseSize(const std::string& text, Setting<int>& width, Setting<int>& height) {
+  int w = 0, h = 0;
+  char x = 0;
+  int consumed = 0;
+  const bool ok = std::sscanf(text.c_str(), "%d%c%d%n", &w, &x, &h, &consumed) == 3 &&
+                  x == 'x' && consumed == static_cast<int>(text.size()) && w >= 1 && h >= 1 &&
+                  w <= kMaxImageSide && h <= kMaxImageSide && text[0] != '+' && text[0] != ' ';
+  if (!ok) {
+    throw InputError(FileLoc{"--size"},
+                     fmt::format("'{}' is not an image size; expected WIDTHxHEIGHT such as "
+                                 "1280x720, each side 1 to {} pixels",
+                                 text, kMaxImageSide));
+  }
+  width = {w, {}, true};
+  height = {h, {}, true};
+}
+
+ImageFormat FormatFromName(const std::string& name) {
+  return name == "exr" ? ImageFormat::kExr : ImageFormat::kPng;
+}
+
+CameraKind CameraFromName(const std::string& name) {
+  if (name == "fixed") return CameraKind::kFixed;
+  if (name == "three-quarter") return CameraKind::kThreeQuarter;
+  return CameraKind::kFollow;
+}
+
+std::string Clock(double seconds) {
+  const long long s = static_cast<long long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, s / 60 % 60, s % 60)
+                   : fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+// Progress on stderr: a redrawn bar on a terminal, a line every 10 % otherwise.
+class Progress {
+ public:
+  explicit Progress(bool terminal) : terminal_(terminal), start_(Now()) {}
+  void Update(long long done, long long total) {
+    const double elapsed = Now() - start_;
+    const double rate = elapsed > 0 ? (done - first_) / elapsed : 0;
+    const double left = rate > 0 ? (total - done) / rate : 0;
+    if (terminal_) {
+      if (done < total && elapsed - last_draw_ < 0.1) return;
+      last_draw_ = elapsed;
+      const int width = 30;
+      const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
+      fmt::print(stderr, "\r[{}{}] {}/{} frames  {:.1f} frames/s  {} left ",
+                 std::string(filled, '#'), std::string(width - filled, '-'), done, total, rate,
+                 Clock(left));
+      if (done == total) fmt::print(stderr, "\n");
+      return;
+    }
+    const long long step = std::max(1LL, total / 10);
+    if (done == total || done / step != last_line_ / step) {
+      last_line_ = done;
+      fmt::print(stderr, "dogwalk: {}/{} frames ({:.0f} %), {:.1f} frames/s, {} left\n", done,
+                 total, 100.0 * done / total, rate, Clock(left));
+    }
+  }
+  void SetFirst(long long done) { first_ = done; }
+
+ private:
+  static double Now() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+  }
+  bool terminal_;
+  double start_;
+  double last_draw_ = -1;
+  long long last_line_ = 0, first_ = 0;
+};
+
+int RunRender(const RenderArgs& args) {
+  Script script = ParseScript(ReadTextFile(args.script_path), args.script_path);
+  if (args.fps) {
+    if (!(*args.fps > 0 && *args.fps <= kMaxFps)) {
+      throw InputError(FileLoc{"--fps"}, fmt::format("{} is not a frame rate; expected a "
+                                                     "number above 0 and at most {}",
+                                                     *args.fps, kMaxFps));
+    }
+    script.fps = {*args.fps, {}, true};
+  }
+  if (args.size) ParseSize(*args.size, script.width, script.height);
+  if (args.camera) script.camera = {CameraFromName(*args.camera), {}, true};
+  if (args.hud) script.hud = {true, {}, true};
+
+  // Pattern and format: the option, else the script, else the pattern's
+  // extension, else PNG.
+  std::string pattern_text;
+  FileLoc pattern_loc{"--output"};
+  if (args.output) {
+    pattern_text = *args.output;
+  } else if (script.output_pattern.set) {
+    pattern_text = script.output_pattern.value;
+    pattern_loc = script.output_pattern.loc;
+  }
+  ImageFormat format = ImageFormat::kPng;
+  FileLoc format_loc{"--format"};
+  std::string ext;
+  if (!pattern_text.empty()) ext = PathPattern::Parse(pattern_text, pattern_loc).Extension();
+  if (args.format) {
+    format = FormatFromName(*args.format);
+  } else if (script.format.set) {
+    format = script.format.value;
+    format_loc = script.format.loc;
+  } else if (ext == "exr") {
+    format = ImageFormat::kExr;
+  }
+  const char* format_ext = format == ImageFormat::kExr ? "exr" : "png";
+  if (pattern_text.empty()) pattern_text = DefaultPattern(args.script_path, format_ext);
+  if ((ext == "png" || ext == "exr") && ext != format_ext) {
+    throw InputError(pattern_loc, fmt::format("output pattern '{}' ends in .{} but the format "
+                                              "is {}; expected a pattern ending in .{}",
+                                              pattern_text, ext, format_ext, format_ext));
+  }
+
+  const Animation animation = Animation::Load(std::move(script));
+  const AnimationSource source(animation);
+  RenderJobOptions job;
+  if (args.frames) {
+    job.frames = ParseFrameSelection(*args.frames, animation.FrameCount());
+  } else {
+    job.frames.resize(static_cast<size_t>(animation.FrameCount()));
+    std::iota(job.frames.begin(), job.frames.end(), 0LL);
+  }
+  const Script& s = animation.script();
+  job.width_px = s.width.value;
+  job.height_px = s.height.value;
+  job.camera = s.camera.value;
+  job.encode = {format, args.png_compression};
+  job.pattern = pattern_text;
+  job.threads = args.threads;
+  job.existing = args.overwrite        ? ExistingFrames::kOverwrite
+                 : args.skip_existing  ? ExistingFrames::kSkip
+                                       : ExistingFrames::kRefuse;
+  job.hud = s.hud.value;
+  job.line_width_px = args.line_width_px.value_or(0);
+  job.cancel = &g_cancel;
+
+  // Keep glibc from handing frame-sized blocks back to the kernel after every
+  // frame (OpenImageIO allocates per write): without this, big EXR frames
+  // spend most of their time in page faults.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress(isatty(STDERR_FILENO) == 1);
+  RenderProgress on_progress;
+  if (!args.quiet) {
+    on_progress = [&progress](long long done, long long total) { progress.Update(done, total); };
+  }
+  const RenderJobResult result = RunRenderJob(source, job, on_progress);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (result.cancelled) {
+    const int sig = g_signal.load();
+    fmt::print(stderr, "\ndogwalk: interrupted by {}; {} frames written, none partial (resume "
+                       "with --skip-existing)\n",
+               sig == SIGTERM ? "SIGTERM" : "SIGINT", result.rendered);
+    return 128 + (sig ? sig : SIGINT);
+  }
+  if (!args.quiet) {
+    fmt::print(stderr, "dogwalk: wrote {} frames to {} in {:.1f} s ({:.1f} frames/s){}\n",
+               result.rendered, pattern_text, seconds,
+               seconds > 0 ? result.rendered / seconds : 0.0,
+               result.skipped ? fmt::format("; kept {} existing", result.skipped) : "");
+  }
+  return kExitOk;
+}
+
+}  // namespace
 
 void AddRenderCommand(CLI::App& app, CommandRunner& run) {
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render a speed script to PNG or EXR frames (not built yet)");
-  cmd->allow_extras();  // so `dogwalk render ARGS...` says "not built yet", not "bad usage"
-  cmd->callback([&run] { run = [] { return NotBuiltYet("render"); }; });
+      "render", "Render a speed script as PNG or EXR frames of a walking, trotting, galloping dog");
+  auto a = std::make_shared<RenderArgs>();
+  cmd->add_option("SCRIPT", a->script_path, "Speed script (docs/script-format.md)")->required();
+  cmd->add_option("--frames", a->frames,
+                  "Frames to render, numbered from 0 (frame k shows t = k/fps): N, A-B, A-BxS, "
+                  "A-B:S, comma lists; default all");
+  cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT in pixels (script: size; default 1280x720)");
+  cmd->add_option("--fps", a->fps, "Frames per second (script: fps; default 30)");
+  cmd->add_option("--format", a->format, "png (8-bit sRGB) or exr (half float linear RGBA + Z); "
+                                         "default from the script, then the --output extension, then png")
+      ->check(CLI::IsMember({"png", "exr"}));
+  cmd->add_option("--camera", a->camera, "follow (side view tracking the dog, default), fixed "
+                                         "(side view the dog crosses) or three-quarter (perspective)")
+      ->check(CLI::IsMember({"follow", "fixed", "three-quarter"}));
+  cmd->add_option("--output", a->output,
+                  "Path pattern with #### or %04d for the frame number; default "
+                  "out/<script name>/<script name>.####.<png|exr>; missing folders are created");
+  cmd->add_option("--threads", a->threads, "Frames rendered in parallel (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  auto* skip = cmd->add_flag("--skip-existing", a->skip_existing,
+                             "Keep frames already on disk and render only the missing ones");
+  auto* over = cmd->add_flag("--overwrite", a->overwrite, "Replace frames already on disk");
+  skip->excludes(over);
+  over->excludes(skip);
+  cmd->add_flag("--quiet", a->quiet, "No progress or summary on stderr (errors are still printed)");
+  cmd->add_flag("--hud", a->hud, "Draw time, speed and gait in the top-left corner");
+  cmd->add_option("--png-compression", a->png_compression,
+                  "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
+      ->check(CLI::Range(0, 9));
+  cmd->add_option("--line-width", a->line_width_px,
+                  "Bone width in pixels (default: image height / 240, at least 1.25)")
+      ->check(CLI::PositiveNumber);
+  cmd->footer(
+      "Frames that already exist are an error unless --overwrite or --skip-existing is given.\n"
+      "Each frame is written to a hidden temporary name in its folder, then renamed.\n"
+      "Exit codes: 0 ok, 1 bad command line, 2 bad script or option value, 3 output failure,\n"
+      "130/143 interrupted by SIGINT/SIGTERM (finished frames are kept, none is partial).\n"
+      "\n"
+      "Examples:\n"
+      "  dogwalk render scenes/demo.txt\n"
+      "  dogwalk render scenes/demo.txt --frames 0-89 --size 640x360 --camera three-quarter\n"
+      "  dogwalk render scenes/demo.txt --format exr --output out/exr/demo.%04d.exr --overwrite\n"
+      "  scripts/make-video.sh out/demo out/demo.mp4");
+  cmd->callback([&run, a] { run = [a] { return RunRender(*a); }; });
 }
 
 }  // namespace dogwalk

@@ -67,15 +67,15 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
         first_existing,
         existing > 1 ? fmt::format(" (and {} more of the selected frames)", existing - 1) : ""));
   }
-  RenderJobResult result;
-  result.skipped = static_cast<long long>(options.frames.size() - todo.size());
-  if (!options.frames.empty()) PrepareOutputFolder(pattern.Format(options.frames.front()));
-
   // Framing from frame 0 and the fixed camera's spot from the middle of the
   // script, whatever the selection, so split renders match whole ones.
   const Framing framing = FramingOf(source.PoseAt(0));
   const double offset_x_m = framing.center_x_m - source.TravelM(0);
   const double fixed_x_m = source.TravelM(source.FrameCount() / 2) + offset_x_m;
+
+  RenderJobResult result;
+  result.skipped = static_cast<long long>(options.frames.size() - todo.size());
+  if (!todo.empty()) PrepareOutputFolder(pattern.Format(todo.front()));
   FrameStyle style = DefaultStyle(options.height_px);
   if (options.line_width_px > 0) {
     style.line_width_px = options.line_width_px;
