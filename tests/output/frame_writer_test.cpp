@@ -61,15 +61,30 @@ TEST_F(FrameWriterTest, PngIsSrgb8BitRgbAndLeavesNoTemporary) {
 }
 
 TEST_F(FrameWriterTest, SameFrameGivesSameBytes) {
-  for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kExr}) {
-    FrameWriter writer({format, 1});
-    const FrameInfo info{3, 0.1, 30, 1.5, "trot", false};
-    writer.Write(image_, info, (dir_ / "a").string());
-    sleep(1);  // a time stamp would differ now
-    writer.Write(image_, info, (dir_ / "b").string());
-    EXPECT_EQ(Bytes(dir_ / "a"), Bytes(dir_ / "b"));
-    EXPECT_FALSE(Bytes(dir_ / "a").empty());
+  const FrameInfo info{3, 0.1, 30, 1.5, "trot", false};
+  FrameWriter png({ImageFormat::kPng, 1}), exr({ImageFormat::kExr, 1});
+  png.Write(image_, info, (dir_ / "a.png").string());
+  exr.Write(image_, info, (dir_ / "a.exr").string());
+  sleep(1);  // a time stamp would differ now
+  png.Write(image_, info, (dir_ / "b.png").string());
+  exr.Write(image_, info, (dir_ / "b.exr").string());
+  for (const char* ext : {".png", ".exr"}) {
+    const std::string a = Bytes(dir_ / (std::string("a") + ext));
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, Bytes(dir_ / (std::string("b") + ext))) << ext;
   }
+}
+
+TEST_F(FrameWriterTest, MissingFolderIsAnOutputErrorAndLeavesNothing) {
+  FrameWriter writer({ImageFormat::kPng, 1});
+  const std::string path = (dir_ / "missing" / "f.png").string();
+  try {
+    writer.Write(image_, {}, path);
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot write " + path + ": ", 0), 0u) << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 TEST_F(FrameWriterTest, ExrHasHalfRgbaZAndMetadata) {

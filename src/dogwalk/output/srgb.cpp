@@ -1,5 +1,6 @@
 #include "dogwalk/output/srgb.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -28,9 +29,8 @@ const Table& GetTable() {
 }
 
 inline int Index(float v) {
-  // Written so NaN goes to 0: comparisons with NaN are false.
-  if (!(v > 0.0f)) return 0;
-  if (!(v < 1.0f)) return kTableSize - 1;
+  // Branch-free clamp (minss/maxss); NaN goes to 0 because max(0, NaN) is 0.
+  v = std::min(std::max(0.0f, v), 1.0f);
   return static_cast<int>(v * float(kTableSize - 1) + 0.5f);
 }
 

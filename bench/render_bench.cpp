@@ -1,0 +1,100 @@
+// Inner loops of a frame at 1280x720: drawing ~60 anti-aliased 3 px segments
+// and 20 dots in linear float, the sRGB table, PNG and EXR encodes through
+// OpenImageIO (docs/render.md, docs/performance.md). One thread.
+//   build/render_bench --benchmark_min_time=0.5
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "dogwalk/output/frame_writer.h"
+#include "dogwalk/output/srgb.h"
+#include "dogwalk/output/text.h"
+#include "dogwalk/render/raster.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr int kW = 1280, kH = 720;
+
+struct Scene {
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  std::vector<Vec2> dots;
+};
+
+// A dog-sized tangle: 60 segments of 20-150 px and 20 dots in the middle of the frame.
+const Scene& TestScene() {
+  static const Scene scene = [] {
+    Scene s;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> x(400, 880), y(200, 560), len(20, 150), ang(0, 6.283);
+    for (int i = 0; i < 60; ++i) {
+      const Vec2 a{x(rng), y(rng)};
+      const double l = len(rng), t = ang(rng);
+      s.segments.push_back({a, {a.x + l * std::cos(t), a.y + l * std::sin(t)}});
+    }
+    for (int i = 0; i < 20; ++i) s.dots.push_back({x(rng), y(rng)});
+    return s;
+  }();
+  return scene;
+}
+
+void Draw(Image& image) {
+  image.Clear({0.83f, 0.81f, 0.76f, 1});
+  for (const auto& [a, b] : TestScene().segments) DrawLine(image, a, b, 3, {0.2f, 0.06f, 0.015f, 1}, 2, 3);
+  for (const Vec2& d : TestScene().dots) DrawDot(image, d, 2.7, {0.03f, 0.02f, 0.02f, 1}, 2);
+}
+
+void BM_Rasterize(benchmark::State& state) {
+  Image image(kW, kH);
+  for (auto _ : state) {
+    Draw(image);
+    benchmark::DoNotOptimize(image.rgba().data());
+  }
+}
+BENCHMARK(BM_Rasterize)->Unit(benchmark::kMillisecond);
+
+void BM_Hud(benchmark::State& state) {
+  Image image(kW, kH);
+  image.Clear({0.83f, 0.81f, 0.76f, 1});
+  for (auto _ : state) DrawText(image, 16, 48, "t 12.47 s   6.50 m/s   gallop", 32, {0, 0, 0, 1});
+}
+BENCHMARK(BM_Hud)->Unit(benchmark::kMillisecond);
+
+void BM_Srgb8(benchmark::State& state) {
+  Image image(kW, kH);
+  Draw(image);
+  std::vector<uint8_t> out(image.pixel_count() * 3);
+  for (auto _ : state) {
+    LinearToSrgb8(image.rgba(), out, 3);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_Srgb8)->Unit(benchmark::kMillisecond);
+
+// Whole frame write: conversion + encode + temporary + rename, into /tmp.
+void BM_Write(benchmark::State& state, ImageFormat format, int level) {
+  Image image(kW, kH);
+  Draw(image);
+  FrameWriter writer({format, level});
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("dogwalk_bench_" + std::to_string(::getpid()) +
+                             (format == ImageFormat::kPng ? ".png" : ".exr")))
+                               .string();
+  for (auto _ : state) writer.Write(image, {}, path);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK_CAPTURE(BM_Write, png_level1, ImageFormat::kPng, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, png_level6, ImageFormat::kPng, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, png_level9, ImageFormat::kPng, 9)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, exr_half_rgbaz_zip, ImageFormat::kExr, 1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace dogwalk
+
+BENCHMARK_MAIN();
