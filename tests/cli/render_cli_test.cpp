@@ -1,0 +1,115 @@
+// dogwalk render on the command line: option errors (each with its message
+// and exit code, nothing written) and scripts/make-video.sh.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_binary.h"
+#include "dogwalk/output/frame_writer.h"
+
+namespace dogwalk::testing {
+namespace {
+namespace fs = std::filesystem;
+
+struct ErrorCase {
+  std::vector<std::string> args;  // after "render <script>"
+  int exit_code;
+  std::string err;
+};
+
+TEST(RenderCliTest, OptionErrorsSayWhatIsExpectedAndWriteNothing) {
+  TempDir dir;
+  const std::string script = dir.Write("w.txt", "duration 2\n0 0\n1 0.9\n");
+  const std::string out = (dir.path() / "out" / "w.####.png").string();
+  const ErrorCase cases[] = {
+      {{"--size", "12xx"}, 2,
+       "--size: '12xx' is not an image size; expected WIDTHxHEIGHT such as 1280x720, each side "
+       "1 to 16384 pixels\n"},
+      {{"--size", "0x0"}, 2,
+       "--size: '0x0' is not an image size; expected WIDTHxHEIGHT such as 1280x720, each side "
+       "1 to 16384 pixels\n"},
+      {{"--size", "100000x100000"}, 2,
+       "--size: '100000x100000' is not an image size; expected WIDTHxHEIGHT such as 1280x720, "
+       "each side 1 to 16384 pixels\n"},
+      {{"--fps", "0"}, 2, "--fps: 0 is not a frame rate; expected a number above 0 and at most 1000\n"},
+      {{"--output", (dir.path() / "a.##.b.#.png").string()}, 2,
+       "--output: output pattern '" + (dir.path() / "a.##.b.#.png").string() +
+           "' has a second frame number at column " +
+           std::to_string((dir.path() / "a.##.b.").string().size() + 1) +
+           "; expected one frame number written as #### or %04d\n"},
+      {{"--format", "exr"}, 2,
+       "--output: output pattern '" + out + "' ends in .png but the format is exr; expected a "
+       "pattern ending in .exr\n"},
+      {{"--frames", "70-80"}, 2,
+       "--frames:1:1: range 70-80 starts past the last frame 59 (the script has 60 frames, "
+       "numbered from 0)\n"},
+      {{"--overwrite", "--skip-existing"}, 1,
+       "--skip-existing excludes --overwrite\nRun with --help for more information.\n"},
+      {{"--camera", "top"}, 1,
+       "--camera: top not in {follow,fixed,three-quarter}\nRun with --help for more "
+       "information.\n"},
+      {{"--png-compression", "12"}, 1,
+       "--png-compression: Value 12 not in range 0 to 9\nRun with --help for more "
+       "information.\n"},
+  };
+  for (const ErrorCase& c : cases) {
+    std::vector<std::string> args = {"render", script};
+    if (c.args[0] != "--output") args.insert(args.end(), {"--output", out});
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const RunResult r = RunDogwalk(args);
+    std::string joined;
+    for (const auto& a : c.args) joined += a + " ";
+    EXPECT_EQ(r.exit_code, c.exit_code) << joined << r.err;
+    EXPECT_EQ(r.err, c.err) << joined;
+    EXPECT_EQ(r.out, "") << joined;
+    EXPECT_FALSE(fs::exists(dir.path() / "out")) << joined;
+  }
+}
+
+TEST(RenderCliTest, ExistingFramesAreRefusedWithoutOverwriteOrSkip) {
+  TempDir dir;
+  const std::string script = dir.Write("w.txt", "duration 2\n0 0\n1 0.9\n");
+  const std::string frame = dir.Write("out/w.0003.png", "not really a png");
+  const RunResult r = RunDogwalk(
+      {"render", script, "--output", (dir.path() / "out" / "w.####.png").string(), "--frames", "0-5"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "dogwalk: " + frame +
+                       " already exists; pass --overwrite to replace existing frames or "
+                       "--skip-existing to keep them\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path() / "out"), fs::directory_iterator()), 1);
+}
+
+bool HaveFfmpeg() { return std::system("command -v ffmpeg > /dev/null 2>&1") == 0; }
+
+TEST(MakeVideoTest, AssemblesAnOddSizedSequenceFromItsFirstFrame) {
+  if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg not installed";
+  TempDir dir;
+  Image image(33, 17);
+  FrameWriter writer({ImageFormat::kPng, 1});
+  fs::create_directories(dir.path() / "frames");
+  for (int f = 12; f < 18; ++f) {
+    image.Clear({f / 20.0f, 0.5f, 0.2f, 1});
+    writer.Write(image, {}, (dir.path() / "frames" / ("w." + std::to_string(1000 + f).substr(1) + ".png")).string());
+  }
+  const std::string video = (dir.path() / "w.mp4").string();
+  RunResult r = RunProgram("scripts/make-video.sh", {(dir.path() / "frames").string(), video, "--fps", "24"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "make-video.sh: " + video + ": 6 frames from 12 at 24 fps\n");
+  r = RunProgram("/usr/bin/env", {"ffprobe", "-v", "error", "-count_frames", "-show_entries",
+                                  "stream=codec_name,width,height,pix_fmt,r_frame_rate,nb_read_frames",
+                                  "-of", "compact=p=0", video});
+  EXPECT_EQ(r.out, "codec_name=h264|width=34|height=18|pix_fmt=yuv420p|r_frame_rate=24/1|nb_read_frames=6\n");
+  // A second run refuses to replace the video; a gap is named.
+  r = RunProgram("scripts/make-video.sh", {(dir.path() / "frames").string(), video});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "make-video.sh: " + video + " exists; pass --overwrite to replace it\n");
+  fs::remove(dir.path() / "frames" / "w.014.png");
+  r = RunProgram("scripts/make-video.sh", {(dir.path() / "frames").string(), video, "--overwrite"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "make-video.sh: frame " + (dir.path() / "frames" / "w.014.png").string() +
+                       " is missing (5 frames for 12..17); render it first\n");
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
