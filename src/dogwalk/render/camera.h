@@ -55,7 +55,7 @@ class Camera {
 
 // Where the automatic cameras put things; every field documented in docs/render.md.
 struct CameraSettings {
-  double margin = 2.4;                   // follow: view width in dog lengths
+  double margin = 2.1;                   // follow: view width in dog lengths
   double ground_from_top = 0.78;         // side views: ground line at this fraction of the height
   double three_quarter_azimuth_deg = 40; // from the dog's left side towards its head
   double three_quarter_elevation_deg = 18;

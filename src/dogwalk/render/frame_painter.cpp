@@ -48,19 +48,22 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
     }
     return;
   }
-  // Perspective: a grid on the ground around the dog, fading towards its
-  // edges so it has no hard border.
-  const double step = style.ground_tick_m * 2;
+  // Perspective: a grid on the ground around the dog, each cell edge fading
+  // with its distance from the dog so the grid has no hard border.
+  const double step = style.ground_tick_m;
   const int n = 8;
   const double x0 = std::floor(center_x_m / step) * step;
   const double z0 = std::floor(center_z_m / step) * step;
   for (int i = -n; i <= n; ++i) {
-    const float fade = 1.0f - std::abs(i) / static_cast<float>(n + 1);
-    Rgba c = style.ground;
-    c.a = 0.45f * fade;
-    const double x = x0 + i * step, z = z0 + i * step;
-    DrawWorldLine(image, camera, {x, 0, z0 - n * step}, {x, 0, z0 + n * step}, line_px, c);
-    DrawWorldLine(image, camera, {x0 - n * step, 0, z}, {x0 + n * step, 0, z}, line_px, c);
+    for (int j = -n; j < n; ++j) {
+      const double r = std::hypot(i, j + 0.5) / n;
+      if (r >= 1) continue;
+      Rgba c = style.ground;
+      c.a = static_cast<float>(0.35 * (1 - r));
+      const double a = i * step, b = j * step;
+      DrawWorldLine(image, camera, {x0 + a, 0, z0 + b}, {x0 + a, 0, z0 + b + step}, line_px, c);
+      DrawWorldLine(image, camera, {x0 + b, 0, z0 + a}, {x0 + b + step, 0, z0 + a}, line_px, c);
+    }
   }
 }
 

@@ -22,7 +22,10 @@ struct FrameStyle {
   Rgba near_side{0.20f, 0.06f, 0.015f, 1};
   float far_mix = 0.5f;           // far side: this far from its colour towards the background
   float shadow_opacity = 0.35f;
-  double ground_tick_m = 0.25;    // spacing of ground marks (a longer one every metre)
+  // Spacing of ground marks (a longer one every metre; the grid's cell in
+  // perspective). Under half the distance a fast dog covers per frame the
+  // marks would seem to crawl backwards, so not finer than 0.5 m.
+  double ground_tick_m = 0.5;
 };
 
 // The style for an image height: lines 3 px at 720 px, never under 1.25 px.

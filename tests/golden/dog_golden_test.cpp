@@ -1,0 +1,56 @@
+// Golden frames of the real dog (scenes/demo.txt through the dogwalk binary):
+// each gait, a transition, each camera, the HUD, PNG and EXR, at 320x180.
+// They change whenever the gait or body changes: regenerate them with
+// scripts/update-goldens.sh and look at the new frames before committing.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_binary.h"
+#include "golden/golden.h"
+
+namespace dogwalk::testing {
+namespace {
+namespace fs = std::filesystem;
+
+struct DogCase {
+  const char* name;  // reference file name
+  const char* frame;
+  const char* camera;
+  bool hud;
+};
+
+class DogGolden : public ::testing::TestWithParam<DogCase> {};
+
+TEST_P(DogGolden, MatchesReference) {
+  const DogCase& c = GetParam();
+  const std::string out = (fs::path(GoldenOutputDir()) / c.name).string();
+  std::vector<std::string> args = {"render", "scenes/demo.txt", "--frames", c.frame,
+                                   "--size", "320x180", "--camera", c.camera,
+                                   "--output", out, "--overwrite", "--quiet"};
+  if (c.hud) args.push_back("--hud");
+  const RunResult r = RunDogwalk(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(CompareToGolden(out, c.name), "");
+}
+
+// Demo times: stand until 1 s, walk 2.5-5 s, trot 6.5-8.5 s, gallop 9.5-11.5 s.
+INSTANTIATE_TEST_SUITE_P(
+    Demo, DogGolden,
+    ::testing::Values(DogCase{"dog_stand.png", "0", "follow", false},
+                      DogCase{"dog_walk.png", "150", "follow", false},
+                      DogCase{"dog_trot.png", "225", "follow", false},
+                      DogCase{"dog_gallop.png", "320", "follow", false},
+                      DogCase{"dog_to_gallop.png", "270", "follow", true},
+                      DogCase{"dog_fixed.png", "240", "fixed", false},
+                      DogCase{"dog_three_quarter.png", "330", "three-quarter", false},
+                      DogCase{"dog_trot.exr", "225", "follow", false}),
+    [](const auto& info) {
+      std::string name = info.param.name;
+      for (char& ch : name) if (ch == '.') ch = '_';
+      return name;
+    });
+
+}  // namespace
+}  // namespace dogwalk::testing
