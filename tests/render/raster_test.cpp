@@ -137,3 +137,22 @@ TEST(Raster, SoftEllipseIsStrongestInTheMiddleAndLeavesDepth) {
 
 }  // namespace
 }  // namespace dogwalk
+
+namespace dogwalk {
+namespace {
+
+TEST(Image, WithoutDepthDrawsTheSameColours) {
+  Image with(30, 30), without(30, 30, false);
+  for (Image* image : {&with, &without}) {
+    image->Clear({0, 0, 0, 1});
+    DrawLine(*image, {3, 4}, {25, 27}, 3, {1, 1, 1, 1}, 2, 2);
+  }
+  EXPECT_FALSE(without.has_depth());
+  EXPECT_TRUE(without.depth().empty());
+  EXPECT_EQ(without.Depth(14, 15), kNoDepth);
+  EXPECT_EQ(with.Depth(14, 15), 2.0f);
+  for (size_t i = 0; i < with.rgba().size(); ++i) ASSERT_EQ(with.rgba()[i], without.rgba()[i]);
+}
+
+}  // namespace
+}  // namespace dogwalk

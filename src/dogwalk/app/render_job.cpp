@@ -93,7 +93,8 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
 
   auto render_one = [&](long long frame) {
     Worker& w = workers.local();
-    w.image.Resize(options.width_px, options.height_px);
+    w.image.Resize(options.width_px, options.height_px,
+                   options.encode.format == ImageFormat::kExr);
     const Pose pose = source.PoseAt(frame);
     const Camera camera = MakeCamera(options.camera, framing, source.TravelM(frame) + offset_x_m,
                                      fixed_x_m, options.width_px, options.height_px);

@@ -101,11 +101,12 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     const size_t n = image.pixel_count();
     half_.resize(n * 5);
     const float* rgba = image.rgba().data();
-    const float* depth = image.depth().data();
+    const float* depth = image.has_depth() ? image.depth().data() : nullptr;
+    const uint16_t no_depth = imath_float_to_half(kNoDepth);
     uint16_t* o = half_.data();
     for (size_t i = 0; i < n; ++i, rgba += 4, o += 5) {
       for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[c]);
-      o[4] = imath_float_to_half(depth[i]);
+      o[4] = depth ? imath_float_to_half(depth[i]) : no_depth;
     }
     pixels = half_.data();
     type = OIIO::TypeDesc::HALF;

@@ -6,14 +6,15 @@
 
 namespace dogwalk {
 
-void Image::Resize(int width_px, int height_px) {
+void Image::Resize(int width_px, int height_px, bool with_depth) {
   DOGWALK_CHECK_GE(width_px, 0);
   DOGWALK_CHECK_GE(height_px, 0);
   width_ = width_px;
   height_ = height_px;
+  has_depth_ = with_depth;
   // resize() never shrinks capacity, so a thread's frames allocate once.
   rgba_.resize(pixel_count() * 4);
-  depth_.resize(pixel_count());
+  if (with_depth) depth_.resize(pixel_count());
 }
 
 void Image::Clear(Rgba background) {
@@ -24,7 +25,7 @@ void Image::Clear(Rgba background) {
     p[2] = background.b;
     p[3] = background.a;
   }
-  std::fill(depth_.begin(), depth_.begin() + pixel_count(), kNoDepth);
+  if (has_depth_) std::fill(depth_.begin(), depth_.begin() + pixel_count(), kNoDepth);
 }
 
 Rgba Image::Pixel(int x, int y) const {

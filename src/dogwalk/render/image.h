@@ -21,11 +21,14 @@ inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
 class Image {
  public:
   Image() = default;
-  Image(int width_px, int height_px) { Resize(width_px, height_px); }
+  Image(int width_px, int height_px, bool with_depth = true) {
+    Resize(width_px, height_px, with_depth);
+  }
 
   // Changes the size, keeping the allocation when it is big enough (frames on one
-  // thread reuse one Image). Contents are unspecified until Clear().
-  void Resize(int width_px, int height_px);
+  // thread reuse one Image). Contents are unspecified until Clear(). Without
+  // depth (PNG frames need none) a frame takes a fifth less memory.
+  void Resize(int width_px, int height_px, bool with_depth = true);
   void Clear(Rgba background);  // every pixel to background, depth to kNoDepth
 
   int width() const { return width_; }
@@ -33,7 +36,9 @@ class Image {
   size_t pixel_count() const { return static_cast<size_t>(width_) * height_; }
 
   Rgba Pixel(int x, int y) const;
-  float Depth(int x, int y) const { return depth_[Index(x, y)]; }
+  bool has_depth() const { return has_depth_; }
+  // kNoDepth everywhere when the image has no depth channel.
+  float Depth(int x, int y) const { return has_depth_ ? depth_[Index(x, y)] : kNoDepth; }
   // Composites colour over the pixel with coverage 0..1 (times colour.a) and keeps
   // the nearer depth where coverage is not zero.
   void Blend(int x, int y, Rgba color, float coverage, float depth_m);
@@ -41,11 +46,15 @@ class Image {
   // Interleaved R,G,B,A floats, pixel_count() * 4 of them.
   std::span<float> rgba() { return {rgba_.data(), pixel_count() * 4}; }
   std::span<const float> rgba() const { return {rgba_.data(), pixel_count() * 4}; }
-  std::span<const float> depth() const { return {depth_.data(), pixel_count()}; }
+  // Empty without depth.
+  std::span<const float> depth() const {
+    return {depth_.data(), has_depth_ ? pixel_count() : 0};
+  }
 
  private:
   size_t Index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
   int width_ = 0, height_ = 0;
+  bool has_depth_ = true;
   std::vector<float> rgba_;
   std::vector<float> depth_;
 };
@@ -59,7 +68,7 @@ inline void Image::Blend(int x, int y, Rgba color, float coverage, float depth_m
   p[1] += (color.g - p[1]) * c;
   p[2] += (color.b - p[2]) * c;
   p[3] += (1.0f - p[3]) * c;
-  if (depth_m < depth_[i]) depth_[i] = depth_m;
+  if (has_depth_ && depth_m < depth_[i]) depth_[i] = depth_m;
 }
 
 }  // namespace dogwalk
