@@ -1,6 +1,9 @@
 // dogwalk render on the command line: option errors (each with its message
 // and exit code, nothing written) and scripts/make-video.sh.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -109,6 +112,64 @@ TEST(MakeVideoTest, AssemblesAnOddSizedSequenceFromItsFirstFrame) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "make-video.sh: frame " + (dir.path() / "frames" / "w.014.png").string() +
                        " is missing (5 frames for 12..17); render it first\n");
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
+
+namespace dogwalk::testing {
+namespace {
+
+std::string ReadBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(RenderCliTest, RendersTheSameBytesOnAnyThreadCountWithProgressLines) {
+  TempDir dir;
+  const std::string a = (dir.path() / "a" / "demo.####.png").string();
+  const std::string b = (dir.path() / "b" / "demo.%04d.png").string();
+  RunResult r = RunDogwalk({"render", "scenes/demo.txt", "--frames", "200-209", "--size", "96x54",
+                            "--threads", "1", "--output", a});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  // Not a terminal: a line at every 10 %, then the summary.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 11) << r.err;
+  EXPECT_EQ(r.err.rfind("dogwalk: 1/10 frames (10 %), ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("\ndogwalk: 10/10 frames (100 %), "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\ndogwalk: wrote 10 frames to " + a + " in "), std::string::npos) << r.err;
+  r = RunDogwalk({"render", "scenes/demo.txt", "--frames", "200-209", "--size", "96x54",
+                  "--threads", "2", "--output", b, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (int f = 200; f < 210; ++f) {
+    const std::string name = "demo.0" + std::to_string(f) + ".png";
+    EXPECT_EQ(ReadBytes(dir.path() / "a" / name), ReadBytes(dir.path() / "b" / name)) << name;
+  }
+  // Resume: delete two frames, --skip-existing renders exactly those again.
+  fs::remove(dir.path() / "a" / "demo.0203.png");
+  fs::remove(dir.path() / "a" / "demo.0207.png");
+  r = RunDogwalk({"render", "scenes/demo.txt", "--frames", "200-209", "--size", "96x54",
+                  "--output", a, "--skip-existing"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote 2 frames"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; kept 8 existing\n"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadBytes(dir.path() / "a" / "demo.0207.png"), ReadBytes(dir.path() / "b" / "demo.0207.png"));
+}
+
+TEST(RenderCliTest, ExrFromTheExtensionAndDefaultPattern) {
+  TempDir dir;
+  fs::copy_file("scenes/walk.txt", dir.path() / "my walk.txt");
+  // The default pattern is relative to the current folder: out/<name>/<name>.####.png.
+  RunOptions in_dir;
+  in_dir.cwd = dir.path().string();
+  RunResult r = RunDogwalk({"render", "my walk.txt", "--frames", "3", "--size", "32x18", "--quiet"}, in_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "my walk" / "my walk.0003.png"));
+  r = RunDogwalk({"render", "my walk.txt", "--frames", "3", "--size", "32x18", "--quiet",
+                  "--output", "e/w.#.exr"}, in_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadBytes(dir.path() / "e" / "w.3.exr").substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
 }
 
 }  // namespace
