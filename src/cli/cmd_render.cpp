@@ -203,7 +203,9 @@ int RunRender(const RenderArgs& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.cancelled) {
     const int sig = g_signal.load();
-    fmt::print(stderr, "\ndogwalk: interrupted by {}; {} frames written, none partial (resume "
+    // On a terminal the bar is still on its line.
+    if (!args.quiet && isatty(STDERR_FILENO) == 1) fmt::print(stderr, "\n");
+    fmt::print(stderr, "dogwalk: interrupted by {}; {} frames written, none partial (resume "
                        "with --skip-existing)\n",
                sig == SIGTERM ? "SIGTERM" : "SIGINT", result.rendered);
     return 128 + (sig ? sig : SIGINT);

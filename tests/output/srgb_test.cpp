@@ -46,5 +46,24 @@ TEST(Srgb, ConvertsBuffersToRgbAndRgba) {
   EXPECT_EQ(out4, (std::vector<uint8_t>{0, 118, 255, 128, 255, 255, 255, 255}));
 }
 
+TEST(Srgb, RunsOfEqualPixelsConvertLikeSinglePixels) {
+  // The buffer conversion reuses the previous pixel's bytes; check it against
+  // the one-value path on runs, single changes, NaN and a first pixel that
+  // equals the "no previous pixel" marker.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<float> values = {-1, -1, -1, 0.5f, 0.2f, 0.2f, 0.2f, nan, nan, 0.9f, 0.2f};
+  std::vector<float> rgba;
+  for (size_t i = 0; i < values.size(); ++i) {
+    for (float v : {values[i], values[(i + 1) % values.size()], 0.3f, 1.0f}) rgba.push_back(v);
+  }
+  std::vector<uint8_t> out(values.size() * 3);
+  LinearToSrgb8(rgba, out, 3);
+  for (size_t i = 0; i < values.size(); ++i) {
+    EXPECT_EQ(out[i * 3], LinearToSrgb8(rgba[i * 4])) << i;
+    EXPECT_EQ(out[i * 3 + 1], LinearToSrgb8(rgba[i * 4 + 1])) << i;
+    EXPECT_EQ(out[i * 3 + 2], LinearToSrgb8(0.3f)) << i;
+  }
+}
+
 }  // namespace
 }  // namespace dogwalk

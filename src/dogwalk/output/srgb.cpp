@@ -60,10 +60,20 @@ void LinearToSrgb8(std::span<const float> rgba, std::span<uint8_t> out, int out_
   const float* in = rgba.data();
   uint8_t* o = out.data();
   if (out_channels == 3) {
+    // Most of a frame is background: a pixel equal to the one before it
+    // reuses its bytes instead of three table lookups.
+    float last[3] = {-1, -1, -1};
+    uint8_t last_code[3] = {0, 0, 0};
     for (size_t i = 0; i < n; ++i, in += 4, o += 3) {
-      o[0] = code[Index(in[0])];
-      o[1] = code[Index(in[1])];
-      o[2] = code[Index(in[2])];
+      if (in[0] != last[0] || in[1] != last[1] || in[2] != last[2]) {
+        last[0] = in[0], last[1] = in[1], last[2] = in[2];
+        last_code[0] = code[Index(in[0])];
+        last_code[1] = code[Index(in[1])];
+        last_code[2] = code[Index(in[2])];
+      }
+      o[0] = last_code[0];
+      o[1] = last_code[1];
+      o[2] = last_code[2];
     }
   } else {
     for (size_t i = 0; i < n; ++i, in += 4, o += 4) {
