@@ -128,6 +128,16 @@ int RunRender(const RenderArgs& args) {
     script.fps = {*args.fps, {}, true};
   }
   if (args.size) ParseSize(*args.size, script.width, script.height);
+  // A frame buffer is 16-20 bytes a pixel per thread: cap the area at 8K UHD
+  // so a huge size is refused up front instead of running out of memory.
+  constexpr long long kMaxFramePixels = 7680LL * 4320;
+  const long long pixels = static_cast<long long>(script.width.value) * script.height.value;
+  if (pixels > kMaxFramePixels) {
+    throw InputError(args.size ? FileLoc{"--size"} : script.width.loc,
+                     fmt::format("{}x{} is {} pixels; expected at most {} (7680x4320)",
+                                 script.width.value, script.height.value, pixels,
+                                 kMaxFramePixels));
+  }
   if (args.camera) script.camera = {CameraFromName(*args.camera), {}, true};
   if (args.hud) script.hud = {true, {}, true};
 
