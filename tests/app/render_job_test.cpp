@@ -66,6 +66,8 @@ TEST_F(RenderJobTest, SameBytesForAnyThreadCountAndSplit) {
       RenderJobOptions one = Options("one", format), two = Options("two", format),
                        split = Options("split", format);
       one.camera = two.camera = split.camera = camera;
+      // The HUD goes through a shared FreeType cache: check it too.
+      one.hud = two.hud = split.hud = camera == CameraKind::kThreeQuarter;
       one.threads = 1;
       two.threads = 2;
       one.existing = two.existing = split.existing = ExistingFrames::kOverwrite;
