@@ -99,11 +99,12 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       const double az = Radians(settings.three_quarter_azimuth_deg);
       const double el = Radians(settings.three_quarter_elevation_deg);
       const double vfov = Radians(settings.three_quarter_vfov_deg);
-      // Distance at which the dog's bounding circle spans about 70 % of the
-      // height (or of the width, on tall narrow images).
+      // Distance at which the dog's bounding circle spans the whole
+      // height (or the width, on tall narrow images); seen from 40 deg off the side
+      // the dog itself then fills about half of it.
       const double radius_m = 0.5 * std::hypot(framing.length_m, framing.height_m);
       const double fit = std::min(1.0, w / h);
-      const double distance_m = radius_m / (std::tan(vfov / 2) * 0.7 * fit);
+      const double distance_m = radius_m / (std::tan(vfov / 2) * fit);
       const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
       return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
     }
