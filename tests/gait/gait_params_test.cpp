@@ -127,7 +127,8 @@ const char* const kGoodDog =
     "start_speed_mps 0.10\n"                 // 28
     "stop_speed_mps 0.05\n"                  // 29
     "top_speed_mps 9.0\n"                    // 30
-    "min_stance_s 0.04\n";                   // 31
+    "min_stance_s 0.04\n"                    // 31
+    "max_stance_travel_m 0.52 0.59\n";       // 32
 
 // Loads kGoodDog with line `line` (1-based) replaced; returns every message.
 std::string LoadErrors(int line, const std::string& replacement) {

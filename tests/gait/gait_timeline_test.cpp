@@ -18,10 +18,13 @@ using testing::Timeline;
 
 constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
-// Lift-off times of a leg (swing starts) in [from_s, to_s).
-std::vector<double> LiftOffs(const GaitTimeline& tl, Leg leg, double from_s, double to_s) {
+// Lift-off times of a leg (swing starts) in [from_s, to_s); with
+// `on_clock`, only the gait's own, not the extra steps the travel cap forces.
+std::vector<double> LiftOffs(const GaitTimeline& tl, Leg leg, double from_s, double to_s,
+                             bool on_clock = false) {
   std::vector<double> out;
   for (const LegSegment& s : tl.segments(leg)) {
+    if (on_clock && s.extra) continue;
     if (!s.stance && s.start_s >= from_s && s.start_s < to_s) out.push_back(s.start_s);
   }
   return out;
@@ -166,7 +169,7 @@ TEST(GaitTimeline, StoppingFinishesEverySwingAndStandsOnFourPaws) {
     const GaitInterval& last = tl.intervals().back();
     EXPECT_EQ(last.gait, Gait::kStand);
     EXPECT_FALSE(last.connecting);
-    EXPECT_LE(last.start_s - 6.0, p.TransitionBoundS(Gait::kStand) + 1e-9);
+    EXPECT_LE(last.start_s - 6.0, p.StopBoundS(tl.speed(), 6.0) + 1e-9);
     for (double t = last.start_s; t < 9.0; t += 0.01) {
       const GaitSample s = tl.At(t);
       EXPECT_EQ(PawsDown(s), 4) << t;
@@ -285,22 +288,31 @@ struct Checker {
       for (Leg leg : kLegs) {
         for (const LegSegment& s : tl.segments(leg)) {
           if (s.stance || s.start_s < g.start_s || s.start_s >= g.end_s) continue;
-          // Inside an interval, swings only start in the gait being moved in.
-          ASSERT_EQ(s.curve_gait, g.gait) << g.start_s << " " << LegName(leg);
+          // Inside an interval, swings only start in the gait being moved in;
+          // while stopping, only extra steps, in the gait last moved in.
+          if (g.gait == Gait::kStand) {
+            ASSERT_TRUE(g.connecting && s.extra) << g.start_s << " " << LegName(leg);
+          } else {
+            ASSERT_EQ(s.curve_gait, g.gait) << g.start_s << " " << LegName(leg);
+          }
         }
       }
       // The length bound holds for every connecting state, finished or not.
       if (g.connecting) {
-        ASSERT_LE(g.end_s - g.start_s, p.TransitionBoundS(g.gait)) << g.start_s;
+        const double bound_s = g.gait == Gait::kStand ? p.StopBoundS(tl.speed(), g.start_s)
+                                                      : p.TransitionBoundS(g.gait);
+        ASSERT_LE(g.end_s - g.start_s, bound_s)
+            << g.start_s << " " << GaitName(g.from_gait) << " -> " << GaitName(g.gait);
       }
       const bool finished =
           i + 1 < in.size() && !in[i + 1].connecting && in[i + 1].gait == g.gait;
       if (!g.connecting || g.gait == Gait::kStand || !finished) continue;
       // A finished connecting state ends at the last leg's first swing in the
-      // new gait, and every leg has started one by then.
+      // new gait (on its clock: extra steps come before), and every leg has
+      // started one by then.
       double last_entry = -1;
       for (Leg leg : kLegs) {
-        const auto lifts = LiftOffs(tl, leg, g.start_s, g.end_s + 1e-12);
+        const auto lifts = LiftOffs(tl, leg, g.start_s, g.end_s + 1e-12, /*on_clock=*/true);
         ASSERT_FALSE(lifts.empty()) << g.start_s << " " << LegName(leg);
         last_entry = std::max(last_entry, lifts.front());
       }

@@ -15,6 +15,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr Gait kMovingGaits[] = {Gait::kWalk, Gait::kTrot, Gait::kGallop};
+// Step of the scan for when a stopping dog's body comes to rest, s.
+constexpr double kRestScanS = 0.01;
+// Fraction of the stance-travel cap a steady stance may use.
+constexpr double kSteadyTravelFraction = 0.9;
 
 std::string SectionOf(Gait gait) { return fmt::format("gait {}", GaitName(gait)); }
 
@@ -63,7 +67,8 @@ GaitTiming LoadTiming(const DogFile& dog, Gait gait, DiagnosticList& errors) {
 
 double GaitTiming::StanceS(double speed_mps) const {
   const double v = std::clamp(speed_mps, band_min_mps, band_max_mps);
-  return stance_ref_s * std::pow(reference_speed_mps / v, stance_speed_exponent);
+  return std::min(stance_ref_s * std::pow(reference_speed_mps / v, stance_speed_exponent),
+                  max_stance_travel_m / v);
 }
 
 double GaitParams::FroudeSpeedMps(double froude) const {
@@ -100,7 +105,7 @@ Gait GaitParams::Choose(Gait current, double speed_mps) const {
 double GaitParams::TransitionBoundS(Gait to) const {
   double longest_swing_s = 0;
   for (Gait g : kMovingGaits) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
-  if (to == Gait::kStand) return longest_swing_s;
+  if (to == Gait::kStand) return kInf;  // see StopBoundS
   // Every leg's entry lift-off is its first new-gait crossing at most 1.5
   // cycles ahead, pushed by at most one cycle when that crossing comes before
   // the leg may lift (still swinging, or planted less than min_stance_s); a
@@ -109,6 +114,32 @@ double GaitParams::TransitionBoundS(Gait to) const {
   const GaitTiming& t = (*this)[to];
   const double cycles = to == Gait::kWalk ? 3.5 : 2.5;
   return cycles * t.PeriodS(t.band_min_mps);
+}
+
+double GaitParams::RestS(const SpeedCurve& speed, double t0_s) const {
+  const double last_key_s = speed.keys().empty() ? 0.0 : speed.keys().back().time_s;
+  for (long long k = 1;; ++k) {
+    const double t = t0_s + static_cast<double>(k) * kRestScanS;
+    if (t >= last_key_s) return std::max(t0_s, last_key_s);
+    if (speed.SpeedAt(t) > start_speed_mps) return t;
+  }
+}
+
+double GaitParams::StopBoundS(const SpeedCurve& speed, double t0_s) const {
+  double longest_swing_s = 0;
+  for (Gait g : kMovingGaits) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
+  const double cap_m = std::min(max_stance_travel_m[0], max_stance_travel_m[1]);
+  const double rest_s = RestS(speed, t0_s);
+  const double rest_m = speed.DistanceAt(rest_s);
+  // From fit_s on, a paw planted fits until the rest; a paw planted before it
+  // that does not fit reaches its cap (and steps) before the body has gone a
+  // cap past fit_s, or before the rest.
+  double fit_s = t0_s;
+  while (fit_s < rest_s && rest_m - speed.DistanceAt(fit_s) > cap_m) fit_s += kRestScanS;
+  double step_s = fit_s;
+  const double step_m = std::min(rest_m, speed.DistanceAt(fit_s) + cap_m);
+  while (step_s < rest_s && speed.DistanceAt(step_s) < step_m) step_s += kRestScanS;
+  return step_s - t0_s + 2 * longest_swing_s + min_stance_s;
 }
 
 int MinPawsDown(const std::array<double, kLegCount>& lift_off_phase, double duty_factor) {
@@ -167,7 +198,16 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
   p.top_speed_mps = dog.Number(c, "top_speed_mps", 0.1, 100.0, errors);
   p.top_speed_loc = LocOf(dog, c, "top_speed_mps");
   p.min_stance_s = dog.Number(c, "min_stance_s", 0.001, 1.0, errors);
+  const std::vector<double> travel = dog.Numbers(c, "max_stance_travel_m", 2, 0.01, 5.0, errors);
+  p.max_stance_travel_m = {travel[0], travel[1]};
   if (!errors.empty()) return p;  // the checks below need every value
+  // Every leg shares a gait's stance, so the shorter travel (fore or hind)
+  // caps it, less a margin that leaves a leg room to catch up with its gait
+  // after an extra step (docs/gait.md, "Stance travel").
+  for (Gait g : kMovingGaits) {
+    p.timing[static_cast<int>(g)].max_stance_travel_m =
+        kSteadyTravelFraction * std::min(p.max_stance_travel_m[0], p.max_stance_travel_m[1]);
+  }
 
   // Thresholds: ordered, with hysteresis (down strictly below up).
   auto order = [&](const std::string& low_key, double low, const std::string& high_key,

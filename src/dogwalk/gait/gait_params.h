@@ -4,9 +4,11 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/gait/gait.h"
+#include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
 
@@ -18,8 +20,11 @@ inline constexpr double kGravityMps2 = 9.81;
 // One steady gait's timing (paper section 2). Swing time is constant; stance
 // follows a power law of speed around a reference point:
 //   stance_s(v) = stance_ref_s * (reference_speed_mps / v) ^ stance_speed_exponent
-// with v clamped into [band_min_mps, band_max_mps]. Exponent 1 keeps the
-// distance the body travels over a planted paw constant (stance = length / v).
+// with v clamped into [band_min_mps, band_max_mps], and then capped so the
+// body never travels further than a leg can sweep over a planted paw:
+//   stance_s(v) = min(stance_s(v), max_stance_travel_m / v).
+// Exponent 1 keeps the distance the body travels over a planted paw constant
+// (stance = length / v).
 struct GaitTiming {
   double swing_s = 0;                // paw in the air, s; the same at every speed
   double stance_ref_s = 0;           // paw on the ground at reference_speed_mps, s
@@ -27,6 +32,10 @@ struct GaitTiming {
   double stance_speed_exponent = 1;  // 0 = stance independent of speed, 1 = stance ∝ 1/v
   double band_min_mps = 0;           // slowest speed the gait is used at
   double band_max_mps = 0;           // fastest speed the gait is used at
+  // Longest distance the body may travel over one planted paw, m (the smaller
+  // of GaitParams::max_stance_travel_m; set by LoadGaitParams). Caps the
+  // stance: stance_s(v) <= max_stance_travel_m / v.
+  double max_stance_travel_m = std::numeric_limits<double>::infinity();
   // Lift-off phase of each leg (LF, RF, LH, RH) as a fraction of the cycle,
   // LF = 0. All legs share swing and stance, so these equal the touch-down
   // offsets of dog-locomotion.md's footfall table.
@@ -51,6 +60,12 @@ struct GaitParams {
   double top_speed_mps = 0;          // fastest speed a script may ask for
   FileLoc top_speed_loc;             // where top_speed_mps was written
   double min_stance_s = 0;           // shortest stance in a connecting state, s
+  // Longest distance the body may travel while a paw is planted, m, fore and
+  // hind (docs/gait.md, "Stance travel"): the leg's sweep at its reach. Any
+  // stance that would travel further ends early with an extra step.
+  std::array<double, 2> max_stance_travel_m{};
+
+  double MaxStanceTravelM(Leg leg) const { return max_stance_travel_m[IsFore(leg) ? 0 : 1]; }
 
   const GaitTiming& operator[](Gait gait) const { return timing[static_cast<int>(gait)]; }
   double FroudeSpeedMps(double froude) const;  // sqrt(Fr * g * h)
@@ -62,9 +77,18 @@ struct GaitParams {
   // with hysteresis, so a speed between a down and an up threshold keeps the
   // current gait. Several gaits may be skipped at once (sudden speed change).
   Gait Choose(Gait current, double speed_mps) const;
-  // Upper bound on the length of any connecting state into `to`, s
-  // (docs/gait.md, "Transition bound").
+  // Upper bound on the length of any connecting state into a moving gait
+  // `to`, s (docs/gait.md, "Transition bound"). Stops: StopBoundS.
   double TransitionBoundS(Gait to) const;
+  // When the body comes to rest after a stop begun at t0_s: the first time
+  // the speed rises above start_speed_mps again (a restart), else the
+  // script's last key, s. Sampled every 0.01 s.
+  double RestS(const SpeedCurve& speed, double t0_s) const;
+  // Upper bound on the length of a stop begun at t0_s, s: to the time every
+  // paw that cannot stay planted until RestS has reached its stance-travel
+  // cap (docs/gait.md, "Transition bound"), then two longest swings and
+  // min_stance_s (a paw that must step lifts within a swing, lands a swing later).
+  double StopBoundS(const SpeedCurve& speed, double t0_s) const;
 };
 
 // Reads the gait sections and validates them; every problem is added to

@@ -20,6 +20,10 @@ constexpr double kMaxKnotPhase = 0.99;
 constexpr double kInitialStandPhase = 0.5;
 // How far past duration_s the simulation may run to close the last segments.
 constexpr double kMaxOverrunS = 60.0;
+// A planted paw lifts this much before the body reaches its travel cap, so
+// the cap holds whatever the rounding, m; the lift time is found to this, s.
+constexpr double kCapMarginM = 1e-6;
+constexpr double kCapToleranceS = 1e-9;
 
 double Frac(double x) { return x - std::floor(x); }
 
@@ -98,13 +102,33 @@ class TimelineBuilder {
     double target = 0;            // clock value of the next lift-off
     bool has_target = false;      // false while standing or stopping
     bool entered = true;          // has lifted off in the gait being entered
+    double stance_start_m = 0;    // body distance when the paw was planted
+    bool off_clock = false;       // out of step: after an extra step or a late lift
+    bool pending = false;         // a clock lift-off waits for the paw to be allowed
+    double pending_clock = 0;     // the clock crossing it belongs to
   };
+  enum class EventKind { kTouchDown, kLiftOff, kTravelCap, kLateLift };
   struct Event {
     double time_s;
     double clock;
     int leg;
-    bool lift_off;  // else touch-down
+    EventKind kind;
   };
+
+  double CapM(int i) const { return p_.MaxStanceTravelM(static_cast<Leg>(i)); }
+
+  // The gait an extra step swings in: the gait being entered, or while
+  // stopping or standing the last gait moved in.
+  Gait StepGait() const { return entering_ == Gait::kStand ? last_moving_ : entering_; }
+
+  // Every planted paw can stay where it is until the body stops.
+  bool StopFits() const {
+    const double d_end = out_.speed_.DistanceAt(stop_end_s_);
+    for (int i = 0; i < kLegCount; ++i) {
+      if (d_end - legs_[i].stance_start_m > CapM(i)) return false;
+    }
+    return true;
+  }
 
   double ClockRate(double speed_mps) const {
     return clock_gait_ == Gait::kStand ? 0.0 : 1.0 / p_[clock_gait_].PeriodS(speed_mps);
@@ -129,19 +153,57 @@ class TimelineBuilder {
   // time order (ties by leg), with the clock interpolated linearly in the step.
   void Step(double t_a, double t_b, double clock_b) {
     const double dt = t_b - t_a;
-    std::array<Event, 2 * kLegCount> events;
+    const double d_b = out_.speed_.DistanceAt(t_b);
+    const bool slow = entering_ == Gait::kWalk || entering_ == Gait::kStand;
+    const double v_b = out_.speed_.SpeedAt(t_b);
+    std::array<Event, 4 * kLegCount> events;
     int n = 0;
     for (int i = 0; i < kLegCount; ++i) {
       const LegSim& leg = legs_[i];
       if (!leg.stance && leg.touchdown_s > t_a && leg.touchdown_s <= t_b) {
         const double f = (leg.touchdown_s - t_a) / dt;
-        events[n++] = {leg.touchdown_s, clock_ + f * (clock_b - clock_), i, false};
+        events[n++] = {leg.touchdown_s, clock_ + f * (clock_b - clock_), i, EventKind::kTouchDown};
       }
       // Crossings are seen whether the leg stands or swings: a swinging leg
       // cannot take its lift-off and waits a cycle.
       if (leg.has_target && leg.target >= clock_ && leg.target <= clock_b && clock_b > clock_) {
         const double f = (leg.target - clock_) / (clock_b - clock_);
-        events[n++] = {t_a + f * dt, leg.target, i, true};
+        events[n++] = {t_a + f * dt, leg.target, i, EventKind::kLiftOff};
+      }
+      if (leg.pending && leg.stance && leg.earliest_lift_s <= t_b) {
+        const double t = std::max(t_a, leg.earliest_lift_s);
+        events[n++] = {t, clock_ + (t - t_a) / dt * (clock_b - clock_), i, EventKind::kLateLift};
+      }
+      // The body reaches the planted paw's travel cap in this step: the time
+      // it does, to within kCapToleranceS (distance never decreases). At
+      // walking speeds and while standing, where a lift may have to wait for
+      // two other paws to be down, the paw goes a swing's travel earlier, so
+      // that wait (at most a swing) still ends within the cap.
+      const double cap_m = leg.stance_start_m + CapM(i) - kCapMarginM;
+      double ahead_s = 0;
+      if (slow && (connecting_ || entering_ == Gait::kWalk) && leg.stance && d_b + v_b * p_[StepGait()].swing_s > cap_m) {
+        // Only a paw that would not lift on its clock before the cap: the
+        // crossing's time estimated at the present clock rate.
+        const double rate = ClockRate(v_b);
+        const bool late = !leg.has_target || rate <= 0 ||
+                          out_.speed_.DistanceAt(t_b + std::max(0.0, leg.target - clock_b) / rate) > cap_m;
+        if (late) ahead_s = p_[StepGait()].swing_s;
+      }
+      if (leg.stance && (ahead_s > 0 ? out_.speed_.DistanceAt(t_b + ahead_s) : d_b) > cap_m) {
+        auto d = [&](double t) { return out_.speed_.DistanceAt(t + ahead_s); };
+        double lo = t_a, hi = t_b;
+        if (d(lo) >= cap_m) {
+          hi = lo;
+        } else {
+          while (hi - lo > kCapToleranceS) {
+            const double mid = 0.5 * (lo + hi);
+            (d(mid) >= cap_m ? hi : lo) = mid;
+          }
+        }
+        // lo: the last time known to be within the cap.
+        const double t = lo;
+        const double f = (t - t_a) / dt;
+        events[n++] = {t, clock_ + f * (clock_b - clock_), i, EventKind::kTravelCap};
       }
     }
     // Insertion sort: at most eight events, already in leg order.
@@ -151,10 +213,15 @@ class TimelineBuilder {
       }
     }
     for (int e = 0; e < n; ++e) {
-      if (events[e].lift_off) {
-        TryLiftOff(events[e].leg, events[e].time_s);
-      } else {
-        TouchDown(events[e].leg, events[e].time_s, events[e].clock);
+      switch (events[e].kind) {
+        case EventKind::kLiftOff: TryLiftOff(events[e].leg, events[e].time_s); break;
+        case EventKind::kTouchDown:
+          TouchDown(events[e].leg, events[e].time_s, events[e].clock);
+          break;
+        case EventKind::kTravelCap:
+          ExtraStep(events[e].leg, events[e].time_s, events[e].clock);
+          break;
+        case EventKind::kLateLift: LateLift(events[e].leg, events[e].time_s); break;
       }
     }
   }
@@ -167,33 +234,44 @@ class TimelineBuilder {
     segs.push_back({time_s, kInf, true, segs.back().curve_gait});
     leg.stance = true;
     leg.earliest_lift_s = time_s + p_.min_stance_s;
-    if (entering_ == Gait::kStand && connecting_ && PawsDown() == kLegCount) {
+    leg.stance_start_m = out_.speed_.DistanceAt(time_s);
+    if (entering_ == Gait::kStand && connecting_ && PawsDown() == kLegCount && StopFits()) {
       EnterStand(time_s, clock);
     }
   }
 
   void TryLiftOff(int i, double time_s) {
     LegSim& leg = legs_[i];
-    // Not yet allowed (still landing, or planted too briefly), or a walk would
-    // be left on fewer than two paws: wait one cycle, keeping the phase relation.
-    if (!leg.stance || time_s < leg.earliest_lift_s ||
-        (entering_ == Gait::kWalk && PawsDown() - 1 < 2)) {
+    const bool walk_guard = entering_ == Gait::kWalk && PawsDown() - 1 < 2;
+    if (!leg.stance || time_s < leg.earliest_lift_s || walk_guard) {
+      if (leg.off_clock || (walk_guard && leg.stance && time_s >= leg.earliest_lift_s)) {
+        // Out of step after an extra step or a late lift, or held down by the
+        // walk's two paws: lift as soon as the paw may (touch-down +
+        // min_stance_s, two other paws down), on this crossing's clock; the
+        // next stance is shorter, so the leg catches up with its gait (a
+        // cycle's wait would outrun the stance travel cap).
+        leg.pending = true;
+        leg.pending_clock = leg.target;
+        leg.target += 1.0;
+        return;
+      }
+      // Not yet allowed (still landing, or planted too briefly): wait one
+      // cycle, keeping the phase relation.
       leg.target += 1.0;
       return;
     }
-    std::vector<LegSegment>& segs = out_.segments_[i];
-    std::vector<PhaseKnot>& knots = out_.knots_[i];
-    const bool was_standing = segs.back().curve_gait == Gait::kStand;
-    knots.push_back({time_s, was_standing ? knots.back().phase : 1.0});
-    knots.push_back({time_s, 0.0});
-    segs.back().end_s = time_s;
-    if (segs.back().start_s == time_s) segs.pop_back();  // a stand that never lasted (t = 0)
-    const double swing_s = p_[entering_].swing_s;
-    segs.push_back({time_s, time_s + swing_s, false, entering_});
-    leg.stance = false;
-    leg.touchdown_s = time_s + swing_s;
-    leg.lift_clock = leg.target;
-    leg.target += 1.0;
+    leg.off_clock = false;
+    OnClockLift(i, time_s, leg.target);
+  }
+
+  // Leg i lifts off on its clock crossing `crossing` (now, early or late):
+  // a swing in the gait being entered, and the leg's entry into it.
+  void OnClockLift(int i, double time_s, double crossing) {
+    LegSim& leg = legs_[i];
+    Lift(i, time_s, entering_, false);
+    leg.lift_clock = crossing;
+    if (leg.target <= crossing) leg.target = crossing + 1.0;
+    leg.pending = false;
     if (connecting_ && !leg.entered) {
       leg.entered = true;
       if (std::all_of(legs_.begin(), legs_.end(), [](const LegSim& l) { return l.entered; })) {
@@ -204,6 +282,59 @@ class TimelineBuilder {
     }
   }
 
+  // The paw lifts: ends the stance and starts a swing in `gait`.
+  void Lift(int i, double time_s, Gait gait, bool extra) {
+    LegSim& leg = legs_[i];
+    std::vector<LegSegment>& segs = out_.segments_[i];
+    std::vector<PhaseKnot>& knots = out_.knots_[i];
+    const bool was_standing = segs.back().curve_gait == Gait::kStand;
+    knots.push_back({time_s, was_standing ? knots.back().phase : 1.0});
+    knots.push_back({time_s, 0.0});
+    segs.back().end_s = time_s;
+    if (segs.back().start_s == time_s) segs.pop_back();  // a stand that never lasted (t = 0)
+    const double swing_s = p_[gait].swing_s;
+    segs.push_back({time_s, time_s + swing_s, false, gait, extra});
+    leg.stance = false;
+    leg.touchdown_s = time_s + swing_s;
+  }
+
+  // Leg i's paw may be held back by the walk's two-paws rule only.
+  bool MayLift(int i, double time_s) const {
+    const LegSim& leg = legs_[i];
+    const bool slow = entering_ == Gait::kWalk || entering_ == Gait::kStand;
+    return leg.stance && time_s >= leg.earliest_lift_s && !(slow && PawsDown() - 1 < 2);
+  }
+
+  // A pending late lift (TryLiftOff) when the paw may go.
+  void LateLift(int i, double time_s) {
+    if (!legs_[i].pending || !MayLift(i, time_s)) return;
+    legs_[i].off_clock = true;
+    OnClockLift(i, time_s, legs_[i].pending_clock);
+  }
+
+  // The body is about to travel further than leg i's planted paw can stay
+  // put (docs/gait.md, "Stance travel"). If its next clock lift-off is only a
+  // little ahead (within the slack a steady stance leaves under the cap), the
+  // leg takes it now; otherwise it takes an extra step in StepGait(), off the
+  // clock, and still enters its gait at a swing start on the clock later.
+  void ExtraStep(int i, double time_s, double clock) {
+    LegSim& leg = legs_[i];
+    if (!MayLift(i, time_s)) return;
+    if (leg.has_target && clock_gait_ != Gait::kStand && !leg.pending) {
+      const double v = out_.speed_.SpeedAt(time_s);
+      const GaitTiming& t = p_[clock_gait_];
+      const double slack = std::max(0.0, CapM(i) / std::max(v, 1e-9) - t.StanceS(v)) / t.PeriodS(v);
+      if (leg.target - clock <= slack) {
+        OnClockLift(i, time_s, leg.target);
+        leg.lift_clock = clock;  // the phase counts from where the leg really lifted
+        return;
+      }
+    }
+    Lift(i, time_s, StepGait(), true);
+    leg.lift_clock = clock;
+    leg.off_clock = true;
+  }
+
   // Paper 5.3 generalized: a connecting state from whatever the legs are doing
   // now into `to` (docs/gait.md, "Connecting states").
   void StartTransition(double t0, Gait to) {
@@ -212,10 +343,14 @@ class TimelineBuilder {
     out_.intervals_.push_back({t0, kInf, to, true, from});
     entering_ = to;
     connecting_ = true;
+    if (from != Gait::kStand) last_moving_ = from;
     if (to == Gait::kStand) {
-      // Stopping: nobody lifts again; swinging legs land, then the dog stands.
-      for (LegSim& leg : legs_) leg.has_target = false;
-      if (PawsDown() == kLegCount) EnterStand(t0, clock_);
+      // Stopping: nobody lifts on the clock again; swinging legs land, then
+      // the dog stands once every paw can stay planted until the body stops
+      // (until then paws whose travel runs out take extra steps).
+      for (LegSim& leg : legs_) leg.has_target = leg.pending = false;
+      stop_end_s_ = p_.RestS(out_.speed_, t0);
+      if (PawsDown() == kLegCount && StopFits()) EnterStand(t0, clock_);
       return;
     }
     std::array<double, kLegCount> remaining{};  // clock cycles to each leg's next lift-off
@@ -245,6 +380,7 @@ class TimelineBuilder {
     for (LegSim& leg : legs_) {
       leg.has_target = true;
       leg.entered = false;
+      leg.pending = false;
     }
     clock_gait_ = to;
   }
@@ -297,6 +433,8 @@ class TimelineBuilder {
   Gait entering_ = Gait::kStand;    // the current interval's gait
   bool connecting_ = false;
   Gait clock_gait_ = Gait::kStand;  // whose period drives the clock; stand: stopped
+  Gait last_moving_ = Gait::kWalk;  // the last gait moved in (extra steps while stopping)
+  double stop_end_s_ = 0;           // while stopping: when the body comes to rest (RestS)
   double clock_ = 0;                // integrated phase, cycles: d(clock)/dt = 1/T(v)
 };
 

@@ -31,6 +31,9 @@ struct LegSegment {
   bool stance = false;
   Gait curve_gait = Gait::kStand;  // swing: the gait it lifted off in; stance:
                                    // the gait of the swing before it; stand: kStand
+  // A swing forced by the stance-travel cap (docs/gait.md, "Stance travel"):
+  // an extra step off the gait's clock, not a leg's entry into a new gait.
+  bool extra = false;
 };
 
 // Phase of a leg is piecewise linear between knots (docs/gait.md, "Phase").
@@ -72,6 +75,7 @@ class GaitTimeline {
     return knots_[static_cast<int>(leg)];
   }
   const GaitParams& params() const { return params_; }
+  const SpeedCurve& speed() const { return speed_; }
   double duration_s() const { return duration_s_; }
   // Bytes held by the timeline's tables (for the memory claim in docs/gait.md).
   size_t MemoryBytes() const;
