@@ -50,11 +50,10 @@ inline std::vector<SpeedKey> RandomKeys(unsigned seed, double duration_s, double
 }
 
 struct PawMeasures {
-  double max_slide_m = 0;  // largest horizontal paw travel within one stance that fits the leg
-  double max_drag_stance_slide_m = 0;  // the same over stances longer than the leg's sweep
+  double max_slide_m = 0;  // largest horizontal paw travel within one stance
   double min_paw_y_m = std::numeric_limits<double>::infinity();
   double min_swing_peak_m = std::numeric_limits<double>::infinity();  // lowest swing apex
-  int stances = 0, long_stances = 0, swings = 0;
+  int stances = 0, slid_stances = 0, swings = 0;  // slid: 1 mm or more
 };
 
 // Measures every stance and swing of every leg that starts and ends inside
@@ -81,17 +80,9 @@ inline void MeasurePaws(const DogModel& model, const GaitTimeline& timeline, con
         peak = std::max(peak, p.y);
       }
       if (seg.stance) {
-        LegState st;
-        st.stance = true;
-        st.segment_start_s = seg.start_s;
-        st.segment_end_s = seg.end_s;
-        if (model.StanceFits(TimelineSampler(timeline), speed, leg, st)) {
-          m.max_slide_m = std::max(m.max_slide_m, slide);
-          ++m.stances;
-        } else {
-          m.max_drag_stance_slide_m = std::max(m.max_drag_stance_slide_m, slide);
-          ++m.long_stances;
-        }
+        m.max_slide_m = std::max(m.max_slide_m, slide);
+        if (slide >= 1e-3) ++m.slid_stances;
+        ++m.stances;
       } else {
         m.min_swing_peak_m = std::min(m.min_swing_peak_m, peak);
         ++m.swings;

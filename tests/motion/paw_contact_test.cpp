@@ -1,5 +1,5 @@
 // Planted paws over randomized speed scripts (issue 4's targets): slide under
-// 1 mm per stance, no paw more than 1 mm below the ground, every swing clears.
+// 1 mm in every stance, no paw more than 1 mm below the ground, every swing clears.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -18,22 +18,25 @@ TEST(PawContactTest, RandomScriptsKeepPawsPlantedAboveGroundAndSwingsClear) {
     const GaitTimeline timeline(dog.gait, speed, duration_s);
     PawMeasures m;
     MeasurePaws(dog.model, timeline, speed, duration_s, 32, m);
-    fmt::print("seed {}: {} stances (+{} longer than the leg's sweep, dragged up to {:.0f} mm), "
-               "{} swings, max slide {:.4f} mm, min paw y {:.4f} mm, lowest swing apex {:.1f} mm\n",
-               seed, m.stances, m.long_stances, m.max_drag_stance_slide_m * 1e3, m.swings,
-               m.max_slide_m * 1e3, m.min_paw_y_m * 1e3, m.min_swing_peak_m * 1e3);
-    all.long_stances += m.long_stances;
+    fmt::print("seed {}: {} stances ({} slid 1 mm or more), {} swings, max slide {:.4f} mm, "
+               "min paw y {:.4f} mm, lowest swing apex {:.1f} mm\n",
+               seed, m.stances, m.slid_stances, m.swings, m.max_slide_m * 1e3,
+               m.min_paw_y_m * 1e3, m.min_swing_peak_m * 1e3);
+    all.slid_stances += m.slid_stances;
     all.max_slide_m = std::max(all.max_slide_m, m.max_slide_m);
     all.min_paw_y_m = std::min(all.min_paw_y_m, m.min_paw_y_m);
     all.min_swing_peak_m = std::min(all.min_swing_peak_m, m.min_swing_peak_m);
     all.stances += m.stances;
     all.swings += m.swings;
   }
-  fmt::print("all: {} stances, {} swings, max slide {:.4f} mm, min paw y {:.4f} mm, lowest "
-             "swing apex {:.1f} mm\n",
-             all.stances, all.swings, all.max_slide_m * 1e3, all.min_paw_y_m * 1e3,
+  fmt::print("all: {} stances ({} slid 1 mm or more), {} swings, max slide {:.4f} mm, min paw y "
+             "{:.4f} mm, lowest swing apex {:.1f} mm\n",
+             all.stances, all.slid_stances, all.swings, all.max_slide_m * 1e3, all.min_paw_y_m * 1e3,
              all.min_swing_peak_m * 1e3);
   EXPECT_GT(all.stances, 200);
+  // Every stance, none excepted: the gait engine keeps each one's travel
+  // within the leg's reach, so no paw is dragged.
+  EXPECT_EQ(all.slid_stances, 0);
   EXPECT_LT(all.max_slide_m, 1e-3);
   EXPECT_GT(all.min_paw_y_m, -1e-3);
   EXPECT_GT(all.min_swing_peak_m, 0.01);

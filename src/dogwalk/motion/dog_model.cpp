@@ -155,9 +155,6 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
     }
-    const double reach = kReachFraction * (len[0] + len[1] + len[2]);
-    const double low = body.min_height_fraction * (fore ? m.rest_shoulder_y_m_ : m.rest_hip_y_m_);
-    m.max_sweep_m_[leg] = 2 * std::sqrt(std::max(0.0, reach * reach - low * low));
   }
   return m;
 }
@@ -212,7 +209,7 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
 }
 
 double DogModel::PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                      const LegState& stance, double time_s) const {
+                      const LegState& stance) const {
   // A stance that follows a stance (a stop cutting a step short) keeps the paw
   // where the first of them planted it.
   LegState first, last;
@@ -228,13 +225,9 @@ double DogModel::PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
     mid = mid_stance_paw_x_m_[leg][g] * stance_sweep_m_[leg][g] /
           std::max(stance_sweep_m_[leg][g], std::fabs(travel));
   }
-  const double j0x = j0_rest_m_[leg].x;
-  const double half = 0.5 * max_sweep_m_[leg];
-  const double planted = d0 + j0x + mid + std::min(0.5 * travel, half);
-  // A stance longer than the leg can sweep drags its paw once it is a
-  // half-sweep behind j0 (docs/motion.md, "Planted paws").
-  const double dragged = ClampedDistance(speed, time_s) + j0x + mid - half;
-  return std::max(planted, dragged);
+  // The gait engine caps every stance's travel within the leg's reach
+  // ([gait choice] max_stance_travel_m), so the paw stays where it landed.
+  return d0 + j0_rest_m_[leg].x + mid + 0.5 * travel;
 }
 
 double DogModel::ChainEndS(const SpeedCurve& speed, const LegState& first, const LegState& last) {
@@ -258,15 +251,6 @@ void DogModel::StanceChain(const GaitSampler& gait, int leg, const LegState& sta
     if (!n.stance || !(n.segment_start_s > last.segment_start_s)) break;
     last = n;
   }
-}
-
-bool DogModel::StanceFits(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                          const LegState& stance) const {
-  LegState first, last;
-  StanceChain(gait, leg, stance, first, last);
-  return ClampedDistance(speed, ChainEndS(speed, first, last)) -
-             ClampedDistance(speed, first.segment_start_s) <=
-         max_sweep_m_[leg] + 1e-12;
 }
 
 DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
@@ -317,7 +301,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     const bool fore = IsFore(static_cast<Leg>(leg));
     const double j0x = j0_rest_m_[leg].x;
     if (s.stance) {
-      target_x[leg] = PawX(gait, speed, leg, s, time_s);
+      target_x[leg] = PawX(gait, speed, leg, s);
       target_y[leg] = 0;
       out.paw_planted[leg] = true;
       continue;
@@ -335,12 +319,12 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
       LegEnd(len, curves_.AnglesRad(s.curve_gait, fore, false, 1.0), r1x, r1y);
     }
     const double start_x = p.prev.stance && p.prev.segment_start_s < s.segment_start_s
-                               ? PawX(gait, speed, leg, p.prev, s.segment_start_s)
+                               ? PawX(gait, speed, leg, p.prev)
                                : ClampedDistance(speed, s.segment_start_s) + j0x + r0x;
     LegState next = gait.LegAt(leg, s.segment_end_s);
     if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
-    const double end_x = next.stance ? PawX(gait, speed, leg, next, s.segment_end_s) : d_end + j0x + r1x;
+    const double end_x = next.stance ? PawX(gait, speed, leg, next) : d_end + j0x + r1x;
     swing_start_x[leg] = start_x;
     swing_end_x[leg] = end_x;
     // The curve's paw path relative to j0 splits into its chord (lift-off to

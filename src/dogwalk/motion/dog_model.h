@@ -110,17 +110,12 @@ class DogModel {
   void Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
                 MotionFrame& out) const;
 
-  // World x (m) of a leg's paw at time_s during `stance`: where it was planted
-  // at touch-down, unless the stance travels further than the leg can sweep
-  // (max_sweep_m), when the paw is dragged for the rest of it.
-  double PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg, const LegState& stance,
-              double time_s) const;
-  // Whether the body's travel during `stance` fits the leg's sweep (no drag).
-  // Stances that follow each other without a swing (a stop, a stand) count as one.
-  bool StanceFits(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                  const LegState& stance) const;
-  // Longest body travel a stance paw can stay planted through, m.
-  double max_sweep_m(int leg) const { return max_sweep_m_[leg]; }
+  // World x (m) of a leg's paw during `stance`: where it was planted at
+  // touch-down, half the stance's travel ahead of the curve's mid-stance
+  // point. The gait engine keeps every stance's travel within the leg's
+  // reach (max_stance_travel_m), so the paw never has to move.
+  double PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
+              const LegState& stance) const;
 
  private:
   struct LegCurvePose;
@@ -151,7 +146,6 @@ class DogModel {
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
   std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
-  std::array<double, kLegCount> max_sweep_m_{};
 };
 
 }  // namespace dogwalk
