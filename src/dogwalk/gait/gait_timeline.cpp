@@ -185,7 +185,7 @@ class TimelineBuilder {
         // Only a paw that would not lift on its clock before the cap: the
         // crossing's time estimated at the present clock rate.
         const double rate = ClockRate(v_b);
-        const bool late = !leg.has_target || rate <= 0 ||
+        const bool late = connecting_ || !leg.has_target || rate <= 0 ||
                           out_.speed_.DistanceAt(t_b + std::max(0.0, leg.target - clock_b) / rate) > cap_m;
         if (late) ahead_s = p_[StepGait()].swing_s;
       }
@@ -242,7 +242,7 @@ class TimelineBuilder {
 
   void TryLiftOff(int i, double time_s) {
     LegSim& leg = legs_[i];
-    const bool walk_guard = entering_ == Gait::kWalk && PawsDown() - 1 < 2;
+    const bool walk_guard = entering_ == Gait::kWalk && !OnClockMayTakeSlot(i, time_s);
     if (!leg.stance || time_s < leg.earliest_lift_s || walk_guard) {
       if (leg.off_clock || (walk_guard && leg.stance && time_s >= leg.earliest_lift_s)) {
         // Out of step after an extra step or a late lift, or held down by the
@@ -298,11 +298,36 @@ class TimelineBuilder {
     leg.touchdown_s = time_s + swing_s;
   }
 
-  // Leg i's paw may be held back by the walk's two-paws rule only.
+  // Leg i's paw may lift now: planted min_stance_s, and at walking speeds or
+  // standing, two paws stay down and no more urgent paw needs the place.
   bool MayLift(int i, double time_s) const {
     const LegSim& leg = legs_[i];
     const bool slow = entering_ == Gait::kWalk || entering_ == Gait::kStand;
-    return leg.stance && time_s >= leg.earliest_lift_s && !(slow && PawsDown() - 1 < 2);
+    return leg.stance && time_s >= leg.earliest_lift_s && !(slow && !OnClockMayTakeSlot(i, time_s));
+  }
+
+  // Leg j's planted paw will outrun its cap within a swing of the step gait.
+  bool Urgent(int j, double time_s) const {
+    const LegSim& leg = legs_[j];
+    return leg.stance && out_.speed_.DistanceAt(time_s + p_[StepGait()].swing_s) >
+                             leg.stance_start_m + CapM(j) - kCapMarginM;
+  }
+
+  // In a walk, a lift-off on the clock leaves at least two paws down, and
+  // does not take the last free place from a paw that must step soon.
+  // The most urgent paw (least travel left before its cap) goes first.
+  bool OnClockMayTakeSlot(int i, double time_s) const {
+    const int after = PawsDown() - 1;
+    if (after < 2) return false;
+    if (after > 2) return true;
+    const double d = out_.speed_.DistanceAt(time_s);
+    const double left_i = Urgent(i, time_s) ? legs_[i].stance_start_m + CapM(i) - d : kInf;
+    for (int j = 0; j < kLegCount; ++j) {
+      if (j != i && Urgent(j, time_s) && legs_[j].stance_start_m + CapM(j) - d < left_i) {
+        return false;
+      }
+    }
+    return true;
   }
 
   // A pending late lift (TryLiftOff) when the paw may go.
