@@ -72,7 +72,9 @@ TEST(CheckCliTest, AllFormsSummary) {
             "speed      0-2.235 m/s (0-8.047 km/h)\n"
             "keyframes  9\n",
             r.out.substr(0, r.out.find("gaits")));
-  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk stand");
+  // The script ends on its last key at 0 m/s, while the dog is still stopping.
+  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk");
+  EXPECT_NE(r.out.find("15.000 s  walk -> stand (connecting)\n"), std::string::npos);
 }
 
 TEST(CheckCliTest, SeveralErrorsAllOnStderrNothingOnStdout) {
