@@ -4,6 +4,8 @@
 // scripts/update-goldens.sh and look at the new frames before committing.
 #include <filesystem>
 
+#include <ostream>
+
 #include <gtest/gtest.h>
 
 #include "cli/run_binary.h"
@@ -19,6 +21,10 @@ struct DogCase {
   const char* camera;
   bool hud;
 };
+
+// Names the case in test listings (gtest would otherwise print the struct's
+// bytes, pointers included, so CTest's test names changed from build to build).
+void PrintTo(const DogCase& c, std::ostream* os) { *os << c.name; }
 
 class DogGolden : public ::testing::TestWithParam<DogCase> {};
 

@@ -2,6 +2,8 @@
 // HUD, PNG and EXR. (Golden frames of the real dog are in dog_golden_test.cpp.)
 #include <filesystem>
 
+#include <ostream>
+
 #include <gtest/gtest.h>
 
 #include "dogwalk/app/render_job.h"
@@ -19,6 +21,10 @@ struct Case {
   bool hud;
   long long frame;
 };
+
+// Names the case in test listings (gtest would otherwise print the struct's
+// bytes, pointers included, so CTest's test names changed from build to build).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class StickGolden : public ::testing::TestWithParam<Case> {};
 
