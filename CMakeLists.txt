@@ -21,6 +21,42 @@ if(DOGWALK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+find_package(fmt REQUIRED)
+
+# Fuzzing build (scripts/fuzz.sh): only the libFuzzer targets, from the input
+# stages they exercise (no OpenImageIO, TBB, CLI or tests), so it configures and
+# builds fast with clang. Everything is instrumented with ASan and UBSan.
+if(DOGWALK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DOGWALK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  file(GLOB DOGWALK_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/common/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/script/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/dog/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/gait/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/skeleton/*.cpp
+    ${PROJECT_SOURCE_DIR}/src/dogwalk/motion/*.cpp)
+  list(FILTER DOGWALK_FUZZ_LIB_SOURCES EXCLUDE REGEX "(_test|_bench|_fuzz)\\.cpp$")
+  add_library(dogwalk_fuzz_core STATIC ${DOGWALK_FUZZ_LIB_SOURCES})
+  target_include_directories(dogwalk_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(dogwalk_fuzz_core PUBLIC
+    DOGWALK_VERSION="${PROJECT_VERSION}"
+    DOGWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(dogwalk_fuzz_core PUBLIC ${_fuzz_flags} -fsanitize=fuzzer-no-link)
+  target_link_options(dogwalk_fuzz_core PUBLIC -fsanitize=address,undefined)
+  target_link_libraries(dogwalk_fuzz_core PUBLIC fmt::fmt)
+  file(GLOB DOGWALK_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
+  foreach(src ${DOGWALK_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE dogwalk_fuzz_core)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
+
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is
 # not installed; drop include folders that do not exist rather than pull in OpenCV.
@@ -33,7 +69,6 @@ foreach(dir ${_oiio_includes})
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 find_package(CLI11 CONFIG REQUIRED)
-find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 

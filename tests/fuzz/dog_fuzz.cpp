@@ -1,20 +1,57 @@
-// libFuzzer target: the dog-definition loader (tokenizer and every stage's
-// section reader) must reject or accept any bytes without crashing.
+// libFuzzer target: the whole dog-definition loader (the tokenizer, the gait
+// stage's LoadGaitParams, the body's DogModel::Load, CheckAllRead) must reject
+// or accept any bytes without crashing. A definition it accepts must then drive
+// a short animation (gait timeline from standing to its top speed and back,
+// posed at a few frames) without tripping a check or a sanitizer: accepting a
+// dog that crashes the renderer later would be a loader bug.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/gait/gait_params.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/script/speed_curve.h"
+
+namespace {
+
+// Beside the real default dog, so `[curves] file leg-cycles.txt` resolves.
+const std::string kPath = DOGWALK_SOURCE_DIR "/scenes/dogs/fuzz.dog";
+
+void Animate(const dogwalk::GaitParams& gait, const dogwalk::DogModel& body) {
+  const double top = std::isfinite(gait.top_speed_mps) ? gait.top_speed_mps : 9.0;
+  std::vector<dogwalk::SpeedKey> keys(4);
+  keys[0] = {0.0, 0.0, dogwalk::Segment::kLinear, {}};
+  keys[1] = {1.0, top, dogwalk::Segment::kLinear, {}};
+  keys[2] = {1.5, top, dogwalk::Segment::kLinear, {}};
+  keys[3] = {2.5, 0.0, dogwalk::Segment::kLinear, {}};
+  const dogwalk::SpeedCurve speed(keys);
+  const dogwalk::GaitTimeline timeline(gait, speed, 3.0);
+  for (int frame = 0; frame <= 90; frame += 7) {
+    const double t = frame / 30.0;
+    (void)timeline.At(t);
+    (void)body.PoseAt(timeline, speed, t);
+  }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    dogwalk::CheckIsText(text, "fuzz.dog");
-    const dogwalk::DogFile file = dogwalk::DogFile::Parse(text, "fuzz.dog");
+    dogwalk::CheckIsText(text, kPath);
+    const dogwalk::DogFile file = dogwalk::DogFile::Parse(text, kPath);
     dogwalk::DiagnosticList errors;
+    const dogwalk::GaitParams gait = dogwalk::LoadGaitParams(file, errors);
+    const dogwalk::DogModel body = dogwalk::DogModel::Load(file, errors);
     file.CheckAllRead(errors);
+    errors.ThrowIfAny();
+    Animate(gait, body);
   } catch (const dogwalk::InputError& e) {
     if (e.diagnostics().empty()) __builtin_trap();
   }
