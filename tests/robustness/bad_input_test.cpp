@@ -1,0 +1,353 @@
+// The bad-input catalogue (docs/robustness.md): every way a user can hand
+// dogwalk a broken script, dog definition, option or output place, run through
+// the real binary. Each case asserts the whole of stderr (file:line:col and what
+// was expected), the exit code, an empty stdout, and that nothing was written:
+// after the run the test folder holds exactly the files the case put there.
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_binary.h"
+
+namespace dogwalk::testing {
+namespace {
+namespace fs = std::filesystem;
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string DefaultDog() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"); }
+std::string LegCycles() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"); }
+
+// "line:col" of the first `needle` (plus `offset` bytes) in `text`.
+std::string PositionOf(const std::string& text, const std::string& needle, size_t offset = 0) {
+  const size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  const size_t pos = at + offset;
+  const size_t line_start = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+  const size_t line = std::count(text.begin(), text.begin() + pos, '\n') + 1;
+  const size_t col = pos - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  return std::to_string(line) + ":" + std::to_string(col);
+}
+
+std::string LineOf(const std::string& text, const std::string& needle, size_t offset = 0) {
+  const std::string pos = PositionOf(text, needle, offset);
+  return pos.substr(0, pos.find(':'));
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Every regular file and folder under `root`, relative, sorted.
+std::vector<std::string> Listing(const fs::path& root) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    names.push_back(fs::relative(e.path(), root).string() + (e.is_directory() ? "/" : ""));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+struct BadInput {
+  std::string name;
+  std::map<std::string, std::string> files;  // written into the test folder first
+  // Arguments; "@" at the start of one stands for the test folder. Unless the
+  // case sets its own, render gets --output @/out/f.####.png --quiet.
+  std::vector<std::string> args;
+  int exit_code;
+  std::string err;  // "@" stands for the test folder, "%SRC%" for the source tree
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+const std::string kOk = "duration 1\n0 0\n1 1\n";
+
+std::string Expand(std::string s, const std::string& dir) {
+  for (auto [from, to] : {std::pair<std::string, std::string>{"%SRC%", DOGWALK_SOURCE_DIR},
+                          {"@", dir}}) {
+    for (size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) {
+      s.replace(at, from.size(), to);
+    }
+  }
+  return s;
+}
+
+std::vector<BadInput> Catalogue() {
+  const std::string dog = DefaultDog();
+  const std::string cycles = LegCycles();
+  const auto dog_script = [](const std::string& dog_name) {
+    return "dog " + dog_name + "\n0 0\n1 1\n";
+  };
+  const std::string bad_number = Replace(dog, "swing_s 0.295", "swing_s fast");
+  const std::string bad_range = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m -0.1");
+  const std::string unknown_key = dog + "wings 2\n";
+  std::string missing_key = dog;
+  missing_key = Replace(missing_key, "top_speed_mps 9.0", "");
+  const std::string missing_cycles = Replace(dog, "\nfile leg-cycles.txt", "\nfile nope.txt");
+  const std::string usage = "\nRun with --help for more information.\n";
+  const std::string size_msg = "' is not an image size; expected WIDTHxHEIGHT such as 1280x720, "
+                               "each side 1 to 16384 pixels\n";
+  return {
+      // --- script syntax and values -------------------------------------
+      {"UnknownSetting", {{"s.txt", "duration 2\n0 0\nfoo 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:3:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
+       "output, dog, hud or a keyframe 'TIME SPEED'\n"},
+      {"SpeedNotANumber", {{"s.txt", "0 0\n1 fast\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:3: speed must be a number in m/s, got 'fast'\n"},
+      {"SeveralErrorsEachReported", {{"s.txt", "0 0\nfoo 1\n1 fast\n2x 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
+       "output, dog, hud or a keyframe 'TIME SPEED'\n"
+       "@/s.txt:3:3: speed must be a number in m/s, got 'fast'\n"
+       "@/s.txt:4:2: unknown time unit 'x' in '2x', expected s, ms or min\n"},
+      {"UnknownSpeedUnit", {{"s.txt", "0 0\n1 2furlongs\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:4: unknown speed unit 'furlongs' in '2furlongs', expected m/s, km/h or mph\n"},
+      {"NegativeSpeed", {{"s.txt", "0 -1\n1 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:3: speed must not be negative, got '-1'\n"},
+      {"NanSpeed", {{"s.txt", "0 0\n1 nan\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:3: speed must be a number in m/s, got 'nan'\n"},
+      {"InfiniteSpeed", {{"s.txt", "0 0\n1 inf\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:3: speed must be a number in m/s, got 'inf'\n"},
+      {"AbsurdSpeed", {{"s.txt", "0 0\n1 1e400\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:3: speed must be at most 20 m/s, got '1e400'\n"},
+      {"SpeedAboveTheDogsTopSpeed", {{"s.txt", "0 0\n1 20\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:1: speed 20 m/s is above the dog's top speed 9 m/s (set at "
+       "%SRC%/scenes/dogs/default.dog:" + LineOf(dog, "\ntop_speed_mps", 1) + ")\n"},
+      {"TimeGoesBackwards", {{"s.txt", "0 0\n2 1\n1 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:3:1: time must be later than the previous keyframe's 2 s (line 2), got '1'\n"},
+      {"DuplicateSetting", {{"s.txt", "fps 30\nfps 24\n0 0\n1 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:1: duplicate setting 'fps', first set at line 1\n"},
+      {"NoDurationNoKeys", {{"s.txt", "fps 30\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt: the script has no duration and no keyframes, expected 'duration SECONDS' or "
+       "keyframe lines 'TIME SPEED'\n"},
+      {"EmptyScript", {{"s.txt", ""}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt: the script is empty, expected 'duration SECONDS' and/or keyframe lines "
+       "'TIME SPEED'\n"},
+      {"FpsZeroInScript", {{"s.txt", "fps 0\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:5: fps must be greater than 0 and at most 1000, got '0'\n"},
+      {"SizeZeroInScript", {{"s.txt", "size 0x0\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:6: size must be 1 to 16384 pixels on each side, got '0x0'\n"},
+      {"SizeMalformedInScript", {{"s.txt", "size 12xx\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:6: size must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got '12xx'\n"},
+      {"SizeHugeInScript", {{"s.txt", "size 100000x100000\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:6: size must be 1 to 16384 pixels on each side, got '100000x100000'\n"},
+      {"UnknownCamera", {{"s.txt", "camera top\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:8: camera must be follow, fixed or three-quarter, got 'top'\n"},
+      {"UnknownFormat", {{"s.txt", "format jpg\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:8: format must be png or exr, got 'jpg'\n"},
+      {"BadHud", {{"s.txt", "hud maybe\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:5: hud must be on or off, got 'maybe'\n"},
+      {"UnknownSegment", {{"s.txt", "0 0 wobble\n1 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:5: unexpected 'wobble' after the keyframe, expected ease, hold, linear or "
+       "the end of the line\n"},
+      {"WordAfterSegment", {{"s.txt", "0 0 ease extra\n1 1\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:10: unexpected 'extra' after the keyframe, expected the end of the line or a "
+       "'#' comment\n"},
+      {"LineTooLong", {{"s.txt", "0 0 " + std::string(100000, 'a') + "\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:4097: line is longer than the 4096-byte limit\n"},
+      // --- the script file itself ---------------------------------------
+      {"BinaryScript", {{"s.txt", std::string("0 0\n\0\x01", 6)}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:1: this is a binary file (it contains a NUL byte), expected a text file\n"},
+      {"NonUtf8Script", {{"s.txt", "0 0\n1 \xff\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:3: invalid UTF-8 byte 0xFF, expected a UTF-8 text file\n"},
+      {"FolderAsScript", {{"s.txt/keep", ""}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt: is a folder, expected a text file\n"},
+      {"MissingScript", {}, {"render", "@/nope.txt"}, 2, "@/nope.txt: no such file\n"},
+      // --- options --------------------------------------------------------
+      {"FpsZeroOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--fps", "0"}, 2,
+       "--fps: 0 is not a frame rate; expected a number above 0 and at most 1000\n"},
+      {"FpsNanOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--fps", "nan"}, 2,
+       "--fps: nan is not a frame rate; expected a number above 0 and at most 1000\n"},
+      {"SizeZeroOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--size", "0x0"}, 2,
+       "--size: '0x0" + size_msg},
+      {"SizeMalformedOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--size", "12xx"}, 2,
+       "--size: '12xx" + size_msg},
+      {"SizeHugeOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--size", "100000x100000"}, 2,
+       "--size: '100000x100000" + size_msg},
+      {"FramesReversed", {{"s.txt", kOk}}, {"render", "@/s.txt", "--frames", "20-10"}, 2,
+       "--frames:1:1: range 20-10 is reversed, expected FIRST-LAST with FIRST <= LAST\n"},
+      {"FramesEmpty", {{"s.txt", kOk}}, {"render", "@/s.txt", "--frames", ""}, 2,
+       "--frames:1:1: expected frames such as '0-99', '0-99x10' or '0,5,9', got nothing\n"},
+      {"FramesUnfinished", {{"s.txt", kOk}}, {"render", "@/s.txt", "--frames", "5-"}, 2,
+       "--frames:1:3: expected a frame number (0 or more), got the end\n"},
+      {"FrameOutsideTheScript", {{"s.txt", kOk}}, {"render", "@/s.txt", "--frames", "40"}, 2,
+       "--frames:1:1: frame 40 is past the last frame 29 (the script has 30 frames, numbered "
+       "from 0)\n"},
+      {"RangeOutsideTheScript", {{"s.txt", kOk}}, {"render", "@/s.txt", "--frames", "3,40-50"}, 2,
+       "--frames:1:3: range 40-50 starts past the last frame 29 (the script has 30 frames, "
+       "numbered from 0)\n"},
+      {"TraceFramesReversed", {{"s.txt", kOk}}, {"trace", "@/s.txt", "-o", "@/t.csv", "--frames", "9-3"}, 2,
+       "--frames:1:1: range 9-3 is reversed, expected FIRST-LAST with FIRST <= LAST\n"},
+      {"OverwriteAndSkipExisting", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--overwrite", "--skip-existing"}, 1,
+       "--skip-existing excludes --overwrite" + usage},
+      {"ThreadsZero", {{"s.txt", kOk}}, {"render", "@/s.txt", "--threads", "0"}, 1,
+       "--threads: Value 0 not in range 1 to 1024" + usage},
+      {"UnknownOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--bogus"}, 1,
+       "The following argument was not expected: --bogus" + usage},
+      {"PatternWithoutFrameNumber", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "@/out/f.png", "--quiet"}, 2,
+       "--output: output pattern '@/out/f.png' has no frame number but 30 frames are selected; "
+       "expected #### or %04d in the file name\n"},
+      {"PatternExtensionAgainstFormat", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "@/out/f.####.exr", "--format", "png", "--quiet"}, 2,
+       "--output: output pattern '@/out/f.####.exr' ends in .exr but the format is png; "
+       "expected a pattern ending in .png\n"},
+      // --- the dog definition ---------------------------------------------
+      {"DogValueNotANumber", {{"s.txt", dog_script("d.dog")}, {"d.dog", bad_number}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(bad_number, "swing_s fast", 8) + ": 'swing_s' must be a number, got 'fast'\n"},
+      {"DogValueOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", bad_range}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(bad_range, "\nhumerus_m -0.1", 11) + ": 'humerus_m' must be between 0.001 and 5, got -0.1\n"},
+      {"DogUnknownKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", unknown_key}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(unknown_key, "\nwings", 1) + ": unknown key 'wings' in section '[body]'\n"},
+      {"DogMissingKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", missing_key}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog: section '[gait choice]' needs 'top_speed_mps'\n"},
+      {"DogFileMissing", {{"s.txt", dog_script("d.dog")}}, {"render", "@/s.txt"}, 2,
+       "@/d.dog: no such file\n"},
+      {"DogFileBinary", {{"s.txt", dog_script("d.dog")}, {"d.dog", std::string("[body]\n\0", 8)}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:2:1: this is a binary file (it contains a NUL byte), expected a text file\n"},
+      {"DogCurvesFileMissing", {{"s.txt", dog_script("d.dog")}, {"d.dog", missing_cycles}},
+       {"render", "@/s.txt"}, 2, "@/nope.txt: no such file\n"},
+      // --- the output place -------------------------------------------------
+      {"OutputFolderIsAFile", {{"s.txt", kOk}, {"out", "a file"}}, {"render", "@/s.txt"}, 3,
+       "dogwalk: output folder @/out is not a folder\n"},
+      {"OutputFolderCannotBeCreated", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "/proc/dogwalk-test/f.####.png", "--quiet"}, 3,
+       "dogwalk: cannot create output folder /proc/dogwalk-test: No such file or directory\n"},
+      {"ExistingFrameRefused", {{"s.txt", kOk}, {"out/f.0004.png", "old"}, {"out/f.0007.png", "old"}},
+       {"render", "@/s.txt", "--frames", "0-9"}, 3,
+       "dogwalk: @/out/f.0004.png already exists (and 1 more of the selected frames); pass "
+       "--overwrite to replace existing frames or --skip-existing to keep them\n"},
+  };
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, IsRefusedWithItsMessageAndWritesNothing) {
+  const BadInput& c = GetParam();
+  TempDir dir;
+  const std::string d = dir.path().string();
+  for (const auto& [name, bytes] : c.files) dir.Write(name, bytes);
+  const std::vector<std::string> before = Listing(dir.path());
+  std::vector<std::string> args;
+  for (const std::string& a : c.args) args.push_back(Expand(a, d));
+  const bool has_output = std::find(args.begin(), args.end(), "--output") != args.end();
+  if (args[0] == "render" && !has_output) args.insert(args.end(), {"--output", d + "/out/f.####.png", "--quiet"});
+  const RunResult r = RunDogwalk(args);
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+  EXPECT_EQ(r.err, Expand(c.err, d));
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(Listing(dir.path()), before) << "something was written";
+  for (const auto& [name, bytes] : c.files) EXPECT_EQ(ReadAll(dir.path() / name), bytes) << name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputTest, ::testing::ValuesIn(Catalogue()),
+                         [](const auto& info) { return info.param.name; });
+
+bool RunningAsRoot() { return geteuid() == 0; }
+
+// Permission cases: root reads and writes whatever the mode says, so they can
+// only be tested as another user; under root they are skipped, saying why.
+TEST(BadInputPermissionsTest, UnreadableScript) {
+  if (RunningAsRoot()) GTEST_SKIP() << "running as root, where chmod 000 does not stop reading";
+  TempDir dir;
+  const std::string script = dir.Write("s.txt", kOk);
+  ASSERT_EQ(chmod(script.c_str(), 0), 0);
+  const RunResult r = RunDogwalk({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, script + ": cannot read the file: Permission denied\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(BadInputPermissionsTest, UnwritableOutputFolder) {
+  if (RunningAsRoot()) GTEST_SKIP() << "running as root, where chmod 555 does not stop writing";
+  TempDir dir;
+  const std::string script = dir.Write("s.txt", kOk);
+  fs::create_directories(dir.path() / "out");
+  ASSERT_EQ(chmod((dir.path() / "out").c_str(), 0555), 0);
+  const RunResult r = RunDogwalk({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "dogwalk: output folder " + dir.path().string() +
+                       "/out is not writable: Permission denied\n");
+  EXPECT_TRUE(fs::is_empty(dir.path() / "out"));
+}
+
+// A full disk: frames that fit are kept whole, the one that does not fit is
+// not left behind under its name or as a temporary, and the exit code is 3.
+void ExpectOnlyCompleteFrames(const fs::path& folder, const std::string& ext) {
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_NE(name[0], '.') << "temporary left behind: " << name;
+    EXPECT_EQ(e.path().extension(), ext) << name;
+    const std::string bytes = ReadAll(e.path());
+    if (ext == ".png") {
+      ASSERT_GE(bytes.size(), 12u) << name;
+      EXPECT_EQ(bytes.substr(bytes.size() - 8, 4), "IEND") << name << " is truncated";
+    }
+  }
+}
+
+TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
+  TempDir dir;
+  const fs::path mnt = dir.path() / "small";
+  fs::create_directories(mnt);
+  if (mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno)
+                 << "); FileSizeLimit covers a full disk";
+  }
+  for (const std::string ext : {".png", ".exr"}) {
+    const std::string script = dir.Write("s.txt", kOk);
+    const fs::path out = mnt / ext.substr(1);
+    const RunResult r = RunDogwalk({"render", script, "--size", "640x360", "--threads", "1",
+                                    "--quiet", "--output", (out / ("f.####" + ext)).string()});
+    EXPECT_EQ(r.exit_code, 3) << ext << r.err;
+    EXPECT_EQ(r.err.rfind("dogwalk: cannot write " + out.string() + "/f.", 0), 0u) << r.err;
+    EXPECT_EQ(r.out, "");
+    ExpectOnlyCompleteFrames(out, ext);
+    fs::remove_all(out);
+  }
+  umount(mnt.c_str());
+}
+
+TEST(BadInputDiskTest, FileSizeLimitFailsWithExit3AndLeavesNothing) {
+  // RLIMIT_FSIZE set in the child (by the shell's ulimit, with SIGXFSZ ignored
+  // so that write() fails with EFBIG): every frame is larger than the limit.
+  TempDir dir;
+  const std::string script = dir.Write("s.txt", kOk);
+  for (const std::string ext : {".png", ".exr"}) {
+    const fs::path out = dir.path() / ext.substr(1);
+    const RunResult r = RunProgram(
+        "/bin/sh", {"-c", "ulimit -f 2 && trap '' XFSZ && exec \"$@\"", "sh", DOGWALK_BINARY,
+                    "render", script, "--size", "640x360", "--threads", "2", "--quiet",
+                    "--frames", "0-3", "--output", (out / ("f.####" + ext)).string()});
+    EXPECT_EQ(r.exit_code, 3) << ext << r.err;
+    EXPECT_EQ(r.err.rfind("dogwalk: cannot write " + out.string() + "/f.000", 0), 0u) << r.err;
+    EXPECT_TRUE(fs::is_empty(out)) << ext;
+  }
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
