@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/text.h"
@@ -76,6 +77,12 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
   RenderJobResult result;
   result.skipped = static_cast<long long>(options.frames.size() - todo.size());
   if (!todo.empty()) PrepareOutputFolder(pattern.Format(todo.front()));
+  {
+    // Temporaries of these frames left by a killed render (docs/robustness.md).
+    std::vector<std::string> paths;
+    for (long long f : todo) paths.push_back(pattern.Format(f));
+    RemoveStaleTemporaries(paths);
+  }
   FrameStyle style = DefaultStyle(options.height_px);
   if (options.line_width_px > 0) {
     style.line_width_px = options.line_width_px;

@@ -1,11 +1,15 @@
 #include "dogwalk/common/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -19,6 +23,39 @@ std::string TempPathBeside(const std::string& path) {
   const std::string name = fmt::format(".{}.tmp-{}-{}", p.filename().string(),
                                        static_cast<long>(getpid()), counter++);
   return (p.parent_path() / name).string();
+}
+
+int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
+  namespace fs = std::filesystem;
+  std::map<fs::path, std::set<std::string>> names_by_folder;
+  for (const std::string& path : paths) {
+    const fs::path p(path);
+    names_by_folder[p.parent_path()].insert(p.filename().string());
+  }
+  int removed = 0;
+  for (const auto& [folder, names] : names_by_folder) {
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec);
+         !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      const std::string entry = it->path().filename().string();
+      // .<name>.tmp-<pid>-<n>
+      const size_t tmp = entry.rfind(".tmp-");
+      if (entry.size() < 2 || entry[0] != '.' || tmp == std::string::npos || tmp < 1) continue;
+      if (!names.count(entry.substr(1, tmp - 1))) continue;
+      const std::string rest = entry.substr(tmp + 5);
+      const size_t dash = rest.find('-');
+      if (dash == 0 || dash == std::string::npos ||
+          rest.find_first_not_of("0123456789-") != std::string::npos) {
+        continue;
+      }
+      const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+      if (pid <= 0 || pid == static_cast<long>(getpid())) continue;
+      if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or unknown
+      std::error_code remove_ec;
+      if (fs::remove(it->path(), remove_ec)) ++removed;
+    }
+  }
+  return removed;
 }
 
 void CommitTempFile(const std::string& temp_path, const std::string& path) {

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace dogwalk {
 
@@ -13,6 +14,14 @@ std::string TempPathBeside(const std::string& path);
 // Renames `temp_path` to `path`; on failure removes the temp file and throws
 // OutputError naming `path`.
 void CommitTempFile(const std::string& temp_path, const std::string& path);
+
+// Removes temporaries left beside `paths` by a process that no longer runs
+// (killed with SIGKILL, or the machine went down): files named
+// .<file name>.tmp-<pid>-<n> for one of the paths, whose <pid> is not a live
+// process on this machine. Only the given paths' temporaries are touched, so
+// renders of other frames into the same folder are left alone. Returns how
+// many were removed.
+int RemoveStaleTemporaries(const std::vector<std::string>& paths);
 
 // A text output file: write to stream(), then Commit(). Destroyed without a
 // Commit(), it removes the temporary file. Throws OutputError when the

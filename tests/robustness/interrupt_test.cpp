@@ -1,0 +1,201 @@
+// Interrupted renders (docs/robustness.md): SIGINT and SIGTERM stop the render
+// between frames with exit 130 / 143, leaving only whole frames and no
+// temporaries; SIGKILL leaves no truncated frame under a frame's name; and
+// `--skip-existing` then completes the sequence with bytes identical to an
+// uninterrupted render.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_binary.h"
+
+namespace dogwalk::testing {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// name -> bytes of every file in a folder (hidden ones included).
+std::map<std::string, std::string> Contents(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(folder)) return files;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    files[e.path().filename().string()] = ReadAll(e.path());
+  }
+  return files;
+}
+
+int CountFrames(const fs::path& folder) {
+  int n = 0;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    if (it->path().filename().string()[0] != '.') ++n;
+  }
+  return n;
+}
+
+// The render every case is compared with: 60 frames, large enough (1280x720)
+// that a render with one thread is still running when the signal comes.
+const std::string kScript = "duration 4\n0 0\n2 2\n4 5\n";
+const std::vector<std::string> kRenderArgs = {"--frames", "0-59", "--quiet"};
+
+class InterruptTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    script_ = dir_->Write("run.txt", kScript);
+    std::vector<std::string> args = {"render", script_, "--output", Pattern("ref"), "--threads", "2"};
+    args.insert(args.end(), kRenderArgs.begin(), kRenderArgs.end());
+    const RunResult r = RunDogwalk(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    reference_ = new std::map<std::string, std::string>(Contents(dir_->path() / "ref"));
+  }
+  static void TearDownTestSuite() {
+    delete reference_;
+    delete dir_;
+  }
+  static std::string Pattern(const std::string& folder) {
+    return (dir_->path() / folder / "run.####.png").string();
+  }
+
+  // Starts a one-thread render into `folder`, waits until it has written two
+  // frames, sends `sig` and returns the exit code (128 + signal if killed),
+  // the seconds from the signal to the exit, and stderr.
+  struct Stopped {
+    int exit_code = -1;
+    double stop_s = 0;
+    std::string err;
+  };
+  static Stopped RenderAndSignal(const std::string& folder, int sig) {
+    const std::string err_path = (dir_->path() / (folder + ".err")).string();
+    std::vector<std::string> args = {DOGWALK_BINARY, "render", script_, "--output",
+                                     Pattern(folder), "--threads", "1"};
+    args.insert(args.end(), kRenderArgs.begin(), kRenderArgs.end());
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+      FILE* err = std::freopen(err_path.c_str(), "w", stderr);
+      if (err == nullptr) _exit(126);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    Stopped s;
+    if (pid < 0) return s;
+    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    while (CountFrames(dir_->path() / folder) < 2 && Clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const auto sent = Clock::now();
+    kill(pid, sig);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    s.stop_s = std::chrono::duration<double>(Clock::now() - sent).count();
+    s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    s.err = ReadAll(err_path);
+    return s;
+  }
+
+  // Every file in `folder` is a finished frame, byte-identical to the
+  // reference's frame of the same name; returns how many there are.
+  static size_t ExpectOnlyWholeFrames(const std::string& folder) {
+    const auto files = Contents(dir_->path() / folder);
+    for (const auto& [name, bytes] : files) {
+      const auto ref = reference_->find(name);
+      if (ref == reference_->end()) {
+        ADD_FAILURE() << "unexpected file " << name << " (" << bytes.size() << " bytes)";
+        continue;
+      }
+      EXPECT_TRUE(bytes == ref->second) << name << " differs from the uninterrupted render ("
+                                        << bytes.size() << " vs " << ref->second.size() << " bytes)";
+    }
+    return files.size();
+  }
+
+  static void ExpectResumeCompletes(const std::string& folder) {
+    std::vector<std::string> args = {"render", script_, "--output", Pattern(folder), "--skip-existing"};
+    args.insert(args.end(), kRenderArgs.begin(), kRenderArgs.end());
+    const RunResult r = RunDogwalk(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(Contents(dir_->path() / folder) == *reference_)
+        << "the resumed render differs from the uninterrupted one";
+  }
+
+  static TempDir* dir_;
+  static std::string script_;
+  static std::map<std::string, std::string>* reference_;
+};
+
+TempDir* InterruptTest::dir_ = nullptr;
+std::string InterruptTest::script_;
+std::map<std::string, std::string>* InterruptTest::reference_ = nullptr;
+
+TEST_F(InterruptTest, ReferenceHasEveryFrame) { EXPECT_EQ(reference_->size(), 60u); }
+
+TEST_F(InterruptTest, SigintStopsWith130AndLeavesOnlyWholeFrames) {
+  const Stopped s = RenderAndSignal("int", SIGINT);
+  EXPECT_EQ(s.exit_code, 130) << s.err;
+  const size_t kept = ExpectOnlyWholeFrames("int");
+  EXPECT_GE(kept, 2u);
+  EXPECT_LT(kept, 60u) << "the render was not stopped";
+  EXPECT_EQ(s.err, "\ndogwalk: interrupted by SIGINT; " + std::to_string(kept) +
+                       " frames written, none partial (resume with --skip-existing)\n");
+  // A stop between frames takes at most about one frame; 20 s means a hang.
+  EXPECT_LT(s.stop_s, 20.0);
+  std::printf("SIGINT: stopped %.3f s after the signal with %zu frames\n", s.stop_s, kept);
+  ExpectResumeCompletes("int");
+}
+
+TEST_F(InterruptTest, SigtermStopsWith143AndLeavesOnlyWholeFrames) {
+  const Stopped s = RenderAndSignal("term", SIGTERM);
+  EXPECT_EQ(s.exit_code, 143) << s.err;
+  const size_t kept = ExpectOnlyWholeFrames("term");
+  EXPECT_GE(kept, 2u);
+  EXPECT_LT(kept, 60u) << "the render was not stopped";
+  EXPECT_EQ(s.err, "\ndogwalk: interrupted by SIGTERM; " + std::to_string(kept) +
+                       " frames written, none partial (resume with --skip-existing)\n");
+  EXPECT_LT(s.stop_s, 20.0);
+  std::printf("SIGTERM: stopped %.3f s after the signal with %zu frames\n", s.stop_s, kept);
+  ExpectResumeCompletes("term");
+}
+
+TEST_F(InterruptTest, SigkillLeavesNoTruncatedFrameAndSkipExistingResumesToTheSameBytes) {
+  const Stopped s = RenderAndSignal("kill", SIGKILL);
+  EXPECT_EQ(s.exit_code, 128 + SIGKILL);
+  // A frame being encoded when the process died is only a hidden temporary;
+  // every file under a frame's name is whole.
+  size_t frames = 0;
+  for (const auto& [name, bytes] : Contents(dir_->path() / "kill")) {
+    if (name[0] == '.') continue;
+    ++frames;
+    ASSERT_TRUE(reference_->count(name)) << name;
+    EXPECT_TRUE(bytes == reference_->at(name)) << name << " is not the whole frame";
+  }
+  EXPECT_GE(frames, 2u);
+  EXPECT_LT(frames, 60u);
+  ExpectResumeCompletes("kill");
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
