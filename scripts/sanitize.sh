@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds dogwalk and its tests with AddressSanitizer and UndefinedBehaviorSanitizer
+# (CMake option DOGWALK_SANITIZE) in build-asan/ and runs the whole CTest suite
+# under them: the CLI tests run the sanitized dogwalk binary too. Any report
+# (leak, overflow, use after free, undefined behaviour) fails the test it is in.
+#   scripts/sanitize.sh                 build and run every test
+#   scripts/sanitize.sh -R BadInput     extra arguments go to ctest
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${SANITIZE_BUILD_DIR:-build-asan}
+if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDOGWALK_SANITIZE=ON \
+    -DDOGWALK_BUILD_BENCHMARKS=OFF >&2
+fi
+cmake --build "$BUILD" -j "$(nproc)" >&2
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$BUILD" --output-on-failure -j "$(nproc)" --timeout 600 "$@"
