@@ -109,7 +109,10 @@ std::array<double, kLegSegments> LegCurves::AnglesRad(Gait gait, bool fore, bool
   const double f = swing_fraction_[g][l];
   const double phase = stance ? f + (1 - f) * u : f * u;
   const auto& c = curves_[g][l];
-  return {c[0].Value(phase), c[1].Value(phase), c[2].Value(phase)};
+  // The three segments' curves share their knots.
+  double x = phase;
+  const int piece = c[0].Locate(x);
+  return {c[0].ValueInPiece(piece, x), c[1].ValueInPiece(piece, x), c[2].ValueInPiece(piece, x)};
 }
 
 const PiecewiseQuintic& LegCurves::Curve(Gait gait, bool fore, int segment) const {
@@ -134,6 +137,17 @@ std::vector<CurveFitError> MeasureCurveFit(const RawLegCycles& raw) {
         e.wrap_mismatch_deg = c.stance_deg[s][kCycleSamples - 1] - c.swing_deg[s][0];
         CycleKnots(c, s, x, y);
         const int n = static_cast<int>(x.size());
+        {
+          const PiecewiseQuintic full = PiecewiseQuintic::FitPeriodic(x, y, 1.0);
+          const double f = c.swing_s / (c.swing_s + c.stance_s);
+          double sq = 0;
+          for (int i = 0; i < kCycleSamples; ++i) {
+            const double u = i / (kCycleSamples - 1.0);
+            Accumulate(full.Value(f * u) - c.swing_deg[s][i], sq, e.sample_max_deg);
+            Accumulate(full.Value(f + (1 - f) * u) - c.stance_deg[s][i], sq, e.sample_max_deg);
+          }
+          e.sample_rms_deg = std::sqrt(sq / (2 * kCycleSamples));
+        }
         double sw_sq = 0, st_sq = 0;
         int sw_n = 0, st_n = 0;
         for (int k = 0; k < n; ++k) {
