@@ -159,7 +159,7 @@ TEST_F(InterruptTest, SigintStopsWith130AndLeavesOnlyWholeFrames) {
   const size_t kept = ExpectOnlyWholeFrames("int");
   EXPECT_GE(kept, 2u);
   EXPECT_LT(kept, 60u) << "the render was not stopped";
-  EXPECT_EQ(s.err, "\ndogwalk: interrupted by SIGINT; " + std::to_string(kept) +
+  EXPECT_EQ(s.err, "dogwalk: interrupted by SIGINT; " + std::to_string(kept) +
                        " frames written, none partial (resume with --skip-existing)\n");
   // A stop between frames takes at most about one frame; 20 s means a hang.
   EXPECT_LT(s.stop_s, 20.0);
@@ -173,7 +173,7 @@ TEST_F(InterruptTest, SigtermStopsWith143AndLeavesOnlyWholeFrames) {
   const size_t kept = ExpectOnlyWholeFrames("term");
   EXPECT_GE(kept, 2u);
   EXPECT_LT(kept, 60u) << "the render was not stopped";
-  EXPECT_EQ(s.err, "\ndogwalk: interrupted by SIGTERM; " + std::to_string(kept) +
+  EXPECT_EQ(s.err, "dogwalk: interrupted by SIGTERM; " + std::to_string(kept) +
                        " frames written, none partial (resume with --skip-existing)\n");
   EXPECT_LT(s.stop_s, 20.0);
   std::printf("SIGTERM: stopped %.3f s after the signal with %zu frames\n", s.stop_s, kept);
