@@ -318,6 +318,10 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
     GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno)
                  << "); FileSizeLimit covers a full disk";
   }
+  struct Unmount {
+    const fs::path& path;
+    ~Unmount() { umount(path.c_str()); }
+  } unmount{mnt};
   for (const std::string ext : {".png", ".exr"}) {
     const std::string script = dir.Write("s.txt", kOk);
     const fs::path out = mnt / ext.substr(1);
@@ -329,7 +333,6 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
     ExpectOnlyCompleteFrames(out, ext);
     fs::remove_all(out);
   }
-  umount(mnt.c_str());
 }
 
 TEST(BadInputDiskTest, FileSizeLimitFailsWithExit3AndLeavesNothing) {
