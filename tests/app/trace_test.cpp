@@ -124,12 +124,13 @@ TEST(Animation, RefusesASpeedAboveTheDogsTopSpeedAtTheKey) {
   Script s = DemoLikeScript();
   s.keys[7].speed_mps = 9.5;
   s.keys[7].loc = {"mem.txt", 9, 1};
+  s.keys[7].speed_loc = {"mem.txt", 9, 7};
   try {
     Animation::Load(s);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "mem.txt:9:1: speed 9.5 m/s is above the dog's top speed 9 m/s (set at " +
+              "mem.txt:9:7: speed 9.5 m/s is above the dog's top speed 9 m/s (set at " +
                   DefaultDogPath() + ":" +
                   std::to_string(Animation::Load(DemoLikeScript()).timeline().params().top_speed_loc.line) +
                   ")");

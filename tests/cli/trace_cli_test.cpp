@@ -70,7 +70,7 @@ TEST(TraceCli, BadInputLeavesNoFile) {
   const std::string ok = dir.Write("ok.txt", "0 0\n2 9.5\n");
   const auto top = RunDogwalk({"trace", ok, "-o", out});
   EXPECT_EQ(top.exit_code, 2);
-  EXPECT_NE(top.err.find("ok.txt:2:1: speed 9.5 m/s is above the dog's top speed 9 m/s"),
+  EXPECT_NE(top.err.find("ok.txt:2:3: speed 9.5 m/s is above the dog's top speed 9 m/s"),
             std::string::npos)
       << top.err;
   EXPECT_FALSE(std::filesystem::exists(out));

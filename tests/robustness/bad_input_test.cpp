@@ -129,7 +129,7 @@ std::vector<BadInput> Catalogue() {
       {"AbsurdSpeed", {{"s.txt", "0 0\n1 1e400\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:2:3: speed must be at most 20 m/s, got '1e400'\n"},
       {"SpeedAboveTheDogsTopSpeed", {{"s.txt", "0 0\n1 20\n"}}, {"render", "@/s.txt"}, 2,
-       "@/s.txt:2:1: speed 20 m/s is above the dog's top speed 9 m/s (set at "
+       "@/s.txt:2:3: speed 20 m/s is above the dog's top speed 9 m/s (set at "
        "%SRC%/scenes/dogs/default.dog:" + LineOf(dog, "\ntop_speed_mps", 1) + ")\n"},
       {"TimeGoesBackwards", {{"s.txt", "0 0\n2 1\n1 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:3:1: time must be later than the previous keyframe's 2 s (line 2), got '1'\n"},
@@ -225,7 +225,7 @@ std::vector<BadInput> Catalogue() {
        {"render", "@/s.txt"}, 2,
        "@/d.dog: section '[gait choice]' needs 'top_speed_mps'\n"},
       {"DogFileMissing", {{"s.txt", dog_script("d.dog")}}, {"render", "@/s.txt"}, 2,
-       "@/d.dog: no such file\n"},
+       "@/s.txt:1:5: cannot read the dog definition: @/d.dog: no such file\n"},
       {"DogFileBinary", {{"s.txt", dog_script("d.dog")}, {"d.dog", std::string("[body]\n\0", 8)}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:2:1: this is a binary file (it contains a NUL byte), expected a text file\n"},

@@ -9,10 +9,27 @@ namespace dogwalk {
 
 std::string DefaultDogPath() { return DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"; }
 
+namespace {
+
+// Reads the dog definition. A dog the script names but that cannot be read is
+// reported at the script's `dog` line, so the user sees which line to fix.
+DogFile LoadDogFile(const Script& script, const std::string& dog_path) {
+  try {
+    return DogFile::Load(dog_path);
+  } catch (const InputError& e) {
+    const Diagnostic& first = e.diagnostics().front();
+    if (!script.dog_path.set || first.loc.line > 0) throw;
+    throw InputError(script.dog_path.loc,
+                     fmt::format("cannot read the dog definition: {}", first.Format()));
+  }
+}
+
+}  // namespace
+
 Animation Animation::Load(Script script) {
   // The parser stores `dog FILE` already joined with the script's folder.
   const std::string dog_path = script.dog_path.set ? script.dog_path.value : DefaultDogPath();
-  const DogFile dog = DogFile::Load(dog_path);
+  const DogFile dog = LoadDogFile(script, dog_path);
   DiagnosticList errors;
   const GaitParams gait = LoadGaitParams(dog, errors);
   DogModel body = DogModel::Load(dog, errors);
@@ -21,7 +38,7 @@ Animation Animation::Load(Script script) {
   errors.ThrowIfAny();
   for (const SpeedKey& key : script.keys) {
     if (key.speed_mps > gait.top_speed_mps) {
-      errors.Add(key.loc, fmt::format("speed {} m/s is above the dog's top speed {} m/s (set "
+      errors.Add(key.speed_loc, fmt::format("speed {} m/s is above the dog's top speed {} m/s (set "
                                       "at {}:{})",
                                       key.speed_mps, gait.top_speed_mps, gait.top_speed_loc.file,
                                       gait.top_speed_loc.line));

@@ -360,7 +360,9 @@ class Parser {
       }
       ExpectEnd(words, "the keyframe");
     }
-    if (ok && speed_ok) script_.keys.push_back({time_s, speed_mps, segment, loc});
+    if (ok && speed_ok) {
+      script_.keys.push_back({time_s, speed_mps, segment, loc, {loc.file, loc.line, speed_word.column}});
+    }
   }
 
   void ParseSetting(const Word& name, LineWords& words) {

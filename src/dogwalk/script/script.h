@@ -22,7 +22,8 @@ struct SpeedKey {
   double time_s = 0;     // >= 0, strictly increasing along the script
   double speed_mps = 0;  // 0 .. the dog's top speed
   Segment to_next = Segment::kLinear;
-  FileLoc loc;           // where the key was written
+  FileLoc loc;           // where the key was written (its time)
+  FileLoc speed_loc{};   // where its speed was written
 };
 
 enum class CameraKind { kFollow, kFixed, kThreeQuarter };
