@@ -165,10 +165,19 @@ int RunRender(const RenderArgs& args) {
   }
   const char* format_ext = format == ImageFormat::kExr ? "exr" : "png";
   if (pattern_text.empty()) pattern_text = DefaultPattern(args.script_path, format_ext);
-  if ((ext == "png" || ext == "exr") && ext != format_ext) {
-    throw InputError(pattern_loc, fmt::format("output pattern '{}' ends in .{} but the format "
-                                              "is {}; expected a pattern ending in .{}",
-                                              pattern_text, ext, format_ext, format_ext));
+  if (ext == "png" || ext == "exr") {
+    if (ext != format_ext) {
+      throw InputError(pattern_loc, fmt::format("output pattern '{}' ends in .{} but the format "
+                                                "is {}; expected a pattern ending in .{}",
+                                                pattern_text, ext, format_ext, format_ext));
+    }
+  } else if (!ext.empty() || args.output || script.output_pattern.set) {
+    // Other names would hold PNG or EXR bytes under a misleading extension.
+    throw InputError(pattern_loc,
+                     fmt::format("output pattern '{}' {}; expected a pattern ending in .{} "
+                                 "(dogwalk writes .png and .exr frames)",
+                                 pattern_text, ext.empty() ? "has no extension" : "ends in ." + ext,
+                                 format_ext));
   }
 
   const Animation animation = Animation::Load(std::move(script));

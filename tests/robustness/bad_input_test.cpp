@@ -211,6 +211,14 @@ std::vector<BadInput> Catalogue() {
        {"render", "@/s.txt", "--output", "@/out/f.####.exr", "--format", "png", "--quiet"}, 2,
        "--output: output pattern '@/out/f.####.exr' ends in .exr but the format is png; "
        "expected a pattern ending in .png\n"},
+      {"PatternExtensionNotAnImageFormat", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "@/out/f.####.jpg", "--quiet"}, 2,
+       "--output: output pattern '@/out/f.####.jpg' ends in .jpg; expected a pattern ending in "
+       ".png (dogwalk writes .png and .exr frames)\n"},
+      {"PatternWithoutExtension", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "@/out/f.####", "--format", "exr", "--quiet"}, 2,
+       "--output: output pattern '@/out/f.####' has no extension; expected a pattern ending in "
+       ".exr (dogwalk writes .png and .exr frames)\n"},
       // --- the dog definition ---------------------------------------------
       {"DogValueNotANumber", {{"s.txt", dog_script("d.dog")}, {"d.dog", bad_number}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
