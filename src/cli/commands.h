@@ -17,7 +17,5 @@ void AddTraceCommand(CLI::App& app, CommandRunner& run);
 void AddDiagramCommand(CLI::App& app, CommandRunner& run);
 void AddExportCommand(CLI::App& app, CommandRunner& run);
 
-// Prints "dogwalk: <subcommand> is not built yet" and returns kExitNotBuilt.
-int NotBuiltYet(const char* subcommand);
 
 }  // namespace dogwalk

@@ -8,7 +8,6 @@ enum ExitCode : int {
   kExitUsage = 1,        // bad command line
   kExitInput = 2,        // bad input: script, dog definition, frame range
   kExitOutput = 3,       // output could not be written
-  kExitNotBuilt = 4,     // subcommand not available in this build
   kExitInternal = 70,    // a bug: please report it
   kExitInterrupted = 130 // SIGINT (SIGTERM gives 143)
 };

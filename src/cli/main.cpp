@@ -11,11 +11,6 @@
 
 namespace dogwalk {
 
-int NotBuiltYet(const char* subcommand) {
-  fmt::print(stderr, "dogwalk: '{}' is not built yet in this version\n", subcommand);
-  return kExitNotBuilt;
-}
-
 namespace {
 
 int Main(int argc, char** argv) {
@@ -24,7 +19,7 @@ int Main(int argc, char** argv) {
                "dogwalk"};
   app.set_version_flag("--version", std::string("dogwalk ") + DOGWALK_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok, 1 usage, 2 bad input, 3 output failure, 4 not built, "
+  app.footer("Exit codes: 0 ok, 1 usage, 2 bad input, 3 output failure, "
              "130/143 interrupted.\nRun 'dogwalk COMMAND --help' for a command's options.");
   CommandRunner run;
   AddRenderCommand(app, run);

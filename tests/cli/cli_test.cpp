@@ -51,23 +51,5 @@ TEST(CliTest, UsageErrorsExitOne) {
   EXPECT_EQ(r.out, "");
 }
 
-// A subcommand whose help still says "(not built yet)" must say so when run
-// and exit 4, whatever its arguments; once built, its own tests take over.
-TEST(CliTest, StubsSayNotBuiltYet) {
-  const std::string help = RunDogwalk({"--help"}).out;
-  for (const char* name : {"render", "trace", "diagram", "export"}) {
-    const size_t line = help.find(std::string("\n  ") + name + " ");
-    ASSERT_NE(line, std::string::npos) << name;
-    if (help.substr(line, help.find('\n', line + 1) - line).find("(not built yet)") ==
-        std::string::npos) {
-      continue;
-    }
-    const RunResult r = RunDogwalk({name, "scenes/demo.txt", "--frames", "0-3"});
-    EXPECT_EQ(r.exit_code, 4) << name;
-    EXPECT_EQ(r.out, "") << name;
-    EXPECT_EQ(r.err, std::string("dogwalk: '") + name + "' is not built yet in this version\n");
-  }
-}
-
 }  // namespace
 }  // namespace dogwalk::testing
