@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# Whole-process benchmark of `dogwalk render` against the targets of issue 6
+# (docs/performance.md). Renders scenes/bench.txt (600 frames, 1280x720) and
+# compares, on the same frames and thread count:
+#   PNG  dogwalk render  vs  build/png_floor (libpng level 1, no filter, encode only)
+#                        vs  build/cairo_baseline (Cairo drawing + cairo_surface_write_to_png)
+#   EXR  dogwalk render --format exr  vs  build/exr_floor (OIIO writing the same buffers)
+# then 1 vs 2 threads, peak RSS of a 1-minute and a 60-minute script (same
+# 300 frames) at 1280x720 and 1920x1080, gait and pose evaluation speed, and
+# the PNG compression levels. Figures are printed, never asserted.
+#   scripts/bench-render.sh                 # everything, best of 3 runs each
+#   REPEAT=5 THREADS=2 scripts/bench-render.sh
+#   SECTIONS="png exr" scripts/bench-render.sh   # png exr scaling memory eval compression
+# Take figures on a quiet machine: the load average is printed next to each.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+BUILD=${BUILD_DIR:-build}
+OUT=${BENCH_DIR:-$BUILD/bench}
+THREADS=${THREADS:-$(nproc)}
+REPEAT=${REPEAT:-3}
+SECTIONS=${SECTIONS:-"png exr scaling memory eval compression"}
+SCENE=scenes/bench.txt
+DW=$BUILD/dogwalk
+for tool in dogwalk png_floor cairo_baseline exr_floor pose_bench gait_bench; do
+  [ -x "$BUILD/$tool" ] || { echo "bench-render: $BUILD/$tool missing; build first (scripts/setup.sh)" >&2; exit 1; }
+done
+[ -x /usr/bin/time ] || { echo "bench-render: /usr/bin/time missing (Debian package 'time'; scripts/setup.sh installs it)" >&2; exit 1; }
+mkdir -p "$OUT"
+
+load() { cut -d' ' -f1 /proc/loadavg; }
+now() { date +%s.%N; }
+# best_wall_s CMD...: the shortest wall time of REPEAT runs, in seconds.
+best_wall_s() {
+  local best="" t0 t1
+  for _ in $(seq "$REPEAT"); do
+    t0=$(now); "$@" >/dev/null; t1=$(now)
+    best=$(awk -v a="$t0" -v b="$t1" -v best="$best" 'BEGIN { d = b - a; if (best == "" || d < best) best = d; printf "%.4f", best }')
+  done
+  echo "$best"
+}
+# best_field KEY CMD...: the smallest KEY=value printed by REPEAT runs of a baseline tool.
+best_field() {
+  local key=$1 best="" v
+  shift
+  for _ in $(seq "$REPEAT"); do
+    v=$("$@" | tr ' ' '\n' | sed -n "s/^$key=//p")
+    best=$(awk -v v="$v" -v best="$best" 'BEGIN { if (best == "" || v < best) best = v; printf "%.3f", best }')
+  done
+  echo "$best"
+}
+field() { tr ' ' '\n' | sed -n "s/^$1=//p"; }
+ms_per_frame() { awk -v s="$1" -v n="$2" 'BEGIN { printf "%.3f", 1000 * s / n }'; }
+# verdict VALUE OP TARGET: "ok" or "MISSED" (printed, not asserted).
+verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == "<=") ? v <= t : v >= t; print ok ? "ok" : "MISSED" }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
+line() { printf '%-44s %s\n' "$1" "$2"; }
+
+FRAMES=$("$DW" check "$SCENE" | awk '$1 == "frames" { print $2 }')
+echo "== dogwalk bench-render  $(date -u '+%Y-%m-%d %H:%M UTC')  commit $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "scene: $SCENE, $FRAMES frames at 1280x720; threads $THREADS; best of $REPEAT runs"
+
+render_png() { "$DW" render "$SCENE" --output "$OUT/png/bench.####.png" --overwrite --quiet --threads "$1" "${@:2}"; }
+
+if [[ " $SECTIONS " == *" png "* ]]; then
+  echo; echo "== PNG 1280x720 (ms per frame of wall time)"
+  rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo"
+  render_png "$THREADS"   # warm: creates the files, so later runs replace them like the floor does
+  l=$(load); s=$(best_wall_s render_png "$THREADS"); render_ms=$(ms_per_frame "$s" "$FRAMES")
+  line "dogwalk render (whole process)" "$render_ms ms  (load $l)"
+  l=$(load); floor_ms=$(best_field ms_per_frame "$BUILD/png_floor" --input "$OUT/png" --output "$OUT/png-floor" --threads "$THREADS" --level 1)
+  line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (load $l)"
+  l=$(load); cairo_out=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS")
+  cairo_ms=$(echo "$cairo_out" | field ms_per_frame)
+  for _ in $(seq 2 "$REPEAT"); do
+    v=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS" | field ms_per_frame)
+    cairo_ms=$(awk -v v="$v" -v b="$cairo_ms" 'BEGIN { printf "%.3f", v < b ? v : b }')
+  done
+  line "cairo_baseline (draw + write_to_png)" "$cairo_ms ms  (draw alone $(echo "$cairo_out" | field draw_ms_per_frame) ms of thread time; load $l)"
+  r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
+  r=$(ratio "$cairo_ms" "$render_ms"); line "cairo / render (speed-up)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
+  line "bytes per frame: dogwalk / floor / cairo" "$(( $(du -cb "$OUT"/png/*.png | tail -1 | cut -f1) / FRAMES )) / $(( $(du -cb "$OUT"/png-floor/*.png | tail -1 | cut -f1) / FRAMES )) / $(( $(du -cb "$OUT"/cairo/*.png | tail -1 | cut -f1) / FRAMES ))"
+fi
+
+if [[ " $SECTIONS " == *" exr "* ]]; then
+  echo; echo "== EXR 1280x720, half RGBA + Z, zip (ms per frame of wall time)"
+  rm -rf "$OUT/exr" "$OUT/exr-floor"
+  render_exr() { "$DW" render "$SCENE" --format exr --output "$OUT/exr/bench.####.exr" --overwrite --quiet --threads "$THREADS"; }
+  render_exr
+  l=$(load); s=$(best_wall_s render_exr); exr_ms=$(ms_per_frame "$s" "$FRAMES")
+  line "dogwalk render --format exr" "$exr_ms ms  (load $l)"
+  l=$(load); exr_floor_ms=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads 0 --oiio-threads 1)
+  line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (load $l)"
+  r=$(ratio "$exr_ms" "$exr_floor_ms"); line "render / OIIO alone" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
+fi
+
+if [[ " $SECTIONS " == *" scaling "* ]]; then
+  echo; echo "== Scaling (PNG 1280x720, whole process)"
+  l=$(load); s1=$(best_wall_s render_png 1); s2=$(best_wall_s render_png 2)
+  line "1 thread" "$(ms_per_frame "$s1" "$FRAMES") ms per frame  (load $l)"
+  line "2 threads" "$(ms_per_frame "$s2" "$FRAMES") ms per frame"
+  r=$(ratio "$s1" "$s2"); line "speed-up 2 threads / 1" "$r   target >= 1.8   $(verdict "$r" '>=' 1.8)"
+fi
+
+if [[ " $SECTIONS " == *" memory "* ]]; then
+  echo; echo "== Peak resident memory (the same 300 frames of a 1-minute and a 60-minute script)"
+  rss_mb() {  # rss_mb NAME ARGS...: runs dogwalk render under /usr/bin/time -v, prints MB
+    local name=$1; shift
+    rm -rf "$OUT/mem-$name"
+    /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames 0-299 --quiet --threads "$THREADS" >/dev/null
+    awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-$name.time"
+  }
+  for size in 1280x720 1920x1080; do
+    for fmt in png exr; do
+      l=$(load)
+      a=$(rss_mb "1min-$size-$fmt" scenes/bench-1min.txt --size "$size" --format "$fmt" --output "$OUT/mem-1min-$size-$fmt/m.####.$fmt")
+      b=$(rss_mb "60min-$size-$fmt" scenes/bench-60min.txt --size "$size" --format "$fmt" --output "$OUT/mem-60min-$size-$fmt/m.####.$fmt")
+      g=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.1f", 100 * (b - a) / a }')
+      line "$size $fmt: 1 min / 60 min" "$a MB / $b MB  (+$g %, target within 10 %: $(verdict "${g#-}" '<=' 10))  (load $l)"
+      if [ "$size" = 1920x1080 ]; then
+        line "$size $fmt: peak of both" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }') MB  target < 200 MB  $(verdict "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')" '<=' 200)"
+      fi
+    done
+  done
+fi
+
+if [[ " $SECTIONS " == *" eval "* ]]; then
+  echo; echo "== Evaluation (one core; Google Benchmark items_per_second)"
+  ips() { "$@" --benchmark_format=csv 2>/dev/null | awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "items_per_second") c = i } NR > 1 { printf "%.0f", $c }'; }
+  l=$(load)
+  pose=$(ips "$BUILD/pose_bench" --benchmark_filter='BM_PoseEvaluate$' --benchmark_min_time=0.5)
+  gait=$(ips "$BUILD/gait_bench" --benchmark_filter='BM_GaitAt/3600$' --benchmark_min_time=0.5)
+  line "pose (gait lookup, curves, IK, trunk, FK)" "$pose frames/s   target >= 200000  $(verdict "$pose" '>=' 200000)  (load $l)"
+  line "gait alone (GaitTimeline::At, 1 h script)" "$gait frames/s   target >= 200000  $(verdict "$gait" '>=' 200000)"
+fi
+
+if [[ " $SECTIONS " == *" compression "* ]]; then
+  echo; echo "== PNG compression (--png-compression; frames 0-149, $THREADS threads, whole process)"
+  printf '%-8s %14s %16s %14s\n' level "ms per frame" "bytes per frame" "vs level 1"
+  base=""
+  for level in 0 1 3 6 9; do
+    rm -rf "$OUT/level-$level"
+    run_level() { "$DW" render "$SCENE" --frames 0-149 --png-compression "$level" --output "$OUT/level-$level/c.####.png" --overwrite --quiet --threads "$THREADS"; }
+    s=$(best_wall_s run_level)
+    bytes=$(( $(du -cb "$OUT/level-$level"/*.png | tail -1 | cut -f1) / 150 ))
+    [ -n "$base" ] || [ "$level" != 1 ] || base=$bytes
+    printf '%-8s %14s %16s %14s\n' "$level" "$(ms_per_frame "$s" 150)" "$bytes" "(load $(load))"
+  done
+fi
+echo; echo "load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
