@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -28,6 +30,64 @@ std::string TempPathFor(const std::string& path) {
   const std::string name = fmt::format(".{}.tmp-{}-{}", p.filename().string(), ::getpid(),
                                        counter.fetch_add(1));
   return (p.parent_path() / name).string();
+}
+
+// Only the pixels in each row's drawn runs (Image::ForEachDrawnRun) are
+// converted; the rest of the row is a copy of the background converted once,
+// which is the same bytes (those pixels hold exactly the background), at a
+// fraction of the cost.
+void ToSrgb8Rgb(const Image& image, std::vector<uint8_t>& out, std::vector<uint8_t>& background_row) {
+  const int w = image.width(), h = image.height();
+  const size_t stride = static_cast<size_t>(w) * 3;
+  out.resize(stride * h);
+  const Rgba bg = image.background();
+  const uint8_t code[3] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b)};
+  background_row.resize(stride);
+  for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
+  const std::span<const float> rgba = image.rgba();
+  for (int y = 0; y < h; ++y) {
+    uint8_t* row = out.data() + y * stride;
+    int done = 0;  // pixels of the row written so far
+    image.ForEachDrawnRun(y, [&](RowSpan s) {
+      std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(s.begin_px - done) * 3);
+      const size_t first = static_cast<size_t>(y) * w + s.begin_px;
+      const size_t count = static_cast<size_t>(s.end_px - s.begin_px);
+      LinearToSrgb8(rgba.subspan(first * 4, count * 4), {row + s.begin_px * 3, count * 3}, 3);
+      done = s.end_px;
+    });
+    std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(w - done) * 3);
+  }
+}
+
+// Half R, G, B, A, Z interleaved, converted the same way as ToSrgb8Rgb.
+void ToHalfRgbaz(const Image& image, std::vector<uint16_t>& out,
+                 std::vector<uint16_t>& background_row) {
+  const int w = image.width(), h = image.height();
+  const size_t stride = static_cast<size_t>(w) * 5;
+  out.resize(stride * h);
+  const Rgba bg = image.background();
+  const uint16_t bg_half[5] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
+                               imath_float_to_half(bg.b), imath_float_to_half(bg.a),
+                               imath_float_to_half(kNoDepth)};
+  background_row.resize(stride);
+  for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
+  const float* rgba = image.rgba().data();
+  const float* depth = image.depth().data();
+  for (int y = 0; y < h; ++y) {
+    uint16_t* row = out.data() + y * stride;
+    int done = 0;
+    image.ForEachDrawnRun(y, [&](RowSpan s) {
+      std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(s.begin_px - done) * 5 * sizeof(uint16_t));
+      for (int x = s.begin_px; x < s.end_px; ++x) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        uint16_t* o = row + x * 5;
+        for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[i * 4 + c]);
+        o[4] = imath_float_to_half(depth[i]);
+      }
+      done = s.end_px;
+    });
+    std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(w - done) * 5 * sizeof(uint16_t));
+  }
 }
 
 }  // namespace
@@ -98,23 +158,14 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     spec.attribute("dogwalk:speed_mps", static_cast<float>(info.speed_mps));
     spec.attribute("dogwalk:gait", std::string(info.gait));
     spec.attribute("dogwalk:connecting", info.connecting ? 1 : 0);
-    const size_t n = image.pixel_count();
-    half_.resize(n * 5);
-    const float* rgba = image.rgba().data();
-    const float* depth = image.depth().data();
-    uint16_t* o = half_.data();
-    for (size_t i = 0; i < n; ++i, rgba += 4, o += 5) {
-      for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[c]);
-      o[4] = imath_float_to_half(depth[i]);
-    }
+    ToHalfRgbaz(image, half_, background_row_half_);
     pixels = half_.data();
     type = OIIO::TypeDesc::HALF;
   } else {
     spec = OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", options_.png_compression);
     spec.attribute("png:filter", kPngFilterNone);
-    bytes_.resize(image.pixel_count() * 3);
-    LinearToSrgb8(image.rgba(), bytes_, 3);
+    ToSrgb8Rgb(image, bytes_, background_row_);
     pixels = bytes_.data();
     type = OIIO::TypeDesc::UINT8;
   }

@@ -49,6 +49,10 @@ class FrameWriter {
   EncodeOptions options_;
   std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG
   std::vector<uint16_t> half_;   // half floats, EXR
+  // One row of the background, converted once per frame: rows are copied
+  // from it outside Image::ForEachDrawnRun() instead of converting every pixel.
+  std::vector<uint8_t> background_row_;
+  std::vector<uint16_t> background_row_half_;
 };
 
 // The frames-per-second rational written to EXR: exact for integers and the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "dogwalk/common/check.h"
 
@@ -60,10 +61,22 @@ void LinearToSrgb8(std::span<const float> rgba, std::span<uint8_t> out, int out_
   const float* in = rgba.data();
   uint8_t* o = out.data();
   if (out_channels == 3) {
+    // A frame is mostly runs of one colour (the background between the lines):
+    // a pixel with the same bits as the one before reuses its codes.
+    uint32_t last[3] = {0, 0, 0};  // bits of the last pixel converted
+    uint8_t c[3] = {code[0], code[0], code[0]};  // its codes (0.0f gives code[0])
     for (size_t i = 0; i < n; ++i, in += 4, o += 3) {
-      o[0] = code[Index(in[0])];
-      o[1] = code[Index(in[1])];
-      o[2] = code[Index(in[2])];
+      uint32_t bits[3];
+      std::memcpy(bits, in, sizeof bits);
+      if (bits[0] != last[0] || bits[1] != last[1] || bits[2] != last[2]) {
+        c[0] = code[Index(in[0])];
+        c[1] = code[Index(in[1])];
+        c[2] = code[Index(in[2])];
+        std::memcpy(last, bits, sizeof bits);
+      }
+      o[0] = c[0];
+      o[1] = c[1];
+      o[2] = c[2];
     }
   } else {
     for (size_t i = 0; i < n; ++i, in += 4, o += 4) {

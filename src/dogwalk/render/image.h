@@ -2,7 +2,9 @@
 // opaque background) plus a depth channel, both row-major with row 0 at the top.
 #pragma once
 
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -18,6 +20,11 @@ struct Rgba {
 // Depth where nothing was drawn: +infinity (stored as half infinity in EXR).
 inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
 
+// The pixels [begin_px, end_px) of a row.
+struct RowSpan {
+  int begin_px = 0, end_px = 0;
+};
+
 class Image {
  public:
   Image() = default;
@@ -26,7 +33,19 @@ class Image {
   // Changes the size, keeping the allocation when it is big enough (frames on one
   // thread reuse one Image). Contents are unspecified until Clear().
   void Resize(int width_px, int height_px);
-  void Clear(Rgba background);  // every pixel to background, depth to kNoDepth
+  // Every pixel to background, depth to kNoDepth. When the background is the
+  // same as last time only the pixels drawn since are rewritten, so a frame
+  // costs what its drawing covers rather than its size (docs/performance.md).
+  void Clear(Rgba background);
+
+  // Calls f(RowSpan) for the runs of row y, left to right, outside which every
+  // pixel holds exactly the last Clear()'s background() and kNoDepth - so
+  // writers can encode the rest of the row from the background alone. Runs
+  // are whole chunks of 32+ pixels around what was drawn; before the first
+  // Clear() after a size change, or after rgba() was written, a run is the row.
+  template <class F>
+  void ForEachDrawnRun(int y, F&& f) const;
+  Rgba background() const { return background_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -38,16 +57,27 @@ class Image {
   // the nearer depth where coverage is not zero.
   void Blend(int x, int y, Rgba color, float coverage, float depth_m);
 
-  // Interleaved R,G,B,A floats, pixel_count() * 4 of them.
-  std::span<float> rgba() { return {rgba_.data(), pixel_count() * 4}; }
+  // Interleaved R,G,B,A floats, pixel_count() * 4 of them. The writable view
+  // marks every pixel drawn (its user may write anywhere) until the next Clear().
+  std::span<float> rgba() {
+    MarkAllDrawn();
+    return {rgba_.data(), pixel_count() * 4};
+  }
   std::span<const float> rgba() const { return {rgba_.data(), pixel_count() * 4}; }
   std::span<const float> depth() const { return {depth_.data(), pixel_count()}; }
 
  private:
   size_t Index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
+  void MarkAllDrawn();
   int width_ = 0, height_ = 0;
   std::vector<float> rgba_;
   std::vector<float> depth_;
+  // Bit k of drawn_[y]: pixels [k << chunk_shift_, (k + 1) << chunk_shift_) of
+  // row y may differ from background_ (64 chunks of at least 32 pixels a row).
+  std::vector<uint64_t> drawn_;
+  int chunk_shift_ = 5;
+  Rgba background_;
+  bool all_drawn_ = true;
 };
 
 inline void Image::Blend(int x, int y, Rgba color, float coverage, float depth_m) {
@@ -60,6 +90,24 @@ inline void Image::Blend(int x, int y, Rgba color, float coverage, float depth_m
   p[2] += (color.b - p[2]) * c;
   p[3] += (1.0f - p[3]) * c;
   if (depth_m < depth_[i]) depth_[i] = depth_m;
+  drawn_[y] |= uint64_t{1} << (x >> chunk_shift_);
+}
+
+template <class F>
+void Image::ForEachDrawnRun(int y, F&& f) const {
+  uint64_t mask = drawn_[y];
+  int chunk = 0;
+  while (mask != 0) {
+    const int skip = std::countr_zero(mask);
+    chunk += skip;
+    mask >>= skip;
+    const int run = std::countr_one(mask);
+    const int begin = chunk << chunk_shift_;
+    const int end = (chunk + run) << chunk_shift_;
+    f(RowSpan{begin, end < width_ ? end : width_});
+    chunk += run;
+    mask = run < 64 ? mask >> run : 0;
+  }
 }
 
 }  // namespace dogwalk
