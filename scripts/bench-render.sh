@@ -90,9 +90,11 @@ if [[ " $SECTIONS " == *" exr "* ]]; then
   render_exr
   l=$(load); s=$(best_wall_s render_exr); exr_ms=$(ms_per_frame "$s" "$FRAMES")
   line "dogwalk render --format exr" "$exr_ms ms  (load $l)"
-  l=$(load); exr_floor_ms=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads 0 --oiio-threads 1)
+  l=$(load); exr_floor_ms=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" ${EXR_FLOOR_FLAGS:-})
   line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (load $l)"
   r=$(ratio "$exr_ms" "$exr_floor_ms"); line "render / OIIO alone" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
+  l=$(load); v=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads -1)
+  line "(exr_floor without OpenEXR's pool, exr_threads -1)" "$v ms  (load $l)"
 fi
 
 if [[ " $SECTIONS " == *" scaling "* ]]; then
@@ -137,15 +139,19 @@ fi
 
 if [[ " $SECTIONS " == *" compression "* ]]; then
   echo; echo "== PNG compression (--png-compression; frames 0-149, $THREADS threads, whole process)"
-  printf '%-8s %14s %16s %14s\n' level "ms per frame" "bytes per frame" "vs level 1"
-  base=""
+  declare -A level_ms level_bytes
   for level in 0 1 3 6 9; do
     rm -rf "$OUT/level-$level"
     run_level() { "$DW" render "$SCENE" --frames 0-149 --png-compression "$level" --output "$OUT/level-$level/c.####.png" --overwrite --quiet --threads "$THREADS"; }
-    s=$(best_wall_s run_level)
-    bytes=$(( $(du -cb "$OUT/level-$level"/*.png | tail -1 | cut -f1) / 150 ))
-    [ -n "$base" ] || [ "$level" != 1 ] || base=$bytes
-    printf '%-8s %14s %16s %14s\n' "$level" "$(ms_per_frame "$s" 150)" "$bytes" "(load $(load))"
+    run_level
+    level_ms[$level]=$(ms_per_frame "$(best_wall_s run_level)" 150)
+    level_bytes[$level]=$(( $(du -cb "$OUT/level-$level"/*.png | tail -1 | cut -f1) / 150 ))
   done
+  printf '%-6s %13s %16s %12s %12s\n' level "ms per frame" "bytes per frame" "time vs 1" "size vs 1"
+  for level in 0 1 3 6 9; do
+    printf '%-6s %13s %16s %12s %12s\n' "$level" "${level_ms[$level]}" "${level_bytes[$level]}" \
+      "$(ratio "${level_ms[$level]}" "${level_ms[1]}")" "$(ratio "${level_bytes[$level]}" "${level_bytes[1]}")"
+  done
+  echo "(load $(load))"
 fi
 echo; echo "load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"

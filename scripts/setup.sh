@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core
   libpng-dev libcairo2-dev          # benchmark baselines only (scripts/bench-render.sh)
+  time                              # /usr/bin/time -v: peak memory in scripts/bench-render.sh
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
 )
 

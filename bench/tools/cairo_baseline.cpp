@@ -141,7 +141,7 @@ int Run(int argc, char** argv) {
   const std::string output = flags.Get("output");
   const int threads = flags.GetInt("threads", DefaultThreads());
   Script script = ParseScript(ReadTextFile(script_path), script_path);
-  const std::string size = flags.Get("size", "");
+  const std::string size = flags.GetOr("size", "");
   if (!size.empty()) {
     int w = 0, h = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2) flags.Fail("bad --size " + size);
@@ -152,7 +152,7 @@ int Run(int argc, char** argv) {
   const AnimationSource source(animation);
   const int width_px = animation.script().width.value, height_px = animation.script().height.value;
   std::vector<long long> frames;
-  const std::string selection = flags.Get("frames", "");
+  const std::string selection = flags.GetOr("frames", "");
   if (!selection.empty()) {
     frames = ParseFrameSelection(selection, animation.FrameCount());
   } else {

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   const std::string input = flags.Get("input"), output = flags.Get("output");
   const int threads = flags.GetInt("threads", DefaultThreads());
   const size_t batch = static_cast<size_t>(flags.GetInt("batch", 32));
-  const std::string exr_threads = flags.Get("exr-threads", "default");
+  const std::string exr_threads = flags.GetOr("exr-threads", "default");
   const int oiio_threads = flags.GetInt("oiio-threads", -1);
   if (exr_threads != "default") OIIO::attribute("exr_threads", std::atoi(exr_threads.c_str()));
   std::filesystem::create_directories(output);

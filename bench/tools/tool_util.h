@@ -33,11 +33,14 @@ class Flags {
       }
     }
   }
-  std::string Get(const std::string& name, const std::string& fallback = "") const {
+  std::string Get(const std::string& name) const {  // a required flag
     const auto it = values_.find(name);
-    if (it != values_.end()) return it->second;
-    if (fallback.empty()) Fail("--" + name + " is required");
-    return fallback;
+    if (it == values_.end()) Fail("--" + name + " is required");
+    return it->second;
+  }
+  std::string GetOr(const std::string& name, const std::string& fallback) const {
+    const auto it = values_.find(name);
+    return it == values_.end() ? fallback : it->second;
   }
   int GetInt(const std::string& name, int fallback) const {
     const auto it = values_.find(name);
