@@ -32,21 +32,31 @@ std::string TempPathFor(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
-// Only the pixels in each row's drawn runs (Image::ForEachDrawnRun) are
-// converted; the rest of the row is a copy of the background converted once,
-// which is the same bytes (those pixels hold exactly the background), at a
-// fraction of the cost.
-void ToSrgb8Rgb(const Image& image, std::vector<uint8_t>& out, std::vector<uint8_t>& background_row) {
-  const int w = image.width(), h = image.height();
+// Rows are converted and handed to OIIO a block at a time, so a thread's
+// conversion buffer is a few rows (it stays in cache for the encoder, and
+// memory does not grow with the image: docs/performance.md). A multiple of 16,
+// the scanlines of an EXR zip block.
+constexpr int kRowsPerBlock = 32;
+
+// Rows [y0, y1) as 8-bit sRGB RGB. Only the pixels in each row's drawn runs
+// (Image::ForEachDrawnRun) are converted; the rest of the row is a copy of the
+// background converted once, which is the same bytes (those pixels hold
+// exactly the background), at a fraction of the cost.
+void ToSrgb8Rgb(const Image& image, int y0, int y1, std::vector<uint8_t>& out,
+                std::vector<uint8_t>& background_row) {
+  const int w = image.width();
   const size_t stride = static_cast<size_t>(w) * 3;
-  out.resize(stride * h);
+  out.resize(stride * (y1 - y0));
   const Rgba bg = image.background();
   const uint8_t code[3] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b)};
-  background_row.resize(stride);
-  for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
+  if (background_row.size() != stride || background_row[0] != code[0] ||
+      background_row[1] != code[1] || background_row[2] != code[2]) {
+    background_row.resize(stride);
+    for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
+  }
   const std::span<const float> rgba = image.rgba();
-  for (int y = 0; y < h; ++y) {
-    uint8_t* row = out.data() + y * stride;
+  for (int y = y0; y < y1; ++y) {
+    uint8_t* row = out.data() + (y - y0) * stride;
     int done = 0;  // pixels of the row written so far
     image.ForEachDrawnRun(y, [&](RowSpan s) {
       std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(s.begin_px - done) * 3);
@@ -59,22 +69,25 @@ void ToSrgb8Rgb(const Image& image, std::vector<uint8_t>& out, std::vector<uint8
   }
 }
 
-// Half R, G, B, A, Z interleaved, converted the same way as ToSrgb8Rgb.
-void ToHalfRgbaz(const Image& image, std::vector<uint16_t>& out,
+// Rows [y0, y1) as half R, G, B, A, Z interleaved, converted like ToSrgb8Rgb.
+void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
                  std::vector<uint16_t>& background_row) {
-  const int w = image.width(), h = image.height();
+  const int w = image.width();
   const size_t stride = static_cast<size_t>(w) * 5;
-  out.resize(stride * h);
+  out.resize(stride * (y1 - y0));
   const Rgba bg = image.background();
   const uint16_t bg_half[5] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
                                imath_float_to_half(bg.b), imath_float_to_half(bg.a),
                                imath_float_to_half(kNoDepth)};
-  background_row.resize(stride);
-  for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
+  if (background_row.size() != stride ||
+      !std::equal(bg_half, bg_half + 5, background_row.begin())) {
+    background_row.resize(stride);
+    for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
+  }
   const float* rgba = image.rgba().data();
   const float* depth = image.depth().data();
-  for (int y = 0; y < h; ++y) {
-    uint16_t* row = out.data() + y * stride;
+  for (int y = y0; y < y1; ++y) {
+    uint16_t* row = out.data() + (y - y0) * stride;
     int done = 0;
     image.ForEachDrawnRun(y, [&](RowSpan s) {
       std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(s.begin_px - done) * 5 * sizeof(uint16_t));
@@ -140,7 +153,6 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
   const int w = image.width(), h = image.height();
   OIIO::ImageSpec spec;
-  const void* pixels = nullptr;
   OIIO::TypeDesc type;
   if (exr) {
     spec = OIIO::ImageSpec(w, h, 5, OIIO::TypeDesc::HALF);
@@ -158,18 +170,27 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     spec.attribute("dogwalk:speed_mps", static_cast<float>(info.speed_mps));
     spec.attribute("dogwalk:gait", std::string(info.gait));
     spec.attribute("dogwalk:connecting", info.connecting ? 1 : 0);
-    ToHalfRgbaz(image, half_, background_row_half_);
-    pixels = half_.data();
     type = OIIO::TypeDesc::HALF;
   } else {
     spec = OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", options_.png_compression);
     spec.attribute("png:filter", kPngFilterNone);
-    ToSrgb8Rgb(image, bytes_, background_row_);
-    pixels = bytes_.data();
     type = OIIO::TypeDesc::UINT8;
   }
-  if (!out->open(temp, spec) || !out->write_image(type, pixels) || !out->close()) {
+  bool ok = out->open(temp, spec);
+  for (int y0 = 0; ok && y0 < h; y0 += kRowsPerBlock) {
+    const int y1 = std::min(h, y0 + kRowsPerBlock);
+    const void* pixels = nullptr;
+    if (exr) {
+      ToHalfRgbaz(image, y0, y1, half_, background_row_half_);
+      pixels = half_.data();
+    } else {
+      ToSrgb8Rgb(image, y0, y1, bytes_, background_row_);
+      pixels = bytes_.data();
+    }
+    ok = out->write_scanlines(y0, y1, 0, type, pixels);
+  }
+  if (!ok || !out->close()) {
     std::string why = out->geterror();
     if (why.empty()) why = OIIO::geterror();
     throw OutputError(fmt::format("cannot write {}: {}", path, why.empty() ? "unknown error" : why));

@@ -47,8 +47,8 @@ class FrameWriter {
   void Encode(const Image& image, const FrameInfo& info, const std::string& temp_path,
               const std::string& path);
   EncodeOptions options_;
-  std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG
-  std::vector<uint16_t> half_;   // half floats, EXR
+  std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG: one block of rows
+  std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
   // One row of the background, converted once per frame: rows are copied
   // from it outside Image::ForEachDrawnRun() instead of converting every pixel.
   std::vector<uint8_t> background_row_;
