@@ -87,14 +87,16 @@ TEST(ImageSpanTest, OutsideTheDrawnRunsEveryPixelIsTheBackground) {
 }
 
 TEST(ImageSpanTest, PartialClearGivesTheSameFloatsAsAFreshImage) {
-  Image reused(160, 90);
-  for (unsigned frame = 0; frame < 5; ++frame) {
-    reused.Clear(kBackground);
-    DrawScene(reused, frame);
-    Image fresh(160, 90);
-    fresh.Clear(kBackground);
-    DrawScene(fresh, frame);
-    ASSERT_TRUE(SameFloats(reused, fresh)) << "frame " << frame;
+  for (bool with_depth : {true, false}) {
+    Image reused(160, 90, with_depth);
+    for (unsigned frame = 0; frame < 5; ++frame) {
+      reused.Clear(kBackground);
+      DrawScene(reused, frame);
+      Image fresh(160, 90, with_depth);
+      fresh.Clear(kBackground);
+      DrawScene(fresh, frame);
+      ASSERT_TRUE(SameFloats(reused, fresh)) << "frame " << frame << " depth " << with_depth;
+    }
   }
 }
 

@@ -85,7 +85,7 @@ void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
     for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
   }
   const float* rgba = image.rgba().data();
-  const float* depth = image.depth().data();
+  const float* depth = image.has_depth() ? image.depth().data() : nullptr;
   for (int y = y0; y < y1; ++y) {
     uint16_t* row = out.data() + (y - y0) * stride;
     int done = 0;
@@ -95,7 +95,7 @@ void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
         const size_t i = static_cast<size_t>(y) * w + x;
         uint16_t* o = row + x * 5;
         for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[i * 4 + c]);
-        o[4] = imath_float_to_half(depth[i]);
+        o[4] = depth ? imath_float_to_half(depth[i]) : bg_half[4];
       }
       done = s.end_px;
     });

@@ -7,17 +7,19 @@
 
 namespace dogwalk {
 
-void Image::Resize(int width_px, int height_px) {
+void Image::Resize(int width_px, int height_px, bool with_depth) {
   DOGWALK_CHECK_GE(width_px, 0);
   DOGWALK_CHECK_GE(height_px, 0);
-  if (width_px == width_ && height_px == height_ && drawn_.size() == static_cast<size_t>(height_)) {
+  if (width_px == width_ && height_px == height_ && with_depth == has_depth_ &&
+      drawn_.size() == static_cast<size_t>(height_)) {
     return;  // same pixels, same drawn chunks
   }
   width_ = width_px;
   height_ = height_px;
+  has_depth_ = with_depth;
   // resize() never shrinks capacity, so a thread's frames allocate once.
   rgba_.resize(pixel_count() * 4);
-  depth_.resize(pixel_count());
+  if (with_depth) depth_.resize(pixel_count());
   drawn_.resize(static_cast<size_t>(height_));
   chunk_shift_ = 5;
   while ((64 << chunk_shift_) < width_) ++chunk_shift_;
@@ -40,7 +42,7 @@ void Image::Clear(Rgba background) {
       p[2] = bg[2];
       p[3] = bg[3];
     }
-    std::fill(depth_.begin() + first, depth_.begin() + last, kNoDepth);
+    if (has_depth_) std::fill(depth_.begin() + first, depth_.begin() + last, kNoDepth);
   };
   // Bitwise: -0.0 and 0.0 compare equal but give different EXR bytes.
   if (all_drawn_ || std::memcmp(&background, &background_, sizeof background) != 0) {

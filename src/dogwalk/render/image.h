@@ -28,18 +28,21 @@ struct RowSpan {
 class Image {
  public:
   Image() = default;
-  Image(int width_px, int height_px) { Resize(width_px, height_px); }
+  Image(int width_px, int height_px, bool with_depth = true) {
+    Resize(width_px, height_px, with_depth);
+  }
 
   // Changes the size, keeping the allocation when it is big enough (frames on one
-  // thread reuse one Image). Contents are unspecified until Clear().
-  void Resize(int width_px, int height_px);
+  // thread reuse one Image). Contents are unspecified until Clear(). Without
+  // depth (PNG frames need none) a frame takes a fifth less memory.
+  void Resize(int width_px, int height_px, bool with_depth = true);
   // Every pixel to background, depth to kNoDepth. When the background is the
   // same as last time only the pixels drawn since are rewritten, so a frame
   // costs what its drawing covers rather than its size (docs/performance.md).
   void Clear(Rgba background);
 
   // Calls f(RowSpan) for the runs of row y, left to right, outside which every
-  // pixel holds exactly the last Clear()'s background() and kNoDepth - so
+  // pixel holds exactly the last Clear()'s background() (and kNoDepth) - so
   // writers can encode the rest of the row from the background alone. Runs
   // are whole chunks of 32+ pixels around what was drawn; before the first
   // Clear() after a size change, or after rgba() was written, a run is the row.
@@ -52,7 +55,9 @@ class Image {
   size_t pixel_count() const { return static_cast<size_t>(width_) * height_; }
 
   Rgba Pixel(int x, int y) const;
-  float Depth(int x, int y) const { return depth_[Index(x, y)]; }
+  bool has_depth() const { return has_depth_; }
+  // kNoDepth everywhere when the image has no depth channel.
+  float Depth(int x, int y) const { return has_depth_ ? depth_[Index(x, y)] : kNoDepth; }
   // Composites colour over the pixel with coverage 0..1 (times colour.a) and keeps
   // the nearer depth where coverage is not zero.
   void Blend(int x, int y, Rgba color, float coverage, float depth_m);
@@ -64,12 +69,16 @@ class Image {
     return {rgba_.data(), pixel_count() * 4};
   }
   std::span<const float> rgba() const { return {rgba_.data(), pixel_count() * 4}; }
-  std::span<const float> depth() const { return {depth_.data(), pixel_count()}; }
+  // Empty without depth.
+  std::span<const float> depth() const {
+    return {depth_.data(), has_depth_ ? pixel_count() : 0};
+  }
 
  private:
   size_t Index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
   void MarkAllDrawn();
   int width_ = 0, height_ = 0;
+  bool has_depth_ = true;
   std::vector<float> rgba_;
   std::vector<float> depth_;
   // Bit k of drawn_[y]: pixels [k << chunk_shift_, (k + 1) << chunk_shift_) of
@@ -89,7 +98,7 @@ inline void Image::Blend(int x, int y, Rgba color, float coverage, float depth_m
   p[1] += (color.g - p[1]) * c;
   p[2] += (color.b - p[2]) * c;
   p[3] += (1.0f - p[3]) * c;
-  if (depth_m < depth_[i]) depth_[i] = depth_m;
+  if (has_depth_ && depth_m < depth_[i]) depth_[i] = depth_m;
   drawn_[y] |= uint64_t{1} << (x >> chunk_shift_);
 }
 
