@@ -113,15 +113,17 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
     /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames 0-299 --quiet --threads "$THREADS" >/dev/null
     awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-$name.time"
   }
+  /usr/bin/time -v -o "$OUT/mem-check.time" "$DW" check scenes/bench-60min.txt >/dev/null
+  line "no frames (dogwalk check: libraries, dog, timeline)" "$(awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-check.time") MiB"
   for size in 1280x720 1920x1080; do
     for fmt in png exr; do
       l=$(load)
       a=$(rss_mb "1min-$size-$fmt" scenes/bench-1min.txt --size "$size" --format "$fmt" --output "$OUT/mem-1min-$size-$fmt/m.####.$fmt")
       b=$(rss_mb "60min-$size-$fmt" scenes/bench-60min.txt --size "$size" --format "$fmt" --output "$OUT/mem-60min-$size-$fmt/m.####.$fmt")
       g=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.1f", 100 * (b - a) / a }')
-      line "$size $fmt: 1 min / 60 min" "$a MB / $b MB  (+$g %, target within 10 %: $(verdict "${g#-}" '<=' 10))  (load $l)"
+      line "$size $fmt: 1 min / 60 min" "$a MiB / $b MiB  (+$g %, target within 10 %: $(verdict "${g#-}" '<=' 10))  (load $l)"
       if [ "$size" = 1920x1080 ]; then
-        line "$size $fmt: peak of both" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }') MB  target < 200 MB  $(verdict "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')" '<=' 200)"
+        line "$size $fmt: peak of both" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }') MiB  target < 200 MB (= 190.7 MiB)  $(verdict "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')" '<=' 190.7)"
       fi
     done
   done
