@@ -34,9 +34,12 @@ std::string TempPathFor(const std::string& path) {
 
 // Rows are converted and handed to OIIO a block at a time, so a thread's
 // conversion buffer is a few rows (it stays in cache for the encoder, and
-// memory does not grow with the image: docs/performance.md). A multiple of 16,
-// the scanlines of an EXR zip block.
-constexpr int kRowsPerBlock = 32;
+// memory does not grow with the image: docs/performance.md). EXR blocks are
+// multiples of 16 rows (a zip line block) and larger, so OpenEXR's thread
+// pool has 16 line blocks to compress in parallel per call: with 32 rows an
+// EXR frame took 1.6x as long as writing it whole.
+constexpr int kPngRowsPerBlock = 32;
+constexpr int kExrRowsPerBlock = 256;
 
 // Rows [y0, y1) as 8-bit sRGB RGB. Only the pixels in each row's drawn runs
 // (Image::ForEachDrawnRun) are converted; the rest of the row is a copy of the
@@ -178,8 +181,9 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     type = OIIO::TypeDesc::UINT8;
   }
   bool ok = out->open(temp, spec);
-  for (int y0 = 0; ok && y0 < h; y0 += kRowsPerBlock) {
-    const int y1 = std::min(h, y0 + kRowsPerBlock);
+  const int rows_per_block = exr ? kExrRowsPerBlock : kPngRowsPerBlock;
+  for (int y0 = 0; ok && y0 < h; y0 += rows_per_block) {
+    const int y1 = std::min(h, y0 + rows_per_block);
     const void* pixels = nullptr;
     if (exr) {
       ToHalfRgbaz(image, y0, y1, half_, background_row_half_);
