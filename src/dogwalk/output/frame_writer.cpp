@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <filesystem>
@@ -70,6 +72,80 @@ bool IsCompletePng(const std::string& file) {
   return false;
 }
 
+// Rows are converted and handed to OIIO a block at a time, so a thread's
+// conversion buffer is a few rows (it stays in cache for the encoder, and
+// memory does not grow with the image: docs/performance.md). EXR blocks are
+// multiples of 16 rows (a zip line block) and larger, so OpenEXR's thread
+// pool has 16 line blocks to compress in parallel per call: with 32 rows an
+// EXR frame took 1.6x as long as writing it whole.
+constexpr int kPngRowsPerBlock = 32;
+constexpr int kExrRowsPerBlock = 256;
+
+// Rows [y0, y1) as 8-bit sRGB RGB. Only the pixels in each row's drawn runs
+// (Image::ForEachDrawnRun) are converted; the rest of the row is a copy of the
+// background converted once, which is the same bytes (those pixels hold
+// exactly the background), at a fraction of the cost.
+void ToSrgb8Rgb(const Image& image, int y0, int y1, std::vector<uint8_t>& out,
+                std::vector<uint8_t>& background_row) {
+  const int w = image.width();
+  const size_t stride = static_cast<size_t>(w) * 3;
+  out.resize(stride * (y1 - y0));
+  const Rgba bg = image.background();
+  const uint8_t code[3] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b)};
+  if (background_row.size() != stride || background_row[0] != code[0] ||
+      background_row[1] != code[1] || background_row[2] != code[2]) {
+    background_row.resize(stride);
+    for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
+  }
+  const std::span<const float> rgba = image.rgba();
+  for (int y = y0; y < y1; ++y) {
+    uint8_t* row = out.data() + (y - y0) * stride;
+    int done = 0;  // pixels of the row written so far
+    image.ForEachDrawnRun(y, [&](RowSpan s) {
+      std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(s.begin_px - done) * 3);
+      const size_t first = static_cast<size_t>(y) * w + s.begin_px;
+      const size_t count = static_cast<size_t>(s.end_px - s.begin_px);
+      LinearToSrgb8(rgba.subspan(first * 4, count * 4), {row + s.begin_px * 3, count * 3}, 3);
+      done = s.end_px;
+    });
+    std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(w - done) * 3);
+  }
+}
+
+// Rows [y0, y1) as half R, G, B, A, Z interleaved, converted like ToSrgb8Rgb.
+void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
+                 std::vector<uint16_t>& background_row) {
+  const int w = image.width();
+  const size_t stride = static_cast<size_t>(w) * 5;
+  out.resize(stride * (y1 - y0));
+  const Rgba bg = image.background();
+  const uint16_t bg_half[5] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
+                               imath_float_to_half(bg.b), imath_float_to_half(bg.a),
+                               imath_float_to_half(kNoDepth)};
+  if (background_row.size() != stride ||
+      !std::equal(bg_half, bg_half + 5, background_row.begin())) {
+    background_row.resize(stride);
+    for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
+  }
+  const float* rgba = image.rgba().data();
+  const float* depth = image.has_depth() ? image.depth().data() : nullptr;
+  for (int y = y0; y < y1; ++y) {
+    uint16_t* row = out.data() + (y - y0) * stride;
+    int done = 0;
+    image.ForEachDrawnRun(y, [&](RowSpan s) {
+      std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(s.begin_px - done) * 5 * sizeof(uint16_t));
+      for (int x = s.begin_px; x < s.end_px; ++x) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        uint16_t* o = row + x * 5;
+        for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[i * 4 + c]);
+        o[4] = depth ? imath_float_to_half(depth[i]) : bg_half[4];
+      }
+      done = s.end_px;
+    });
+    std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(w - done) * 5 * sizeof(uint16_t));
+  }
+}
+
 }  // namespace
 
 void FpsRational(double fps, int* numerator, int* denominator) {
@@ -120,7 +196,6 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
   const int w = image.width(), h = image.height();
   OIIO::ImageSpec spec;
-  const void* pixels = nullptr;
   OIIO::TypeDesc type;
   if (exr) {
     spec = OIIO::ImageSpec(w, h, 5, OIIO::TypeDesc::HALF);
@@ -138,28 +213,28 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     spec.attribute("dogwalk:speed_mps", static_cast<float>(info.speed_mps));
     spec.attribute("dogwalk:gait", std::string(info.gait));
     spec.attribute("dogwalk:connecting", info.connecting ? 1 : 0);
-    const size_t n = image.pixel_count();
-    half_.resize(n * 5);
-    const float* rgba = image.rgba().data();
-    const float* depth = image.has_depth() ? image.depth().data() : nullptr;
-    const uint16_t no_depth = imath_float_to_half(kNoDepth);
-    uint16_t* o = half_.data();
-    for (size_t i = 0; i < n; ++i, rgba += 4, o += 5) {
-      for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[c]);
-      o[4] = depth ? imath_float_to_half(depth[i]) : no_depth;
-    }
-    pixels = half_.data();
     type = OIIO::TypeDesc::HALF;
   } else {
     spec = OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", options_.png_compression);
     spec.attribute("png:filter", kPngFilterNone);
-    bytes_.resize(image.pixel_count() * 3);
-    LinearToSrgb8(image.rgba(), bytes_, 3);
-    pixels = bytes_.data();
     type = OIIO::TypeDesc::UINT8;
   }
-  if (!out->open(temp, spec) || !out->write_image(type, pixels) || !out->close()) {
+  bool ok = out->open(temp, spec);
+  const int rows_per_block = exr ? kExrRowsPerBlock : kPngRowsPerBlock;
+  for (int y0 = 0; ok && y0 < h; y0 += rows_per_block) {
+    const int y1 = std::min(h, y0 + rows_per_block);
+    const void* pixels = nullptr;
+    if (exr) {
+      ToHalfRgbaz(image, y0, y1, half_, background_row_half_);
+      pixels = half_.data();
+    } else {
+      ToSrgb8Rgb(image, y0, y1, bytes_, background_row_);
+      pixels = bytes_.data();
+    }
+    ok = out->write_scanlines(y0, y1, 0, type, pixels);
+  }
+  if (!ok || !out->close()) {
     std::string why = out->geterror();
     if (why.empty()) why = OIIO::geterror();
     throw OutputError(fmt::format("cannot write {}: {}", path, why.empty() ? "unknown error" : why));
