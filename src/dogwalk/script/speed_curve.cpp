@@ -11,7 +11,9 @@ double SmoothstepIntegral(double u) { return u * u * u * (1.0 - 0.5 * u); }
 
 }  // namespace
 
-SpeedCurve::SpeedCurve(std::vector<SpeedKey> keys) : keys_(std::move(keys)) {
+SpeedCurve::SpeedCurve(const std::vector<SpeedKey>& keys) {
+  keys_.reserve(keys.size());
+  for (const SpeedKey& k : keys) keys_.push_back({k.time_s, k.speed_mps, k.to_next});
   distance_at_key_m_.resize(keys_.size());
   if (keys_.empty()) return;
   max_speed_mps_ = min_speed_mps_ = keys_.front().speed_mps;
@@ -27,15 +29,15 @@ SpeedCurve::SpeedCurve(std::vector<SpeedKey> keys) : keys_(std::move(keys)) {
 
 long long SpeedCurve::KeyBefore(double time_s) const {
   const auto it = std::upper_bound(keys_.begin(), keys_.end(), time_s,
-                                   [](double t, const SpeedKey& k) { return t < k.time_s; });
+                                   [](double t, const Key& k) { return t < k.time_s; });
   return static_cast<long long>(it - keys_.begin()) - 1;
 }
 
 double SpeedCurve::SegmentDistance(size_t i, double time_s) const {
-  const SpeedKey& a = keys_[i];
+  const Key& a = keys_[i];
   const double dt = time_s - a.time_s;
   if (i + 1 >= keys_.size()) return a.speed_mps * dt;
-  const SpeedKey& b = keys_[i + 1];
+  const Key& b = keys_[i + 1];
   const double span = b.time_s - a.time_s;
   const double u = std::clamp(dt / span, 0.0, 1.0);
   const double dv = b.speed_mps - a.speed_mps;
@@ -56,8 +58,8 @@ double SpeedCurve::SpeedAt(double time_s) const {
   if (i < 0) return keys_.front().speed_mps;
   const size_t k = static_cast<size_t>(i);
   if (k + 1 >= keys_.size()) return keys_.back().speed_mps;
-  const SpeedKey& a = keys_[k];
-  const SpeedKey& b = keys_[k + 1];
+  const Key& a = keys_[k];
+  const Key& b = keys_[k + 1];
   const double u = (time_s - a.time_s) / (b.time_s - a.time_s);
   switch (a.to_next) {
     case Segment::kHold:
