@@ -13,6 +13,8 @@
 
 namespace dogwalk::testing {
 
+inline constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
+
 inline const GaitParams& DefaultParams() {
   static const GaitParams params = [] {
     const DogFile dog = DogFile::Load(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");

@@ -16,7 +16,7 @@ using testing::Curve;
 using testing::DefaultParams;
 using testing::Timeline;
 
-constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
+using testing::kLegs;
 
 // Lift-off times of a leg (swing starts) in [from_s, to_s); with
 // `on_clock`, only the gait's own, not the extra steps the travel cap forces.

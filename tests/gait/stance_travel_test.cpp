@@ -18,7 +18,7 @@ using testing::Curve;
 using testing::DefaultParams;
 using testing::Timeline;
 
-constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
+using testing::kLegs;
 
 struct TravelStats {
   int stances = 0;
