@@ -40,10 +40,15 @@ void DrawScene(Image& image, unsigned seed) {
   DrawSoftEllipse(image, {x(rng), y(rng)}, 30, 6, {0, 0, 0, 1}, 0.35f);
 }
 
+// Bitwise equality of two float spans; memcmp on an empty span's null data
+// pointer is undefined (UBSan reports it), so sizes are compared first.
+bool SameBits(std::span<const float> a, std::span<const float> b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
+}
+
 bool SameFloats(const Image& a, const Image& b) {
-  return a.rgba().size() == b.rgba().size() &&
-         std::memcmp(a.rgba().data(), b.rgba().data(), a.rgba().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
+  return SameBits(a.rgba(), b.rgba()) && SameBits(a.depth(), b.depth());
 }
 
 std::string Bytes(const fs::path& p) {
