@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "dogwalk/app/animation.h"
 #include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
@@ -17,7 +18,7 @@ namespace {
 
 const GaitParams& Params() {
   static const GaitParams params = [] {
-    const DogFile dog = DogFile::Load(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+    const DogFile dog = DogFile::Load(DefaultDogPath());
     DiagnosticList errors;
     GaitParams p = LoadGaitParams(dog, errors);
     errors.ThrowIfAny();

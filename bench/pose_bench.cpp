@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "dogwalk/app/animation.h"
 #include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
@@ -29,7 +30,7 @@ struct Setup {
                     {15, 0, Segment::kLinear, {}}}};
   GaitTimeline* timeline = nullptr;
   Setup() {
-    const DogFile file = DogFile::Load(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+    const DogFile file = DogFile::Load(DefaultDogPath());
     DiagnosticList errors;
     gait = LoadGaitParams(file, errors);
     model = DogModel::Load(file, errors);

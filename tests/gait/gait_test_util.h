@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "dogwalk/app/animation.h"
 #include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
@@ -17,7 +18,7 @@ inline constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
 inline const GaitParams& DefaultParams() {
   static const GaitParams params = [] {
-    const DogFile dog = DogFile::Load(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+    const DogFile dog = DogFile::Load(DefaultDogPath());
     DiagnosticList errors;
     GaitParams p = LoadGaitParams(dog, errors);
     errors.ThrowIfAny();

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "dogwalk/app/animation.h"
 #include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
@@ -17,7 +18,7 @@
 namespace dogwalk::testing {
 
 struct DefaultDog {
-  DogFile file = DogFile::Load("scenes/dogs/default.dog");
+  DogFile file = DogFile::Load(DefaultDogPath());
   GaitParams gait;
   DogModel model;
   DefaultDog() {
