@@ -41,7 +41,6 @@ class DiagnosticList {
  private:
   std::vector<Diagnostic> items_;
   size_t dropped_ = 0;
-  friend class InputError;
 };
 
 // A problem with the user's input (bad script, missing file, bad option).
