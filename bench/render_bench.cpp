@@ -53,7 +53,7 @@ void BM_Rasterize(benchmark::State& state) {
   Image image(kW, kH);
   for (auto _ : state) {
     Draw(image);
-    benchmark::DoNotOptimize(image.rgba().data());
+    benchmark::DoNotOptimize(image.drawn_chunk_count());
   }
 }
 BENCHMARK(BM_Rasterize)->Unit(benchmark::kMillisecond);
@@ -68,9 +68,10 @@ BENCHMARK(BM_Hud)->Unit(benchmark::kMillisecond);
 void BM_Srgb8(benchmark::State& state) {
   Image image(kW, kH);
   Draw(image);
+  const std::vector<float> rgba = image.DenseRgba();
   std::vector<uint8_t> out(image.pixel_count() * 3);
   for (auto _ : state) {
-    LinearToSrgb8(image.rgba(), out, 3);
+    LinearToSrgb8(rgba, out, 3);
     benchmark::DoNotOptimize(out.data());
   }
 }

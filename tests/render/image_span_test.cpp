@@ -1,7 +1,8 @@
-// Image's drawn-run bookkeeping (the partial Clear and the writers' partial
-// conversion rest on it): outside the drawn runs every pixel is exactly the
-// background, a partial Clear gives the same floats as a full one, and frames
-// written from a reused image are the same bytes as from a fresh one.
+// Image's sparse storage (the writers' partial conversion rests on it):
+// outside the drawn chunks every pixel is exactly the background, a reused
+// image gives the same floats as a fresh one, its memory follows what was
+// drawn rather than the frame's size, and frames written from a reused image
+// are the same bytes as from a fresh one and as converting every pixel.
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,8 +48,15 @@ bool SameBits(std::span<const float> a, std::span<const float> b) {
          (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
 }
 
+std::vector<float> DenseDepth(const Image& image) {
+  std::vector<float> depth;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) depth.push_back(image.Depth(x, y));
+  return depth;
+}
+
 bool SameFloats(const Image& a, const Image& b) {
-  return SameBits(a.rgba(), b.rgba()) && SameBits(a.depth(), b.depth());
+  return SameBits(a.DenseRgba(), b.DenseRgba()) && SameBits(DenseDepth(a), DenseDepth(b));
 }
 
 std::string Bytes(const fs::path& p) {
@@ -56,22 +64,31 @@ std::string Bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Which pixels of row y are inside a drawn run, checking the runs are sorted,
-// disjoint, non-empty and inside the row.
+// Which pixels of row y are inside a drawn chunk, checking the chunks are
+// sorted, disjoint, non-empty, inside the row, and hold the pixels' values.
 std::vector<bool> DrawnPixels(const Image& image, int y) {
   std::vector<bool> drawn(image.width(), false);
   int last_end = -1;
-  image.ForEachDrawnRun(y, [&](RowSpan s) {
-    EXPECT_GT(s.begin_px, last_end);
-    EXPECT_LT(s.begin_px, s.end_px);
-    EXPECT_LE(s.end_px, image.width());
-    for (int x = std::max(0, s.begin_px); x < std::min(s.end_px, image.width()); ++x) drawn[x] = true;
-    last_end = s.end_px;
+  image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
+    EXPECT_GE(c.span.begin_px, last_end);
+    EXPECT_LT(c.span.begin_px, c.span.end_px);
+    EXPECT_LE(c.span.end_px, image.width());
+    EXPECT_LE(c.span.end_px - c.span.begin_px, image.chunk_width_px());
+    EXPECT_EQ(c.depth != nullptr, image.has_depth());
+    for (int x = c.span.begin_px; x < c.span.end_px; ++x) {
+      drawn[x] = true;
+      const float* p = c.rgba + (x - c.span.begin_px) * 4;
+      EXPECT_EQ((Rgba{p[0], p[1], p[2], p[3]}), image.Pixel(x, y)) << x << "," << y;
+      if (c.depth) {
+        EXPECT_EQ(c.depth[x - c.span.begin_px], image.Depth(x, y)) << x << "," << y;
+      }
+    }
+    last_end = c.span.end_px;
   });
   return drawn;
 }
 
-TEST(ImageSpanTest, OutsideTheDrawnRunsEveryPixelIsTheBackground) {
+TEST(ImageSpanTest, OutsideTheDrawnChunksEveryPixelIsTheBackground) {
   for (int width : {200, 2048, 2049, 3000}) {  // 64 chunks of 32, and wider chunks
     Image image(width, 120);
     image.Clear(kBackground);
@@ -91,7 +108,7 @@ TEST(ImageSpanTest, OutsideTheDrawnRunsEveryPixelIsTheBackground) {
   }
 }
 
-TEST(ImageSpanTest, PartialClearGivesTheSameFloatsAsAFreshImage) {
+TEST(ImageSpanTest, AReusedImageGivesTheSameFloatsAsAFreshImage) {
   for (bool with_depth : {true, false}) {
     Image reused(160, 90, with_depth);
     for (unsigned frame = 0; frame < 5; ++frame) {
@@ -105,12 +122,33 @@ TEST(ImageSpanTest, PartialClearGivesTheSameFloatsAsAFreshImage) {
   }
 }
 
-TEST(ImageSpanTest, WritableViewMarksEveryPixelAndClearRestoresIt) {
+TEST(ImageSpanTest, MemoryFollowsTheDrawingNotTheFrameSize) {
+  Image image(1920, 1080);
+  image.Clear(kBackground);
+  EXPECT_EQ(image.drawn_chunk_count(), 0u);
+  DrawDot(image, {100.5, 100.5}, 3, {0, 0, 0, 1}, 1);  // 7 rows, one 32-px chunk each
+  EXPECT_EQ(image.drawn_chunk_count(), 7u);
+  DrawLine(image, {0, 500.5}, {1919, 500.5}, 1, {0, 0, 0, 1}, 1, 1);  // rows 500, 501 at most
+  EXPECT_LE(image.drawn_chunk_count(), 7u + 2 * 60);
+  EXPECT_EQ(image.Pixel(1500, 500), image.Pixel(20, 500));
+  image.Clear(kBackground);
+  EXPECT_EQ(image.drawn_chunk_count(), 0u);
+  EXPECT_EQ(image.Pixel(100, 100), kBackground);
+  EXPECT_EQ(image.Depth(100, 100), kNoDepth);
+}
+
+TEST(ImageSpanTest, StoreSetsOnePixelExactly) {
   Image image(40, 20);
   image.Clear(kBackground);
   EXPECT_EQ(DrawnPixels(image, 7), std::vector<bool>(40, false));  // nothing drawn yet
-  image.rgba()[(7 * 40 + 30) * 4] = 0.5f;  // as the HUD text does
-  for (int y = 0; y < 20; ++y) EXPECT_EQ(DrawnPixels(image, y), std::vector<bool>(40, true));
+  image.Store(30, 7, {0.5f, 0.25f, 0.125f, 1});  // as the HUD text does
+  EXPECT_EQ(image.Pixel(30, 7), (Rgba{0.5f, 0.25f, 0.125f, 1}));
+  EXPECT_EQ(image.Depth(30, 7), kNoDepth);
+  EXPECT_EQ(image.Pixel(31, 7), kBackground);
+  std::vector<bool> chunk(40, false);
+  for (int x = 0; x < 40; ++x) chunk[x] = x >= 0 && x < 32;  // the chunk around it, no more
+  EXPECT_EQ(DrawnPixels(image, 7), chunk);
+  EXPECT_EQ(DrawnPixels(image, 8), std::vector<bool>(40, false));
   image.Clear(kBackground);
   EXPECT_EQ(image.Pixel(30, 7), kBackground);
 }
@@ -128,11 +166,19 @@ TEST(ImageSpanTest, NewBackgroundOrNewSizeClearsEverything) {
   image.Clear(zero);
   image.Clear(negative_zero);
   EXPECT_TRUE(std::signbit(image.Pixel(10, 10).r));
-  image.Resize(60, 30);
-  for (int y = 0; y < 30; ++y) EXPECT_EQ(DrawnPixels(image, y), std::vector<bool>(60, true));
+  DrawScene(image, 4);
+  image.Resize(3000, 30);  // wider chunks: the pool is reused, nothing is drawn
+  EXPECT_EQ(image.drawn_chunk_count(), 0u);
+  for (int y = 0; y < 30; ++y) EXPECT_EQ(DrawnPixels(image, y), std::vector<bool>(3000, false));
+  image.Clear(kBackground);
+  DrawScene(image, 5);
+  Image fresh(3000, 30);
+  fresh.Clear(kBackground);
+  DrawScene(fresh, 5);
+  EXPECT_TRUE(SameFloats(image, fresh));
 }
 
-// The writers convert only the drawn spans; the files must be what converting
+// The writers convert only the drawn chunks; the files must be what converting
 // every pixel gives, and the same from a reused image as from a fresh one.
 TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
   const fs::path dir = fs::temp_directory_path() / ("dogwalk_span_" + std::to_string(::getpid()));
@@ -158,7 +204,9 @@ TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
   OIIO::ImageBuf png((dir / "reused.png").string());
   ASSERT_TRUE(png.read(0, 0, true, OIIO::TypeDesc::UINT8)) << png.geterror();
   std::vector<uint8_t> expected(fresh.pixel_count() * 3), got(fresh.pixel_count() * 3);
-  LinearToSrgb8(fresh.rgba(), expected, 3);
+  const std::vector<float> rgba = fresh.DenseRgba();
+  const std::vector<float> depth = DenseDepth(fresh);
+  LinearToSrgb8(rgba, expected, 3);
   png.get_pixels(png.roi(), OIIO::TypeDesc::UINT8, got.data());
   EXPECT_EQ(got, expected);
   OIIO::ImageBuf exr((dir / "reused.exr").string());
@@ -167,8 +215,8 @@ TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
   exr.get_pixels(exr.roi(), OIIO::TypeDesc::HALF, halves.data());
   size_t mismatches = 0;
   for (size_t i = 0; i < fresh.pixel_count(); ++i) {
-    for (int c = 0; c < 4; ++c) mismatches += halves[i * 5 + c] != imath_float_to_half(fresh.rgba()[i * 4 + c]);
-    mismatches += halves[i * 5 + 4] != imath_float_to_half(fresh.depth()[i]);
+    for (int c = 0; c < 4; ++c) mismatches += halves[i * 5 + c] != imath_float_to_half(rgba[i * 4 + c]);
+    mismatches += halves[i * 5 + 4] != imath_float_to_half(depth[i]);
   }
   EXPECT_EQ(mismatches, 0u);
   fs::remove_all(dir);

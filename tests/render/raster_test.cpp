@@ -148,10 +148,9 @@ TEST(Image, WithoutDepthDrawsTheSameColours) {
     DrawLine(*image, {3, 4}, {25, 27}, 3, {1, 1, 1, 1}, 2, 2);
   }
   EXPECT_FALSE(without.has_depth());
-  EXPECT_TRUE(without.depth().empty());
   EXPECT_EQ(without.Depth(14, 15), kNoDepth);
   EXPECT_EQ(with.Depth(14, 15), 2.0f);
-  for (size_t i = 0; i < with.rgba().size(); ++i) ASSERT_EQ(with.rgba()[i], without.rgba()[i]);
+  EXPECT_EQ(with.DenseRgba(), without.DenseRgba());
 }
 
 }  // namespace

@@ -81,10 +81,10 @@ bool IsCompletePng(const std::string& file) {
 constexpr int kPngRowsPerBlock = 32;
 constexpr int kExrRowsPerBlock = 256;
 
-// Rows [y0, y1) as 8-bit sRGB RGB. Only the pixels in each row's drawn runs
-// (Image::ForEachDrawnRun) are converted; the rest of the row is a copy of the
-// background converted once, which is the same bytes (those pixels hold
-// exactly the background), at a fraction of the cost.
+// Rows [y0, y1) as 8-bit sRGB RGB. Only the drawn chunks
+// (Image::ForEachDrawnChunk) are converted; the rest of the row is a copy of
+// the background converted once, which is the same bytes (those pixels are
+// the background), at a fraction of the cost.
 void ToSrgb8Rgb(const Image& image, int y0, int y1, std::vector<uint8_t>& out,
                 std::vector<uint8_t>& background_row) {
   const int w = image.width();
@@ -97,16 +97,14 @@ void ToSrgb8Rgb(const Image& image, int y0, int y1, std::vector<uint8_t>& out,
     background_row.resize(stride);
     for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
   }
-  const std::span<const float> rgba = image.rgba();
   for (int y = y0; y < y1; ++y) {
     uint8_t* row = out.data() + (y - y0) * stride;
     int done = 0;  // pixels of the row written so far
-    image.ForEachDrawnRun(y, [&](RowSpan s) {
-      std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(s.begin_px - done) * 3);
-      const size_t first = static_cast<size_t>(y) * w + s.begin_px;
-      const size_t count = static_cast<size_t>(s.end_px - s.begin_px);
-      LinearToSrgb8(rgba.subspan(first * 4, count * 4), {row + s.begin_px * 3, count * 3}, 3);
-      done = s.end_px;
+    image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
+      std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 3);
+      const size_t count = static_cast<size_t>(c.span.end_px - c.span.begin_px);
+      LinearToSrgb8({c.rgba, count * 4}, {row + c.span.begin_px * 3, count * 3}, 3);
+      done = c.span.end_px;
     });
     std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(w - done) * 3);
   }
@@ -127,20 +125,18 @@ void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
     background_row.resize(stride);
     for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
   }
-  const float* rgba = image.rgba().data();
-  const float* depth = image.has_depth() ? image.depth().data() : nullptr;
   for (int y = y0; y < y1; ++y) {
     uint16_t* row = out.data() + (y - y0) * stride;
     int done = 0;
-    image.ForEachDrawnRun(y, [&](RowSpan s) {
-      std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(s.begin_px - done) * 5 * sizeof(uint16_t));
-      for (int x = s.begin_px; x < s.end_px; ++x) {
-        const size_t i = static_cast<size_t>(y) * w + x;
-        uint16_t* o = row + x * 5;
-        for (int c = 0; c < 4; ++c) o[c] = imath_float_to_half(rgba[i * 4 + c]);
-        o[4] = depth ? imath_float_to_half(depth[i]) : bg_half[4];
+    image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
+      std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 5 * sizeof(uint16_t));
+      const int count = c.span.end_px - c.span.begin_px;
+      uint16_t* o = row + c.span.begin_px * 5;
+      for (int i = 0; i < count; ++i, o += 5) {
+        for (int ch = 0; ch < 4; ++ch) o[ch] = imath_float_to_half(c.rgba[i * 4 + ch]);
+        o[4] = c.depth ? imath_float_to_half(c.depth[i]) : bg_half[4];
       }
-      done = s.end_px;
+      done = c.span.end_px;
     });
     std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(w - done) * 5 * sizeof(uint16_t));
   }

@@ -50,7 +50,7 @@ class FrameWriter {
   std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG: one block of rows
   std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
   // One row of the background, converted once per frame: rows are copied
-  // from it outside Image::ForEachDrawnRun() instead of converting every pixel.
+  // from it outside Image::ForEachDrawnChunk() instead of converting every pixel.
   std::vector<uint8_t> background_row_;
   std::vector<uint16_t> background_row_half_;
 };

@@ -1,7 +1,6 @@
 #include "dogwalk/render/image.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "dogwalk/common/check.h"
 
@@ -10,57 +9,92 @@ namespace dogwalk {
 void Image::Resize(int width_px, int height_px, bool with_depth) {
   DOGWALK_CHECK_GE(width_px, 0);
   DOGWALK_CHECK_GE(height_px, 0);
-  if (width_px == width_ && height_px == height_ && with_depth == has_depth_ &&
-      drawn_.size() == static_cast<size_t>(height_)) {
-    return;  // same pixels, same drawn chunks
-  }
   width_ = width_px;
   height_ = height_px;
   has_depth_ = with_depth;
-  // resize() never shrinks capacity, so a thread's frames allocate once.
-  rgba_.resize(pixel_count() * 4);
-  if (with_depth) depth_.resize(pixel_count());
-  drawn_.resize(static_cast<size_t>(height_));
   chunk_shift_ = 5;
-  while ((64 << chunk_shift_) < width_) ++chunk_shift_;
-  MarkAllDrawn();
-}
-
-void Image::MarkAllDrawn() {
-  const int chunks = width_ == 0 ? 0 : ((width_ - 1) >> chunk_shift_) + 1;
-  std::fill(drawn_.begin(), drawn_.end(), chunks >= 64 ? ~uint64_t{0} : (uint64_t{1} << chunks) - 1);
-  all_drawn_ = true;
+  while ((kChunksPerRow << chunk_shift_) < width_) ++chunk_shift_;
+  // The pool keeps its floats, counted in chunks of the new width.
+  capacity_ = static_cast<uint32_t>(pool_.size() >> (chunk_shift_ + 2));
+  if (has_depth_ && depth_pool_.size() < pool_.size() / 4) depth_pool_.resize(pool_.size() / 4);
+  slots_.assign(static_cast<size_t>(height_) * kChunksPerRow, kNoChunk);
+  drawn_.assign(static_cast<size_t>(height_), 0);
+  owners_.clear();
+  used_ = 0;
 }
 
 void Image::Clear(Rgba background) {
-  const float bg[4] = {background.r, background.g, background.b, background.a};
-  auto fill = [&](size_t first, size_t last) {  // pixels [first, last)
-    for (size_t i = first; i < last; ++i) {
-      float* p = &rgba_[i * 4];
-      p[0] = bg[0];
-      p[1] = bg[1];
-      p[2] = bg[2];
-      p[3] = bg[3];
-    }
-    if (has_depth_) std::fill(depth_.begin() + first, depth_.begin() + last, kNoDepth);
-  };
-  // Bitwise: -0.0 and 0.0 compare equal but give different EXR bytes.
-  if (all_drawn_ || std::memcmp(&background, &background_, sizeof background) != 0) {
-    fill(0, pixel_count());
-  } else {
-    for (int y = 0; y < height_; ++y) {
-      ForEachDrawnRun(y, [&](RowSpan s) { fill(Index(s.begin_px, y), Index(s.begin_px, y) + (s.end_px - s.begin_px)); });
-    }
+  for (uint32_t c = 0; c < used_; ++c) {
+    slots_[owners_[c]] = kNoChunk;
+    drawn_[owners_[c] / kChunksPerRow] = 0;
   }
+  owners_.clear();
+  used_ = 0;
   background_ = background;
-  std::fill(drawn_.begin(), drawn_.end(), 0);
-  all_drawn_ = false;
+}
+
+uint32_t Image::NewChunk(int chunk, int y) {
+  DOGWALK_CHECK(y >= 0 && y < height_ && chunk >= 0 && (chunk << chunk_shift_) < width_);
+  const size_t chunk_px = size_t{1} << chunk_shift_;
+  if (used_ == capacity_) {
+    // Doubling, from a sixteenth of the frame: a thread's pool settles at the
+    // most any of its frames drew within a few frames.
+    const size_t all = static_cast<size_t>(height_) * kChunksPerRow;
+    const size_t grown = std::max<size_t>({size_t{capacity_} * 2, all / 16, 64});
+    capacity_ = static_cast<uint32_t>(std::min(grown, all));
+    pool_.resize(capacity_ * chunk_px * 4);
+    if (has_depth_) depth_pool_.resize(capacity_ * chunk_px);
+  }
+  const uint32_t c = used_++;
+  const size_t cell = static_cast<size_t>(y) * kChunksPerRow + chunk;
+  slots_[cell] = c;
+  drawn_[y] |= uint64_t{1} << chunk;
+  owners_.push_back(static_cast<uint32_t>(cell));
+  float* p = &pool_[c * chunk_px * 4];
+  for (size_t i = 0; i < chunk_px; ++i, p += 4) {
+    p[0] = background_.r;
+    p[1] = background_.g;
+    p[2] = background_.b;
+    p[3] = background_.a;
+  }
+  if (has_depth_) std::fill_n(&depth_pool_[c * chunk_px], chunk_px, kNoDepth);
+  return c;
 }
 
 Rgba Image::Pixel(int x, int y) const {
   DOGWALK_CHECK(x >= 0 && x < width_ && y >= 0 && y < height_);
-  const float* p = &rgba_[Index(x, y) * 4];
+  const uint32_t c = slots_[static_cast<size_t>(y) * kChunksPerRow + (x >> chunk_shift_)];
+  if (c == kNoChunk) return background_;
+  const float* p = &pool_[PoolIndex(c, x) * 4];
   return {p[0], p[1], p[2], p[3]};
+}
+
+float Image::Depth(int x, int y) const {
+  DOGWALK_CHECK(x >= 0 && x < width_ && y >= 0 && y < height_);
+  if (!has_depth_) return kNoDepth;
+  const uint32_t c = slots_[static_cast<size_t>(y) * kChunksPerRow + (x >> chunk_shift_)];
+  return c == kNoChunk ? kNoDepth : depth_pool_[PoolIndex(c, x)];
+}
+
+void Image::Store(int x, int y, Rgba color) {
+  DOGWALK_CHECK(x >= 0 && x < width_ && y >= 0 && y < height_);
+  float* p = &pool_[PoolIndex(ChunkOf(x, y), x) * 4];
+  p[0] = color.r;
+  p[1] = color.g;
+  p[2] = color.b;
+  p[3] = color.a;
+}
+
+std::vector<float> Image::DenseRgba() const {
+  std::vector<float> out(pixel_count() * 4);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const Rgba p = Pixel(x, y);
+      float* o = &out[(static_cast<size_t>(y) * width_ + x) * 4];
+      o[0] = p.r, o[1] = p.g, o[2] = p.b, o[3] = p.a;
+    }
+  }
+  return out;
 }
 
 }  // namespace dogwalk
