@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -336,7 +337,11 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
     const RunResult r = RunDogwalk({"render", script, "--size", "640x360", "--threads", "1",
                                     "--quiet", "--output", (out / ("f.####" + ext)).string()});
     EXPECT_EQ(r.exit_code, 3) << ext << r.err;
-    EXPECT_EQ(r.err.rfind("dogwalk: cannot write " + out.string() + "/f.", 0), 0u) << r.err;
+    // The reason is the write's own error, not a guess.
+    EXPECT_TRUE(std::regex_match(r.err, std::regex("dogwalk: cannot write " + out.string() +
+                                                   "/f\\.[0-9]{4}\\" + ext +
+                                                   ": No space left on device\n")))
+        << r.err;
     EXPECT_EQ(r.out, "");
     ExpectOnlyCompleteFrames(out, ext);
     fs::remove_all(out);
@@ -355,7 +360,10 @@ TEST(BadInputDiskTest, FileSizeLimitFailsWithExit3AndLeavesNothing) {
                     "render", script, "--size", "640x360", "--threads", "2", "--quiet",
                     "--frames", "0-3", "--output", (out / ("f.####" + ext)).string()});
     EXPECT_EQ(r.exit_code, 3) << ext << r.err;
-    EXPECT_EQ(r.err.rfind("dogwalk: cannot write " + out.string() + "/f.000", 0), 0u) << r.err;
+    EXPECT_TRUE(std::regex_match(r.err, std::regex("dogwalk: cannot write " + out.string() +
+                                                   "/f\\.000[0-3]\\" + ext +
+                                                   ": File too large\n")))
+        << r.err;
     EXPECT_TRUE(fs::is_empty(out)) << ext;
   }
 }

@@ -1,5 +1,6 @@
 #include "dogwalk/common/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -67,6 +68,32 @@ void CommitTempFile(const std::string& temp_path, const std::string& path) {
     std::filesystem::remove(temp_path, ec);
     throw OutputError(fmt::format("{}: could not write the file: {}", path, ec.message()));
   }
+}
+
+void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp_path,
+                         const std::string& path) {
+  auto fail = [&](int error) {
+    ::unlink(temp_path.c_str());
+    throw OutputError(fmt::format("cannot write {}: {}", path, std::strerror(error)));
+  };
+  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const int error = errno;
+    throw OutputError(fmt::format("cannot write {}: {}", path, std::strerror(error)));
+  }
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      fail(error);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) fail(errno);
+  if (::rename(temp_path.c_str(), path.c_str()) != 0) fail(errno);
 }
 
 AtomicTextFile::AtomicTextFile(std::string path)

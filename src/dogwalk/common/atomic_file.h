@@ -3,7 +3,9 @@
 // complete, so a failure or an interruption never leaves a partial file.
 #pragma once
 
+#include <cstdint>
 #include <fstream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,13 @@ std::string TempPathBeside(const std::string& path);
 // Renames `temp_path` to `path`; on failure removes the temp file and throws
 // OutputError naming `path`.
 void CommitTempFile(const std::string& temp_path, const std::string& path);
+
+// Writes bytes to temp_path (which must not exist) with checked write()s,
+// then renames it to path. On any failure (disk full, a file size limit, the
+// folder gone) removes the temporary and throws OutputError "cannot write
+// <path>: <reason>".
+void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp_path,
+                         const std::string& path);
 
 // Removes temporaries left beside `paths` by a process that no longer runs
 // (killed with SIGKILL, or the machine went down): files named

@@ -4,11 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <array>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <filesystem>
 #include <system_error>
 
@@ -17,6 +14,7 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/srgb.h"
@@ -34,42 +32,6 @@ std::string TempPathFor(const std::string& path) {
   const std::string name = fmt::format(".{}.tmp-{}-{}", p.filename().string(), ::getpid(),
                                        counter.fetch_add(1));
   return (p.parent_path() / name).string();
-}
-
-// A PNG file is complete when its chunks, each with a correct CRC, run from
-// the signature to an IEND chunk ending exactly at the end of the file.
-// OpenImageIO's PNG writer ignores failed writes (on a full disk it reported
-// success for a truncated frame; tests/robustness), so frames are checked.
-bool IsCompletePng(const std::string& file) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t n = 0; n < 256; ++n) {
-      uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto u8 = [&](size_t i) { return static_cast<uint8_t>(bytes[i]); };
-  const auto u32 = [&](size_t i) {
-    return uint32_t{u8(i)} << 24 | uint32_t{u8(i + 1)} << 16 | uint32_t{u8(i + 2)} << 8 | u8(i + 3);
-  };
-  if (!in.eof() && in.fail()) return false;
-  if (bytes.size() < 8 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
-  size_t pos = 8;
-  while (pos + 12 <= bytes.size()) {
-    const size_t length = u32(pos);
-    if (length > bytes.size() - pos - 12) return false;
-    uint32_t crc = 0xFFFFFFFFu;
-    for (size_t i = pos + 4; i < pos + 8 + length; ++i) crc = table[(crc ^ u8(i)) & 0xFF] ^ (crc >> 8);
-    if ((crc ^ 0xFFFFFFFFu) != u32(pos + 8 + length)) return false;
-    const bool iend = bytes.compare(pos + 4, 4, "IEND") == 0;
-    pos += 12 + length;
-    if (iend) return pos == bytes.size();
-  }
-  return false;
 }
 
 // Rows are converted and handed to OIIO a block at a time, so a thread's
@@ -168,28 +130,15 @@ FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
 }
 
 void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::string& path) {
-  const std::string temp = TempPathFor(path);
-  try {
-    Encode(image, info, temp, path);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw;
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw OutputError(fmt::format("cannot write {}: {}", path, ec.message()));
-  }
+  Encode(image, info, path);
+  WriteFileAtomically(encoded_, TempPathFor(path), path);
 }
 
-void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::string& temp,
-                         const std::string& path) {
+void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::string& path) {
   const bool exr = options_.format == ImageFormat::kExr;
   auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
+  DOGWALK_CHECK(out->supports("ioproxy"));
   const int w = image.width(), h = image.height();
   OIIO::ImageSpec spec;
   OIIO::TypeDesc type;
@@ -216,7 +165,12 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     spec.attribute("png:filter", kPngFilterNone);
     type = OIIO::TypeDesc::UINT8;
   }
-  bool ok = out->open(temp, spec);
+  // Encoded into memory, then written with checked writes: OpenImageIO's PNG
+  // writer ignores failed writes (on a full disk it reported success for a
+  // truncated frame; tests/robustness), and one write() per frame is cheaper.
+  encoded_.clear();
+  OIIO::Filesystem::IOVecOutput proxy(encoded_);
+  bool ok = out->set_ioproxy(&proxy) && out->open(path, spec);
   const int rows_per_block = exr ? kExrRowsPerBlock : kPngRowsPerBlock;
   for (int y0 = 0; ok && y0 < h; y0 += rows_per_block) {
     const int y1 = std::min(h, y0 + rows_per_block);
@@ -234,10 +188,6 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     std::string why = out->geterror();
     if (why.empty()) why = OIIO::geterror();
     throw OutputError(fmt::format("cannot write {}: {}", path, why.empty() ? "unknown error" : why));
-  }
-  if (!exr && !IsCompletePng(temp)) {
-    throw OutputError(fmt::format("cannot write {}: the file came out incomplete (disk full or "
-                                  "file size limit?)", path));
   }
 }
 

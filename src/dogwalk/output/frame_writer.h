@@ -44,9 +44,10 @@ class FrameWriter {
   void Write(const Image& image, const FrameInfo& info, const std::string& path);
 
  private:
-  void Encode(const Image& image, const FrameInfo& info, const std::string& temp_path,
-              const std::string& path);
+  // Encodes into encoded_; path is for messages.
+  void Encode(const Image& image, const FrameInfo& info, const std::string& path);
   EncodeOptions options_;
+  std::vector<uint8_t> encoded_;  // the file's bytes, kept between frames
   std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG: one block of rows
   std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
   // One row of the background, converted once per frame: rows are copied
