@@ -96,6 +96,7 @@ TEST(ImageSpanTest, OutsideTheDrawnChunksEveryPixelIsTheBackground) {
     size_t drawn_pixels = 0;
     for (int y = 0; y < image.height(); ++y) {
       const std::vector<bool> drawn = DrawnPixels(image, y);
+      EXPECT_EQ(image.RowHasDrawing(y), std::count(drawn.begin(), drawn.end(), true) > 0) << y;
       for (int x = 0; x < image.width(); ++x) {
         drawn_pixels += drawn[x];
         if (drawn[x]) continue;

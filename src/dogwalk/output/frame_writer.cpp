@@ -34,45 +34,52 @@ std::string TempPathFor(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
-// Rows are converted and handed to OIIO a block at a time, so a thread's
-// conversion buffer is a few rows (it stays in cache for the encoder, and
-// memory does not grow with the image: docs/performance.md). EXR blocks are
-// multiples of 16 rows (a zip line block) and larger, so OpenEXR's thread
-// pool has 16 line blocks to compress in parallel per call: with 32 rows an
-// EXR frame took 1.6x as long as writing it whole.
-constexpr int kPngRowsPerBlock = 32;
+// PNG rows go to OIIO one at a time: a row with nothing drawn is the
+// background row converted once per frame, handed over as it is, and a drawn
+// row is converted into a one-row buffer that stays in cache for the encoder.
+// EXR rows go in blocks that are multiples of 16 rows (a zip line block) and
+// larger, so OpenEXR's thread pool has 16 line blocks to compress in parallel
+// per call: with 32 rows an EXR frame took 1.6x as long as writing it whole.
+// Either way the buffers are rows, not frames (docs/performance.md).
 constexpr int kExrRowsPerBlock = 256;
 
-// Rows [y0, y1) as 8-bit sRGB RGB. Only the drawn chunks
-// (Image::ForEachDrawnChunk) are converted; the rest of the row is a copy of
-// the background converted once, which is the same bytes (those pixels are
-// the background), at a fraction of the cost.
-void ToSrgb8Rgb(const Image& image, int y0, int y1, std::vector<uint8_t>& out,
-                std::vector<uint8_t>& background_row) {
-  const int w = image.width();
-  const size_t stride = static_cast<size_t>(w) * 3;
-  out.resize(stride * (y1 - y0));
+// The background as one 8-bit sRGB RGB row, rebuilt when the size or the
+// background changes.
+void Srgb8BackgroundRow(const Image& image, std::vector<uint8_t>& background_row) {
+  const size_t stride = static_cast<size_t>(image.width()) * 3;
   const Rgba bg = image.background();
   const uint8_t code[3] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b)};
-  if (background_row.size() != stride || background_row[0] != code[0] ||
-      background_row[1] != code[1] || background_row[2] != code[2]) {
+  if (background_row.size() != stride || (stride > 0 && (background_row[0] != code[0] ||
+      background_row[1] != code[1] || background_row[2] != code[2]))) {
     background_row.resize(stride);
     for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
   }
-  for (int y = y0; y < y1; ++y) {
-    uint8_t* row = out.data() + (y - y0) * stride;
-    int done = 0;  // pixels of the row written so far
-    image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
-      std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 3);
-      const size_t count = static_cast<size_t>(c.span.end_px - c.span.begin_px);
-      LinearToSrgb8({c.rgba, count * 4}, {row + c.span.begin_px * 3, count * 3}, 3);
-      done = c.span.end_px;
-    });
-    std::memcpy(row + done * 3, background_row.data(), static_cast<size_t>(w - done) * 3);
-  }
 }
 
-// Rows [y0, y1) as half R, G, B, A, Z interleaved, converted like ToSrgb8Rgb.
+// Row y as 8-bit sRGB RGB: the background row itself when nothing was drawn
+// in it, else `row` with the drawn chunks (Image::ForEachDrawnChunk)
+// converted and the rest copied from the background row - the same bytes
+// (those pixels are the background) at a fraction of the cost.
+const uint8_t* Srgb8Row(const Image& image, int y, std::vector<uint8_t>& row,
+                        const std::vector<uint8_t>& background_row) {
+  if (!image.RowHasDrawing(y)) return background_row.data();
+  const int w = image.width();
+  row.resize(static_cast<size_t>(w) * 3);
+  uint8_t* out = row.data();
+  int done = 0;  // pixels of the row written so far
+  image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
+    std::memcpy(out + done * 3, background_row.data() + done * 3,
+                static_cast<size_t>(c.span.begin_px - done) * 3);
+    const size_t count = static_cast<size_t>(c.span.end_px - c.span.begin_px);
+    LinearToSrgb8({c.rgba, count * 4}, {out + c.span.begin_px * 3, count * 3}, 3);
+    done = c.span.end_px;
+  });
+  std::memcpy(out + done * 3, background_row.data() + done * 3, static_cast<size_t>(w - done) * 3);
+  return out;
+}
+
+// Rows [y0, y1) as half R, G, B, A, Z interleaved: drawn chunks converted,
+// the rest copied from a background row, as in Srgb8Row.
 void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
                  std::vector<uint16_t>& background_row) {
   const int w = image.width();
@@ -171,18 +178,17 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
   encoded_.clear();
   OIIO::Filesystem::IOVecOutput proxy(encoded_);
   bool ok = out->set_ioproxy(&proxy) && out->open(path, spec);
-  const int rows_per_block = exr ? kExrRowsPerBlock : kPngRowsPerBlock;
-  for (int y0 = 0; ok && y0 < h; y0 += rows_per_block) {
-    const int y1 = std::min(h, y0 + rows_per_block);
-    const void* pixels = nullptr;
-    if (exr) {
+  if (exr) {
+    for (int y0 = 0; ok && y0 < h; y0 += kExrRowsPerBlock) {
+      const int y1 = std::min(h, y0 + kExrRowsPerBlock);
       ToHalfRgbaz(image, y0, y1, half_, background_row_half_);
-      pixels = half_.data();
-    } else {
-      ToSrgb8Rgb(image, y0, y1, bytes_, background_row_);
-      pixels = bytes_.data();
+      ok = out->write_scanlines(y0, y1, 0, type, half_.data());
     }
-    ok = out->write_scanlines(y0, y1, 0, type, pixels);
+  } else {
+    Srgb8BackgroundRow(image, background_row_);
+    for (int y = 0; ok && y < h; ++y) {
+      ok = out->write_scanline(y, 0, type, Srgb8Row(image, y, row_, background_row_));
+    }
   }
   if (!ok || !out->close()) {
     std::string why = out->geterror();

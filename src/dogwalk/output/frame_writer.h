@@ -48,7 +48,7 @@ class FrameWriter {
   void Encode(const Image& image, const FrameInfo& info, const std::string& path);
   EncodeOptions options_;
   std::vector<uint8_t> encoded_;  // the file's bytes, kept between frames
-  std::vector<uint8_t> bytes_;   // sRGB 8-bit, PNG: one block of rows
+  std::vector<uint8_t> row_;     // sRGB 8-bit, PNG: one row
   std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
   // One row of the background, converted once per frame: rows are copied
   // from it outside Image::ForEachDrawnChunk() instead of converting every pixel.

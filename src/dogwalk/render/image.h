@@ -62,6 +62,8 @@ class Image {
   template <class F>
   void ForEachDrawnChunk(int y, F&& f) const;
   Rgba background() const { return background_; }
+  // Whether anything was drawn in row y since the last Clear().
+  bool RowHasDrawing(int y) const { return drawn_[y] != 0; }
 
   int width() const { return width_; }
   int height() const { return height_; }
