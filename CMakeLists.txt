@@ -86,6 +86,26 @@ target_link_libraries(dogwalk_core
 
 file(GLOB DOGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(dogwalk ${DOGWALK_CLI_SOURCES})
+# Start-up: Debian's OpenImageIO brings about 260 shared libraries, and the
+# dynamic loader resolves each of their ~150,000 symbol references by looking
+# through the libraries in load order (LD_DEBUG=bindings). 81 % of them are
+# C++ libraries' references to their own symbols: 77,000 resolve into these
+# four, which sit 29th to 196th in load order. Loading them first (they are
+# in OIIO's closure anyway, nothing extra is loaded) makes `dogwalk --version`
+# 0.155 -> 0.121 s (docs/performance.md).
+# Libraries that are not there (another OIIO build) are skipped.
+set(DOGWALK_LOAD_FIRST libopenvdb.so.10.0 libxerces-c-3.2.so libgdal.so.32 libgeos.so.3.11.1
+    CACHE STRING "Shared libraries of OpenImageIO's closure the dogwalk executable loads first")
+set(_load_first "")
+foreach(soname ${DOGWALK_LOAD_FIRST})
+  find_library(_lib_${soname} NAMES ${soname})
+  if(_lib_${soname})
+    list(APPEND _load_first "${_lib_${soname}}")
+  endif()
+endforeach()
+if(_load_first)
+  target_link_libraries(dogwalk PRIVATE -Wl,--push-state,--no-as-needed ${_load_first} -Wl,--pop-state)
+endif()
 target_link_libraries(dogwalk PRIVATE dogwalk_core CLI11::CLI11)
 
 if(DOGWALK_BUILD_TESTS)
