@@ -30,17 +30,31 @@ mkdir -p "$OUT"
 
 load() { cut -d' ' -f1 /proc/loadavg; }
 now() { date +%s.%N; }
+# wall_s CMD...: the wall time of one run, in seconds.
+wall_s() {
+  local t0 t1
+  t0=$(now); "$@" >/dev/null; t1=$(now)
+  awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f", b - a }'
+}
+# min_of A B: the smaller number; an empty A is no number yet.
+min_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", (a == "" || b < a) ? b : a }'; }
 # best_wall_s CMD...: the shortest wall time of REPEAT runs, in seconds.
 best_wall_s() {
-  local best="" t0 t1
-  for _ in $(seq "$REPEAT"); do
-    t0=$(now); "$@" >/dev/null; t1=$(now)
-    best=$(awk -v a="$t0" -v b="$t1" -v best="$best" 'BEGIN { d = b - a; if (best == "" || d < best) best = d; printf "%.4f", best }')
-  done
+  local best=""
+  for _ in $(seq "$REPEAT"); do best=$(min_of "$best" "$(wall_s "$@")"); done
   echo "$best"
 }
 # best_field KEY CMD...: the smallest KEY=value printed by REPEAT runs of a baseline tool.
 best_field() {
+  local key=$1 best="" v
+  shift
+  for _ in $(seq "$REPEAT"); do
+    v=$("$@" | tr ' ' '\n' | sed -n "s/^$key=//p")
+    best=$(min_of "$best" "$v")
+  done
+  echo "$best"
+}
+field() {
   local key=$1 best="" v
   shift
   for _ in $(seq "$REPEAT"); do
@@ -67,16 +81,23 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   echo; echo "== PNG 1280x720 (ms per frame of wall time)"
   rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo"
   render_png "$THREADS"   # warm: creates the files, so later runs replace them like the floor does
-  l=$(load); s=$(best_wall_s render_png "$THREADS"); render_ms=$(ms_per_frame "$s" "$FRAMES")
+  # Render and floor alternate, so both see the same machine (a shared VM
+  # drifts by 10 % over minutes); the best of REPEAT of each is kept.
+  l=$(load); s=""; floor_ms=""
+  for _ in $(seq "$REPEAT"); do
+    s=$(min_of "$s" "$(wall_s render_png "$THREADS")")
+    floor_ms=$(min_of "$floor_ms" "$("$BUILD/png_floor" --input "$OUT/png" --output "$OUT/png-floor" --threads "$THREADS" --level 1 | field ms_per_frame)")
+  done
+  render_ms=$(ms_per_frame "$s" "$FRAMES"); floor_ms=$(awk -v v="$floor_ms" 'BEGIN { printf "%.3f", v }')
   line "dogwalk render (whole process)" "$render_ms ms  (load $l)"
-  l=$(load); floor_ms=$(best_field ms_per_frame "$BUILD/png_floor" --input "$OUT/png" --output "$OUT/png-floor" --threads "$THREADS" --level 1)
-  line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (load $l)"
+  line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
   l=$(load); cairo_out=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS")
   cairo_ms=$(echo "$cairo_out" | field ms_per_frame)
   for _ in $(seq 2 "$REPEAT"); do
     v=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS" | field ms_per_frame)
-    cairo_ms=$(awk -v v="$v" -v b="$cairo_ms" 'BEGIN { printf "%.3f", v < b ? v : b }')
+    cairo_ms=$(min_of "$cairo_ms" "$v")
   done
+  cairo_ms=$(awk -v v="$cairo_ms" 'BEGIN { printf "%.3f", v }')
   line "cairo_baseline (draw + write_to_png)" "$cairo_ms ms  (draw alone $(echo "$cairo_out" | field draw_ms_per_frame) ms of thread time; load $l)"
   r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
   r=$(ratio "$cairo_ms" "$render_ms"); line "cairo / render (speed-up)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
@@ -88,10 +109,14 @@ if [[ " $SECTIONS " == *" exr "* ]]; then
   rm -rf "$OUT/exr" "$OUT/exr-floor"
   render_exr() { "$DW" render "$SCENE" --format exr --output "$OUT/exr/bench.####.exr" --overwrite --quiet --threads "$THREADS"; }
   render_exr
-  l=$(load); s=$(best_wall_s render_exr); exr_ms=$(ms_per_frame "$s" "$FRAMES")
+  l=$(load); s=""; exr_floor_ms=""
+  for _ in $(seq "$REPEAT"); do
+    s=$(min_of "$s" "$(wall_s render_exr)")
+    exr_floor_ms=$(min_of "$exr_floor_ms" "$("$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" ${EXR_FLOOR_FLAGS:-} | field ms_per_frame)")
+  done
+  exr_ms=$(ms_per_frame "$s" "$FRAMES"); exr_floor_ms=$(awk -v v="$exr_floor_ms" 'BEGIN { printf "%.3f", v }')
   line "dogwalk render --format exr" "$exr_ms ms  (load $l)"
-  l=$(load); exr_floor_ms=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" ${EXR_FLOOR_FLAGS:-})
-  line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (load $l)"
+  line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (alternating with the render)"
   r=$(ratio "$exr_ms" "$exr_floor_ms"); line "render / OIIO alone" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
   l=$(load); v=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads -1)
   line "(exr_floor without OpenEXR's pool, exr_threads -1)" "$v ms  (load $l)"
@@ -99,7 +124,11 @@ fi
 
 if [[ " $SECTIONS " == *" scaling "* ]]; then
   echo; echo "== Scaling (PNG 1280x720, whole process)"
-  l=$(load); s1=$(best_wall_s render_png 1); s2=$(best_wall_s render_png 2)
+  l=$(load); s1=""; s2=""
+  for _ in $(seq "$REPEAT"); do  # alternating, like the PNG section
+    s1=$(min_of "$s1" "$(wall_s render_png 1)")
+    s2=$(min_of "$s2" "$(wall_s render_png 2)")
+  done
   line "1 thread" "$(ms_per_frame "$s1" "$FRAMES") ms per frame  (load $l)"
   line "2 threads" "$(ms_per_frame "$s2" "$FRAMES") ms per frame"
   r=$(ratio "$s1" "$s2"); line "speed-up 2 threads / 1" "$r   target >= 1.8   $(verdict "$r" '>=' 1.8)"
