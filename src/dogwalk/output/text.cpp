@@ -1,6 +1,7 @@
 #include "dogwalk/output/text.h"
 
 #include <algorithm>
+#include <cstring>
 #include <vector>
 
 #include <OpenImageIO/imagebuf.h>
@@ -24,17 +25,25 @@ void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rg
   const int x0 = std::max(0, x + box.xbegin - pad), x1 = std::min(image.width(), x + box.xend + pad);
   const int y0 = std::max(0, y + box.ybegin - pad), y1 = std::min(image.height(), y + box.yend + pad);
   if (x0 >= x1 || y0 >= y1) return;
-  OIIO::ImageSpec spec(x1 - x0, y1 - y0, 4, OIIO::TypeDesc::FLOAT);
+  const int w = x1 - x0, h = y1 - y0;
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
   spec.x = x0;
   spec.y = y0;
-  std::vector<float> pixels(spec.image_pixels() * 4);
-  for (int py = y0; py < y1; ++py) {
-    for (int px = x0; px < x1; ++px) {
-      const Rgba p = image.Pixel(px, py);
-      float* o = &pixels[(static_cast<size_t>(py - y0) * (x1 - x0) + (px - x0)) * 4];
-      o[0] = p.r, o[1] = p.g, o[2] = p.b, o[3] = p.a;
-    }
+  // The box as the frame has it: background, then the drawn chunks over it.
+  std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
+  const Rgba bg = image.background();
+  for (size_t i = 0; i < pixels.size(); i += 4) {
+    pixels[i] = bg.r, pixels[i + 1] = bg.g, pixels[i + 2] = bg.b, pixels[i + 3] = bg.a;
   }
+  for (int py = y0; py < y1; ++py) {
+    image.ForEachDrawnChunk(py, [&](const DrawnChunk& c) {
+      const int from = std::max(c.span.begin_px, x0), to = std::min(c.span.end_px, x1);
+      if (from >= to) return;
+      std::memcpy(&pixels[(static_cast<size_t>(py - y0) * w + (from - x0)) * 4],
+                  c.rgba + (from - c.span.begin_px) * 4, sizeof(float) * 4 * (to - from));
+    });
+  }
+  const std::vector<float> before = pixels;
   OIIO::ImageBuf buf(spec, pixels.data());
   const float c[4] = {color.r, color.g, color.b, color.a};
   if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, size_px, kHudFontPath, c,
@@ -42,12 +51,11 @@ void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rg
                                        OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, {}, 1)) {
     throw OutputError(fmt::format("cannot draw the HUD text: {}", buf.geterror()));
   }
-  for (int py = y0; py < y1; ++py) {
-    for (int px = x0; px < x1; ++px) {
-      const float* p = &pixels[(static_cast<size_t>(py - y0) * (x1 - x0) + (px - x0)) * 4];
-      const Rgba drawn{p[0], p[1], p[2], p[3]};
-      if (!(drawn == image.Pixel(px, py))) image.Store(px, py, drawn);
-    }
+  // Bitwise, so even a -0.0 written over 0.0 reaches the frame.
+  for (size_t i = 0; i < pixels.size(); i += 4) {
+    if (std::memcmp(&pixels[i], &before[i], sizeof(float) * 4) == 0) continue;
+    const int px = x0 + static_cast<int>((i / 4) % w), py = y0 + static_cast<int>((i / 4) / w);
+    image.Store(px, py, {pixels[i], pixels[i + 1], pixels[i + 2], pixels[i + 3]});
   }
 }
 
