@@ -52,7 +52,7 @@ best_field() {
     v=$("$@" | tr ' ' '\n' | sed -n "s/^$key=//p")
     best=$(min_of "$best" "$v")
   done
-  echo "$best"
+  awk -v v="$best" 'BEGIN { printf "%.3f", v }'
 }
 field() {
   local key=$1 best="" v
