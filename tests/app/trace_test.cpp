@@ -25,7 +25,7 @@ Script DemoLikeScript() {
   s.duration_s = {16.0, {}, true};
   const double keys[][2] = {{0, 0},     {1, 0},    {2.5, 0.9}, {5, 0.9},  {6.5, 2.4}, {8.5, 2.4},
                             {9.5, 6.5}, {11.5, 6.5}, {12.5, 0.9}, {14, 0.9}, {15, 0}};
-  for (const auto& k : keys) s.keys.push_back({k[0], k[1], Segment::kLinear, {"mem.txt", 1, 1}});
+  for (const auto& k : keys) s.keys.push_back({k[0], k[1], Segment::kLinear, {1, 1}});
   return s;
 }
 
@@ -123,8 +123,8 @@ TEST(Trace, LaterStagesAppendAColumnGroupWithoutChangingEarlierColumns) {
 TEST(Animation, RefusesASpeedAboveTheDogsTopSpeedAtTheKey) {
   Script s = DemoLikeScript();
   s.keys[7].speed_mps = 9.5;
-  s.keys[7].loc = {"mem.txt", 9, 1};
-  s.keys[7].speed_loc = {"mem.txt", 9, 7};
+  s.keys[7].at = {9, 1};
+  s.keys[7].speed_at = {9, 7};
   try {
     Animation::Load(s);
     FAIL() << "no error";

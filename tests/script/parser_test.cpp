@@ -47,9 +47,9 @@ TEST(ParserTest, AcceptsTheIssueCoreExactly) {
   EXPECT_EQ(s.keys[1].speed_mps, 1.0);
   EXPECT_EQ(s.keys[2].time_s, 6.0);
   EXPECT_EQ(s.keys[2].speed_mps, 2.5);
-  EXPECT_EQ(s.keys[1].loc.file, "walk.txt");
-  EXPECT_EQ(s.keys[1].loc.line, 6);
-  EXPECT_EQ(s.keys[1].loc.column, 1);
+  EXPECT_EQ(s.Loc(s.keys[1].at).file, "walk.txt");
+  EXPECT_EQ(s.keys[1].at.line, 6);
+  EXPECT_EQ(s.keys[1].at.column, 1);
   EXPECT_EQ(s.keys[2].to_next, Segment::kLinear);
   EXPECT_EQ(s.DurationS(), 12.0);
   EXPECT_EQ(s.FrameCount(), 360);
@@ -420,8 +420,14 @@ TEST(ParserTest, AMillionKeyframes) {
   ASSERT_EQ(s.keys.size(), static_cast<size_t>(kKeys));
   EXPECT_EQ(s.keys.back().time_s, 999.999);
   EXPECT_EQ(s.keys.back().speed_mps, (kKeys - 1) % 7);
-  EXPECT_EQ(s.keys.back().loc.line, kKeys + 1);
+  EXPECT_EQ(s.keys.back().at.line, kKeys + 1);
   EXPECT_EQ(s.FrameCount(), 30000);  // ceil(999.999 * 30) = 30000
+  // A key holds no string: its file is the script's (docs/script-format.md).
+  EXPECT_LE(sizeof(SpeedKey), 40u);
+  const FileLoc speed = s.Loc(s.keys.back().speed_at);  // "999999ms 6": the 6
+  EXPECT_EQ(speed.file, "walk.txt");
+  EXPECT_EQ(speed.line, kKeys + 1);
+  EXPECT_EQ(speed.column, 10);
 }
 
 }  // namespace

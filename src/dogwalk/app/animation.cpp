@@ -38,10 +38,10 @@ Animation Animation::Load(Script script) {
   errors.ThrowIfAny();
   for (const SpeedKey& key : script.keys) {
     if (key.speed_mps > gait.top_speed_mps) {
-      errors.Add(key.speed_loc, fmt::format("speed {} m/s is above the dog's top speed {} m/s (set "
-                                      "at {}:{})",
-                                      key.speed_mps, gait.top_speed_mps, gait.top_speed_loc.file,
-                                      gait.top_speed_loc.line));
+      errors.Add(script.Loc(key.speed_at),
+                 fmt::format("speed {} m/s is above the dog's top speed {} m/s (set at {}:{})",
+                             key.speed_mps, gait.top_speed_mps, gait.top_speed_loc.file,
+                             gait.top_speed_loc.line));
     }
   }
   errors.ThrowIfAny();

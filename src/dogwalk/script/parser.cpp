@@ -298,7 +298,7 @@ class Parser {
 
   void ParseKey(const Word& time_word, LineWords& words) {
     ++key_lines_;
-    const FileLoc loc = Loc(time_word.column);
+    const TextPos at{line_, time_word.column};
     double time_s = 0;
     bool ok = Quantity(time_word, words, kTimeUnits, "time", "of seconds (s, ms or min)", &time_s);
     if (ok && !(time_s >= 0)) {
@@ -361,7 +361,7 @@ class Parser {
       ExpectEnd(words, "the keyframe");
     }
     if (ok && speed_ok) {
-      script_.keys.push_back({time_s, speed_mps, segment, loc, {loc.file, loc.line, speed_word.column}});
+      script_.keys.push_back({time_s, speed_mps, segment, at, {line_, speed_word.column}});
     }
   }
 
@@ -540,7 +540,7 @@ class Parser {
       // past the end, the rest follow from it.
       for (const SpeedKey& key : script_.keys) {
         if (key.time_s > duration_s) {
-          ErrorAt(key.loc,
+          ErrorAt(script_.Loc(key.at),
                   "keyframe at {} s is after the end of the animation (duration {} s at line {}), "
                   "expected times up to the duration",
                   key.time_s, duration_s, script_.duration_s.loc.line);
@@ -550,7 +550,7 @@ class Parser {
     } else if (!duration_written && !script_.keys.empty() && errors_.empty()) {
       const SpeedKey& last = script_.keys.back();
       if (last.time_s <= 0) {
-        ErrorAt(last.loc,
+        ErrorAt(script_.Loc(last.at),
                 "the animation has no length: no duration is set and the last keyframe is at 0 s, "
                 "expected 'duration SECONDS'");
         return;
@@ -562,7 +562,7 @@ class Parser {
     if (length_known && fps_valid) {
       const double frames = script_.DurationS() * script_.fps.value;
       if (frames > static_cast<double>(kMaxFrameCount)) {
-        const FileLoc loc = have_duration ? script_.duration_s.loc : script_.keys.back().loc;
+        const FileLoc loc = have_duration ? script_.duration_s.loc : script_.Loc(script_.keys.back().at);
         ErrorAt(loc, "duration {} s at {} fps is {:.0f} frames, more than the {}-frame limit",
                 script_.DurationS(), script_.fps.value, std::ceil(frames), kMaxFrameCount);
       }

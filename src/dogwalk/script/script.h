@@ -18,12 +18,19 @@ enum class Segment {
   kHold,    // keep this key's speed until the next key, then step
 };
 
+// A line and column of the script; the file is the Script's path (a
+// million-key script keeps no million copies of it: Script::Loc()).
+struct TextPos {
+  int line = 0;
+  int column = 0;
+};
+
 struct SpeedKey {
   double time_s = 0;     // >= 0, strictly increasing along the script
   double speed_mps = 0;  // 0 .. the dog's top speed
   Segment to_next = Segment::kLinear;
-  FileLoc loc;           // where the key was written (its time)
-  FileLoc speed_loc{};   // where its speed was written
+  TextPos at;            // where the key was written (its time)
+  TextPos speed_at{};    // where its speed was written
 };
 
 enum class CameraKind { kFollow, kFixed, kThreeQuarter };
@@ -53,6 +60,9 @@ struct Script {
   Setting<std::string> dog_path;
   Setting<bool> hud{false, {}};         // draw time, speed and gait on the frames
   std::vector<SpeedKey> keys;           // sorted by time_s
+
+  // A position in this script's file, for messages.
+  FileLoc Loc(TextPos pos) const { return {path, pos.line, pos.column}; }
 
   // The length of the animation in seconds.
   double DurationS() const;
