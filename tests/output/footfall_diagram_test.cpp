@@ -139,8 +139,7 @@ TEST(DiagramCli, WritesThePngAndRefusesBadInput) {
   EXPECT_FALSE(std::filesystem::exists(other));
   r = dogwalk::testing::RunDogwalk({"diagram", "scenes/demo.txt", "-o", "/nonexistent-dir/d.png"});
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("/nonexistent-dir/d.png: could not write the diagram"), std::string::npos)
-      << r.err;
+  EXPECT_EQ(r.err, "dogwalk: cannot write /nonexistent-dir/d.png: No such file or directory\n");
 }
 
 }  // namespace

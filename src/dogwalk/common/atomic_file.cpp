@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <cstdlib>
 #include <filesystem>
@@ -18,13 +19,35 @@
 
 namespace dogwalk {
 
-std::string TempPathBeside(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
+namespace {
+
+// This machine's name as temporaries carry it.
+const std::string& HostTag() {
+  static const std::string tag = [] {
+    char name[256] = {};
+    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return std::string("host");
+    std::string t(name);
+    for (char& c : t) {
+      const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                        c == '.' || c == '_';
+      if (!keep) c = '_';
+    }
+    return t;
+  }();
+  return tag;
+}
+
+bool AllDigits(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+}  // namespace
+
+std::string TempPathFor(const std::string& path) {
+  static std::atomic<unsigned long long> counter{0};
   const std::filesystem::path p(path);
-  // The file's own name stays at the end, so its extension (which picks the
-  // image format) is kept.
-  const std::string name = fmt::format(".tmp-{}-{}.{}", static_cast<long>(getpid()), counter++,
-                                       p.filename().string());
+  const std::string name = fmt::format(".{}.tmp-{}-{}-{}", p.filename().string(), HostTag(),
+                                       static_cast<long>(getpid()), counter.fetch_add(1));
   return (p.parent_path() / name).string();
 }
 
@@ -41,17 +64,19 @@ int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
     for (auto it = fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec);
          !ec && it != fs::directory_iterator(); it.increment(ec)) {
       const std::string entry = it->path().filename().string();
-      // .<name>.tmp-<pid>-<n>
+      // .<name>.tmp-<host>-<pid>-<n>, the host without '-'
       const size_t tmp = entry.rfind(".tmp-");
       if (entry.size() < 2 || entry[0] != '.' || tmp == std::string::npos || tmp < 1) continue;
       if (!names.count(entry.substr(1, tmp - 1))) continue;
       const std::string rest = entry.substr(tmp + 5);
-      const size_t dash = rest.find('-');
-      if (dash == 0 || dash == std::string::npos ||
-          rest.find_first_not_of("0123456789-") != std::string::npos) {
+      const size_t dash1 = rest.find('-');
+      const size_t dash2 = dash1 == std::string::npos ? dash1 : rest.find('-', dash1 + 1);
+      if (dash2 == std::string::npos || rest.substr(0, dash1) != HostTag() ||
+          !AllDigits(rest.substr(dash1 + 1, dash2 - dash1 - 1)) || !AllDigits(rest.substr(dash2 + 1))) {
         continue;
       }
-      const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+      const std::string pid_text = rest.substr(dash1 + 1, dash2 - dash1 - 1);
+      const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
       if (pid <= 0 || pid == static_cast<long>(getpid())) continue;
       if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or unknown
       std::error_code remove_ec;
@@ -59,15 +84,6 @@ int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
     }
   }
   return removed;
-}
-
-void CommitTempFile(const std::string& temp_path, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(temp_path, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp_path, ec);
-    throw OutputError(fmt::format("{}: could not write the file: {}", path, ec.message()));
-  }
 }
 
 void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp_path,
@@ -97,7 +113,7 @@ void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp
 }
 
 AtomicTextFile::AtomicTextFile(std::string path)
-    : path_(std::move(path)), temp_path_(TempPathBeside(path_)) {
+    : path_(std::move(path)), temp_path_(TempPathFor(path_)) {
   stream_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
     throw OutputError(fmt::format("{}: could not create the file: {}", path_, std::strerror(errno)));
@@ -119,7 +135,13 @@ void AtomicTextFile::Commit() {
   if (!ok || stream_.fail()) {
     throw OutputError(fmt::format("{}: could not write the file (disk full?)", path_));
   }
-  CommitTempFile(temp_path_, path_);
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+    committed_ = true;  // nothing left to remove
+    throw OutputError(fmt::format("{}: could not write the file: {}", path_, std::strerror(error)));
+  }
   committed_ = true;
 }
 

@@ -11,11 +11,11 @@
 
 namespace dogwalk {
 
-// A unique temporary path in the same folder as `path` (so rename is atomic).
-std::string TempPathBeside(const std::string& path);
-// Renames `temp_path` to `path`; on failure removes the temp file and throws
-// OutputError naming `path`.
-void CommitTempFile(const std::string& temp_path, const std::string& path);
+// A unique hidden temporary beside `path` (the same folder, so the rename is
+// atomic): .<file name>.tmp-<host>-<pid>-<n>, the host name with anything but
+// letters, digits, '.' and '_' made '_'. The host keeps renders on several
+// machines writing into one shared folder out of each other's temporaries.
+std::string TempPathFor(const std::string& path);
 
 // Writes bytes to temp_path (which must not exist) with checked write()s,
 // then renames it to path. On any failure (disk full, a file size limit, the
@@ -24,12 +24,13 @@ void CommitTempFile(const std::string& temp_path, const std::string& path);
 void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp_path,
                          const std::string& path);
 
-// Removes temporaries left beside `paths` by a process that no longer runs
-// (killed with SIGKILL, or the machine went down): files named
-// .<file name>.tmp-<pid>-<n> for one of the paths, whose <pid> is not a live
-// process on this machine. Only the given paths' temporaries are touched, so
-// renders of other frames into the same folder are left alone. Returns how
-// many were removed.
+// Removes temporaries left beside `paths` by a process of this machine that
+// no longer runs (killed with SIGKILL, or the machine went down): names as
+// TempPathFor() makes them for one of the paths, with this host, whose <pid>
+// is not a live process. Only the given paths' temporaries are touched, so
+// renders of other frames into the same folder are left alone, and another
+// machine's are never touched (this one cannot tell whether their process
+// still runs). Returns how many were removed.
 int RemoveStaleTemporaries(const std::vector<std::string>& paths);
 
 // A text output file: write to stream(), then Commit(). Destroyed without a

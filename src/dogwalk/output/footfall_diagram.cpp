@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
@@ -309,15 +311,21 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
 void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,
                           const std::string& path) {
   const RgbImage image = DrawFootfallDiagram(timeline, options);
-  OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8),
-                     const_cast<uint8_t*>(image.rgb.data()));
-  const std::string temp = TempPathBeside(path);
-  if (!buf.write(temp, OIIO::TypeDesc::UINT8)) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw OutputError(fmt::format("{}: could not write the diagram: {}", path, buf.geterror()));
+  // Encoded into memory and written with checked writes, like the frames
+  // (OpenImageIO's PNG writer ignores failed writes: docs/robustness.md).
+  std::vector<uint8_t> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out || !out->supports("ioproxy")) {
+    throw OutputError(fmt::format("{}: could not write the diagram: {}", path,
+                                  out ? "its format cannot be written to memory" : OIIO::geterror()));
   }
-  CommitTempFile(temp, path);
+  const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  if (!out->set_ioproxy(&proxy) || !out->open(path, spec) ||
+      !out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data()) || !out->close()) {
+    throw OutputError(fmt::format("{}: could not write the diagram: {}", path, out->geterror()));
+  }
+  WriteFileAtomically(bytes, TempPathFor(path), path);
 }
 
 }  // namespace dogwalk

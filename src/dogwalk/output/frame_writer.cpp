@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -24,15 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kPngFilterNone = 0x08;  // PNG_FILTER_NONE from png.h
-
-std::string TempPathFor(const std::string& path) {
-  // Unique per process and call, hidden, in the same folder so rename() is atomic.
-  static std::atomic<unsigned long long> counter{0};
-  const fs::path p(path);
-  const std::string name = fmt::format(".{}.tmp-{}-{}", p.filename().string(), ::getpid(),
-                                       counter.fetch_add(1));
-  return (p.parent_path() / name).string();
-}
 
 // PNG rows go to OIIO one at a time: a row with nothing drawn is the
 // background row converted once per frame, handed over as it is, and a drawn
