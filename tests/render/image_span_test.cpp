@@ -168,6 +168,11 @@ TEST(ImageSpanTest, NewBackgroundOrNewSizeClearsEverything) {
   image.Clear(negative_zero);
   EXPECT_TRUE(std::signbit(image.Pixel(10, 10).r));
   DrawScene(image, 4);
+  image.Resize(50, 30);  // the same size: the drawing is forgotten too
+  EXPECT_EQ(image.drawn_chunk_count(), 0u);
+  for (int y = 0; y < 30; ++y) EXPECT_EQ(DrawnPixels(image, y), std::vector<bool>(50, false));
+  EXPECT_TRUE(std::signbit(image.Pixel(10, 10).r));  // still the last background
+  DrawScene(image, 4);
   image.Resize(3000, 30);  // wider chunks: the pool is reused, nothing is drawn
   EXPECT_EQ(image.drawn_chunk_count(), 0u);
   for (int y = 0; y < 30; ++y) EXPECT_EQ(DrawnPixels(image, y), std::vector<bool>(3000, false));

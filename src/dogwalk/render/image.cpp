@@ -9,6 +9,11 @@ namespace dogwalk {
 void Image::Resize(int width_px, int height_px, bool with_depth) {
   DOGWALK_CHECK_GE(width_px, 0);
   DOGWALK_CHECK_GE(height_px, 0);
+  if (width_px == width_ && height_px == height_ && with_depth == has_depth_ &&
+      slots_.size() == static_cast<size_t>(height_) * kChunksPerRow) {
+    Clear(background_);  // a thread's frames all resize to the same size: O(drawn), not O(rows)
+    return;
+  }
   width_ = width_px;
   height_ = height_px;
   has_depth_ = with_depth;
