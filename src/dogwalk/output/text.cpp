@@ -13,11 +13,13 @@
 namespace dogwalk {
 
 void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rgba color) {
+  if (text.empty()) return;  // OIIO measures "" as a box starting at INT_MAX
   const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size_px, kHudFontPath);
   if (!box.defined()) {
     throw OutputError(fmt::format("cannot draw the HUD text: cannot load the font {}: {}",
                                   kHudFontPath, OIIO::geterror()));
   }
+  if (box.width() <= 0 || box.height() <= 0) return;  // only spaces
   // The frame is sparse, so the text is drawn into a copy of the pixels
   // around it (with a margin for antialiasing the measure leaves out) and
   // copied back where it changed anything.
