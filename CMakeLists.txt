@@ -90,19 +90,28 @@ add_executable(dogwalk ${DOGWALK_CLI_SOURCES})
 # dynamic loader resolves each of their ~150,000 symbol references by looking
 # through the libraries in load order (LD_DEBUG=bindings). 81 % of them are
 # C++ libraries' references to their own symbols: 77,000 resolve into these
-# four, which sit 29th to 196th in load order. Loading them first (they are
-# in OIIO's closure anyway, nothing extra is loaded) makes `dogwalk --version`
-# 0.155 -> 0.121 s (docs/performance.md).
-# Libraries that are not there (another OIIO build) are skipped.
+# four, which sit 29th to 196th in load order. Loading them first makes
+# `dogwalk --version` 0.155 -> 0.121 s (docs/performance.md). Only libraries
+# already in OpenImageIO's dependencies (ldd) are listed, so nothing extra is
+# ever loaded. The order can change which library's definition wins for a
+# symbol defined twice; frames were byte-identical with and without it (788
+# frames, PNG and EXR, all cameras) and the goldens pass.
 set(DOGWALK_LOAD_FIRST libopenvdb.so.10.0 libxerces-c-3.2.so libgdal.so.32 libgeos.so.3.11.1
     CACHE STRING "Shared libraries of OpenImageIO's closure the dogwalk executable loads first")
+get_target_property(_oiio_lib OpenImageIO::OpenImageIO LOCATION)
+set(_oiio_deps "")
+if(_oiio_lib AND EXISTS "${_oiio_lib}")
+  execute_process(COMMAND ldd "${_oiio_lib}" OUTPUT_VARIABLE _oiio_deps ERROR_QUIET)
+endif()
 set(_load_first "")
 foreach(soname ${DOGWALK_LOAD_FIRST})
+  string(FIND "${_oiio_deps}" "${soname} => " _at)
   find_library(_lib_${soname} NAMES ${soname})
-  if(_lib_${soname})
+  if(_at GREATER -1 AND _lib_${soname})
     list(APPEND _load_first "${_lib_${soname}}")
   endif()
 endforeach()
+message(STATUS "dogwalk loads first: ${_load_first}")
 if(_load_first)
   target_link_libraries(dogwalk PRIVATE -Wl,--push-state,--no-as-needed ${_load_first} -Wl,--pop-state)
 endif()
