@@ -132,6 +132,9 @@ TEST(ImageSpanTest, MemoryFollowsTheDrawingNotTheFrameSize) {
   DrawLine(image, {0, 500.5}, {1919, 500.5}, 1, {0, 0, 0, 1}, 1, 1);  // rows 500, 501 at most
   EXPECT_LE(image.drawn_chunk_count(), 7u + 2 * 60);
   EXPECT_EQ(image.Pixel(1500, 500), image.Pixel(20, 500));
+  // A dense 1080p frame with depth is 41 MB; this holds a sixteenth of it
+  // (the pool's first size) and its tables.
+  EXPECT_LT(image.memory_bytes(), image.pixel_count() * 20 / 12) << image.memory_bytes();
   image.Clear(kBackground);
   EXPECT_EQ(image.drawn_chunk_count(), 0u);
   EXPECT_EQ(image.Pixel(100, 100), kBackground);
@@ -190,41 +193,48 @@ TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
   const fs::path dir = fs::temp_directory_path() / ("dogwalk_span_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  Image reused(96, 54);
-  for (unsigned frame = 0; frame < 3; ++frame) {
-    reused.Clear(kBackground);
-    DrawScene(reused, 10 + frame);
+  // 2049 x 300: 64-px chunks with a partial last one, and two 256-row EXR blocks.
+  for (const auto& [w, h] : {std::pair{96, 54}, std::pair{2049, 300}}) {
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    SCOPED_TRACE(size);  // and in the file names: OIIO caches what it read by name
+    Image reused(w, h);
+    for (unsigned frame = 0; frame < 3; ++frame) {
+      reused.Clear(kBackground);
+      DrawScene(reused, 10 + frame);
+    }
+    Image fresh(w, h);
+    fresh.Clear(kBackground);
+    DrawScene(fresh, 12);
+    for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kExr}) {
+      const char* ext = format == ImageFormat::kPng ? ".png" : ".exr";
+      FrameWriter writer({format, 1});
+      writer.Write(reused, {}, (dir / ("reused-" + size + ext)).string());
+      FrameWriter other({format, 1});
+      other.Write(fresh, {}, (dir / ("fresh-" + size + ext)).string());
+      EXPECT_EQ(Bytes(dir / ("reused-" + size + ext)), Bytes(dir / ("fresh-" + size + ext)))
+          << ext;
+    }
+    OIIO::ImageBuf png((dir / ("reused-" + size + ".png")).string());
+    ASSERT_TRUE(png.read(0, 0, true, OIIO::TypeDesc::UINT8)) << png.geterror();
+    std::vector<uint8_t> expected(fresh.pixel_count() * 3), got(fresh.pixel_count() * 3);
+    const std::vector<float> rgba = fresh.DenseRgba();
+    const std::vector<float> depth = DenseDepth(fresh);
+    LinearToSrgb8(rgba, expected, 3);
+    png.get_pixels(png.roi(), OIIO::TypeDesc::UINT8, got.data());
+    EXPECT_EQ(got, expected);
+    OIIO::ImageBuf exr((dir / ("reused-" + size + ".exr")).string());
+    ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::HALF)) << exr.geterror();
+    std::vector<uint16_t> halves(fresh.pixel_count() * 5);
+    exr.get_pixels(exr.roi(), OIIO::TypeDesc::HALF, halves.data());
+    size_t mismatches = 0, drawn = 0;
+    for (size_t i = 0; i < fresh.pixel_count(); ++i) {
+      for (int c = 0; c < 4; ++c) mismatches += halves[i * 5 + c] != imath_float_to_half(rgba[i * 4 + c]);
+      mismatches += halves[i * 5 + 4] != imath_float_to_half(depth[i]);
+      drawn += depth[i] != kNoDepth;
+    }
+    EXPECT_EQ(mismatches, 0u);
+    EXPECT_GT(drawn, 100u);  // the comparison saw drawing, not only background
   }
-  Image fresh(96, 54);
-  fresh.Clear(kBackground);
-  DrawScene(fresh, 12);
-  for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kExr}) {
-    const char* ext = format == ImageFormat::kPng ? ".png" : ".exr";
-    FrameWriter writer({format, 1});
-    writer.Write(reused, {}, (dir / (std::string("reused") + ext)).string());
-    FrameWriter other({format, 1});
-    other.Write(fresh, {}, (dir / (std::string("fresh") + ext)).string());
-    EXPECT_EQ(Bytes(dir / (std::string("reused") + ext)), Bytes(dir / (std::string("fresh") + ext)))
-        << ext;
-  }
-  OIIO::ImageBuf png((dir / "reused.png").string());
-  ASSERT_TRUE(png.read(0, 0, true, OIIO::TypeDesc::UINT8)) << png.geterror();
-  std::vector<uint8_t> expected(fresh.pixel_count() * 3), got(fresh.pixel_count() * 3);
-  const std::vector<float> rgba = fresh.DenseRgba();
-  const std::vector<float> depth = DenseDepth(fresh);
-  LinearToSrgb8(rgba, expected, 3);
-  png.get_pixels(png.roi(), OIIO::TypeDesc::UINT8, got.data());
-  EXPECT_EQ(got, expected);
-  OIIO::ImageBuf exr((dir / "reused.exr").string());
-  ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::HALF)) << exr.geterror();
-  std::vector<uint16_t> halves(fresh.pixel_count() * 5);
-  exr.get_pixels(exr.roi(), OIIO::TypeDesc::HALF, halves.data());
-  size_t mismatches = 0;
-  for (size_t i = 0; i < fresh.pixel_count(); ++i) {
-    for (int c = 0; c < 4; ++c) mismatches += halves[i * 5 + c] != imath_float_to_half(rgba[i * 4 + c]);
-    mismatches += halves[i * 5 + 4] != imath_float_to_half(depth[i]);
-  }
-  EXPECT_EQ(mismatches, 0u);
   fs::remove_all(dir);
 }
 

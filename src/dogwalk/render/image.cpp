@@ -90,6 +90,12 @@ void Image::Store(int x, int y, Rgba color) {
   p[3] = color.a;
 }
 
+size_t Image::memory_bytes() const {
+  return (pool_.capacity() + depth_pool_.capacity()) * sizeof(float) +
+         (slots_.capacity() + owners_.capacity()) * sizeof(uint32_t) +
+         drawn_.capacity() * sizeof(uint64_t);
+}
+
 std::vector<float> Image::DenseRgba() const {
   std::vector<float> out(pixel_count() * 4);
   for (int y = 0; y < height_; ++y) {

@@ -52,8 +52,8 @@ class Image {
   // chunk pool is kept, so frames on one thread allocate only while their
   // drawing grows. Without depth (PNG frames need none) a chunk is a fifth smaller.
   void Resize(int width_px, int height_px, bool with_depth = true);
-  // Every pixel to background, depth to kNoDepth: forgets the drawn chunks, a
-  // pass over the rows, whatever the size.
+  // Every pixel to background, depth to kNoDepth: forgets the drawn chunks (a
+  // pass over those, whatever the size).
   void Clear(Rgba background);
 
   // Calls f(DrawnChunk) for the drawn chunks of row y, left to right. Outside
@@ -70,6 +70,8 @@ class Image {
   size_t pixel_count() const { return static_cast<size_t>(width_) * height_; }
   // Chunks drawn since the last Clear(), and the chunk width in pixels.
   size_t drawn_chunk_count() const { return used_; }
+  // Bytes the image holds (its pool and tables), whatever is drawn now.
+  size_t memory_bytes() const;
   int chunk_width_px() const { return 1 << chunk_shift_; }
 
   Rgba Pixel(int x, int y) const;
