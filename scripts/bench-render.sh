@@ -36,8 +36,12 @@ wall_s() {
   t0=$(now); "$@" >/dev/null; t1=$(now)
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f", b - a }'
 }
-# min_of A B: the smaller number; an empty A is no number yet.
-min_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", (a == "" || b < a) ? b : a }'; }
+# min_of A B: the smaller number; an empty A is no number yet. An empty B (a
+# tool that printed no figure) stops the script rather than count as 0.
+min_of() {
+  [ -n "$2" ] || { echo "bench-render: a run printed no figure" >&2; exit 1; }
+  awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", (a == "" || b < a) ? b : a }'
+}
 # best_wall_s CMD...: the shortest wall time of REPEAT runs, in seconds.
 best_wall_s() {
   local best=""
@@ -53,15 +57,6 @@ best_field() {
     best=$(min_of "$best" "$v")
   done
   awk -v v="$best" 'BEGIN { printf "%.3f", v }'
-}
-field() {
-  local key=$1 best="" v
-  shift
-  for _ in $(seq "$REPEAT"); do
-    v=$("$@" | tr ' ' '\n' | sed -n "s/^$key=//p")
-    best=$(awk -v v="$v" -v best="$best" 'BEGIN { if (best == "" || v < best) best = v; printf "%.3f", best }')
-  done
-  echo "$best"
 }
 field() { tr ' ' '\n' | sed -n "s/^$1=//p"; }
 ms_per_frame() { awk -v s="$1" -v n="$2" 'BEGIN { printf "%.3f", 1000 * s / n }'; }
