@@ -85,8 +85,7 @@ TEST(TraceCli, AnUnwritableFolderIsAnOutputError) {
   const auto r = RunDogwalk({"trace", "scenes/demo.txt", "-o", "/nonexistent-dir/t.csv"});
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.err,
-            "dogwalk: /nonexistent-dir/t.csv: could not create the file: No such file or "
-            "directory\n");
+            "dogwalk: cannot write /nonexistent-dir/t.csv: No such file or directory\n");
 }
 
 }  // namespace

@@ -37,9 +37,9 @@ TEST(WriteFileAtomically, WritesTheBytesAndLeavesNoTemporary) {
   std::vector<uint8_t> bytes(300000);
   for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<uint8_t>(i * 7);
   const std::string path = (dir.path / "f.png").string();
-  WriteFileAtomically(bytes, (dir.path / ".f.png.tmp-1-0").string(), path);
+  WriteFileAtomically(bytes, path);
   EXPECT_EQ(Read(path), bytes);
-  WriteFileAtomically({bytes.data(), 10}, (dir.path / ".f.png.tmp-1-1").string(), path);
+  WriteFileAtomically({bytes.data(), 10}, path);
   EXPECT_EQ(Read(path), std::vector<uint8_t>(bytes.begin(), bytes.begin() + 10));  // replaced
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
@@ -48,7 +48,7 @@ TEST(WriteFileAtomically, MissingFolderNamesTheFileAndTheReason) {
   TempFolder dir;
   const std::string path = (dir.path / "gone" / "f.exr").string();
   try {
-    WriteFileAtomically(std::vector<uint8_t>(5, 1), (dir.path / "gone" / ".t").string(), path);
+    WriteFileAtomically(std::vector<uint8_t>(5, 1), path);
     FAIL() << "no error";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": No such file or directory");
@@ -56,14 +56,19 @@ TEST(WriteFileAtomically, MissingFolderNamesTheFileAndTheReason) {
   EXPECT_TRUE(fs::is_empty(dir.path));
 }
 
-TEST(WriteFileAtomically, NeverWritesThroughAnExistingTemporary) {
+TEST(WriteFileAtomically, TakesAnotherNameWhenALeftoverHasTheNextOne) {
+  // A process that had this pid before (pid 1 in a container, say) left the
+  // temporaries this one would make next; they are not touched.
   TempFolder dir;
-  const fs::path temp = dir.path / ".t";
-  std::ofstream(temp) << "someone else's";
   const std::string path = (dir.path / "f.png").string();
-  EXPECT_THROW(WriteFileAtomically(std::vector<uint8_t>(5, 1), temp.string(), path), OutputError);
-  EXPECT_FALSE(fs::exists(path));
-  EXPECT_EQ(Read(temp).size(), 14u);  // left alone: it is not ours
+  const std::string probe = TempPathFor(path);  // .f.png.tmp-<machine>-<pid>-<n>
+  const std::string stem = probe.substr(0, probe.rfind('-') + 1);
+  const long next = std::stol(probe.substr(probe.rfind('-') + 1)) + 1;
+  for (long n = next; n < next + 3; ++n) std::ofstream(stem + std::to_string(n)) << "someone else's";
+  WriteFileAtomically(std::vector<uint8_t>(5, 1), path);
+  EXPECT_EQ(Read(path), std::vector<uint8_t>(5, 1));
+  for (long n = next; n < next + 3; ++n) EXPECT_EQ(Read(stem + std::to_string(n)).size(), 14u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 4);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -21,20 +22,45 @@ namespace dogwalk {
 
 namespace {
 
-// This machine's name as temporaries carry it.
-const std::string& HostTag() {
+std::string ReadFirstLine(const char* path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// This machine as temporaries name it: the host name and a hash of what
+// tells machines and pid namespaces apart (TempPathFor in the header).
+const std::string& MachineTag() {
   static const std::string tag = [] {
     char name[256] = {};
-    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return std::string("host");
-    std::string t(name);
-    for (char& c : t) {
+    std::string host = gethostname(name, sizeof name - 1) == 0 && name[0] != '\0' ? name : "host";
+    if (host.size() > 24) host.resize(24);
+    for (char& c : host) {
       const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                         c == '.' || c == '_';
       if (!keep) c = '_';
     }
-    return t;
+    char pid_ns[64] = {};
+    const ssize_t n = readlink("/proc/self/ns/pid", pid_ns, sizeof pid_ns - 1);
+    const std::string identity = ReadFirstLine("/proc/sys/kernel/random/boot_id") + "/" +
+                                 (n > 0 ? std::string(pid_ns, static_cast<size_t>(n)) : "");
+    uint32_t hash = 2166136261u;  // FNV-1a
+    for (unsigned char c : identity) hash = (hash ^ c) * 16777619u;
+    return fmt::format("{}.{:08x}", host, hash);
   }();
   return tag;
+}
+
+// Throws OutputError "cannot write <path>: <why>" after removing the temporary.
+[[noreturn]] void Fail(const std::string& temp_path, const std::string& path, const std::string& why) {
+  ::unlink(temp_path.c_str());
+  throw OutputError(fmt::format("cannot write {}: {}", path, why));
+}
+
+// Renames a complete temporary over path, or removes it and throws.
+void RenameIntoPlace(const std::string& temp_path, const std::string& path) {
+  if (::rename(temp_path.c_str(), path.c_str()) != 0) Fail(temp_path, path, std::strerror(errno));
 }
 
 bool AllDigits(const std::string& s) {
@@ -46,7 +72,7 @@ bool AllDigits(const std::string& s) {
 std::string TempPathFor(const std::string& path) {
   static std::atomic<unsigned long long> counter{0};
   const std::filesystem::path p(path);
-  const std::string name = fmt::format(".{}.tmp-{}-{}-{}", p.filename().string(), HostTag(),
+  const std::string name = fmt::format(".{}.tmp-{}-{}-{}", p.filename().string(), MachineTag(),
                                        static_cast<long>(getpid()), counter.fetch_add(1));
   return (p.parent_path() / name).string();
 }
@@ -58,27 +84,30 @@ int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
     const fs::path p(path);
     names_by_folder[p.parent_path()].insert(p.filename().string());
   }
+  const std::string token = ".tmp-" + MachineTag() + "-";
   int removed = 0;
   for (const auto& [folder, names] : names_by_folder) {
     std::error_code ec;
     for (auto it = fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec);
          !ec && it != fs::directory_iterator(); it.increment(ec)) {
       const std::string entry = it->path().filename().string();
-      // .<name>.tmp-<host>-<pid>-<n>, the host without '-'
-      const size_t tmp = entry.rfind(".tmp-");
+      // .<name>.tmp-<machine>-<pid>-<n>; <machine> has no '-'.
+      const size_t tmp = entry.rfind(token);
       if (entry.size() < 2 || entry[0] != '.' || tmp == std::string::npos || tmp < 1) continue;
       if (!names.count(entry.substr(1, tmp - 1))) continue;
-      const std::string rest = entry.substr(tmp + 5);
-      const size_t dash1 = rest.find('-');
-      const size_t dash2 = dash1 == std::string::npos ? dash1 : rest.find('-', dash1 + 1);
-      if (dash2 == std::string::npos || rest.substr(0, dash1) != HostTag() ||
-          !AllDigits(rest.substr(dash1 + 1, dash2 - dash1 - 1)) || !AllDigits(rest.substr(dash2 + 1))) {
+      const std::string rest = entry.substr(tmp + token.size());
+      const size_t dash = rest.find('-');
+      if (dash == std::string::npos || !AllDigits(rest.substr(0, dash)) ||
+          !AllDigits(rest.substr(dash + 1))) {
         continue;
       }
-      const std::string pid_text = rest.substr(dash1 + 1, dash2 - dash1 - 1);
-      const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
-      if (pid <= 0 || pid == static_cast<long>(getpid())) continue;
-      if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or unknown
+      const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+      if (pid <= 0) continue;
+      // Alive (or not ours to judge): keep. This process has written none yet.
+      if (pid != static_cast<long>(getpid()) &&
+          (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) {
+        continue;
+      }
       std::error_code remove_ec;
       if (fs::remove(it->path(), remove_ec)) ++removed;
     }
@@ -86,13 +115,14 @@ int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
   return removed;
 }
 
-void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp_path,
-                         const std::string& path) {
-  auto fail = [&](int error) {
-    ::unlink(temp_path.c_str());
-    throw OutputError(fmt::format("cannot write {}: {}", path, std::strerror(error)));
-  };
-  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& path) {
+  std::string temp_path = TempPathFor(path);
+  int fd = -1;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) break;
+    temp_path = TempPathFor(path);  // someone's leftover has this name: not ours to touch
+  }
   if (fd < 0) {
     const int error = errno;
     throw OutputError(fmt::format("cannot write {}: {}", path, std::strerror(error)));
@@ -104,27 +134,26 @@ void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& temp
     if (n <= 0) {
       const int error = n < 0 ? errno : ENOSPC;
       ::close(fd);
-      fail(error);
+      Fail(temp_path, path, std::strerror(error));
     }
     done += static_cast<size_t>(n);
   }
-  if (::close(fd) != 0) fail(errno);
-  if (::rename(temp_path.c_str(), path.c_str()) != 0) fail(errno);
+  if (::close(fd) != 0) Fail(temp_path, path, std::strerror(errno));
+  RenameIntoPlace(temp_path, path);
 }
 
 AtomicTextFile::AtomicTextFile(std::string path)
     : path_(std::move(path)), temp_path_(TempPathFor(path_)) {
   stream_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
-    throw OutputError(fmt::format("{}: could not create the file: {}", path_, std::strerror(errno)));
+    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
   }
 }
 
 AtomicTextFile::~AtomicTextFile() {
   if (!committed_) {
     stream_.close();
-    std::error_code ec;
-    std::filesystem::remove(temp_path_, ec);
+    ::unlink(temp_path_.c_str());
   }
 }
 
@@ -132,17 +161,9 @@ void AtomicTextFile::Commit() {
   stream_.flush();
   const bool ok = static_cast<bool>(stream_);
   stream_.close();
-  if (!ok || stream_.fail()) {
-    throw OutputError(fmt::format("{}: could not write the file (disk full?)", path_));
-  }
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    const int error = errno;
-    std::error_code ec;
-    std::filesystem::remove(temp_path_, ec);
-    committed_ = true;  // nothing left to remove
-    throw OutputError(fmt::format("{}: could not write the file: {}", path_, std::strerror(error)));
-  }
-  committed_ = true;
+  committed_ = true;  // from here the temporary is renamed or removed below
+  if (!ok || stream_.fail()) Fail(temp_path_, path_, "the write failed (disk full?)");
+  RenameIntoPlace(temp_path_, path_);
 }
 
 }  // namespace dogwalk

@@ -317,15 +317,15 @@ void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOpt
   OIIO::Filesystem::IOVecOutput proxy(bytes);
   auto out = OIIO::ImageOutput::create(path);
   if (!out || !out->supports("ioproxy")) {
-    throw OutputError(fmt::format("{}: could not write the diagram: {}", path,
+    throw OutputError(fmt::format("cannot write {}: {}", path,
                                   out ? "its format cannot be written to memory" : OIIO::geterror()));
   }
   const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
   if (!out->set_ioproxy(&proxy) || !out->open(path, spec) ||
       !out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data()) || !out->close()) {
-    throw OutputError(fmt::format("{}: could not write the diagram: {}", path, out->geterror()));
+    throw OutputError(fmt::format("cannot write {}: {}", path, out->geterror()));
   }
-  WriteFileAtomically(bytes, TempPathFor(path), path);
+  WriteFileAtomically(bytes, path);
 }
 
 }  // namespace dogwalk

@@ -30,7 +30,8 @@ constexpr int kPngFilterNone = 0x08;  // PNG_FILTER_NONE from png.h
 // EXR rows go in blocks that are multiples of 16 rows (a zip line block) and
 // larger, so OpenEXR's thread pool has 16 line blocks to compress in parallel
 // per call: with 32 rows an EXR frame took 1.6x as long as writing it whole.
-// Either way the buffers are rows, not frames (docs/performance.md).
+// Either way the conversion buffers are rows, not frames; the encoded file is
+// held whole (docs/performance.md).
 constexpr int kExrRowsPerBlock = 256;
 
 // The background as one 8-bit sRGB RGB row, rebuilt when the size or the
@@ -128,11 +129,18 @@ FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
 
 void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::string& path) {
   Encode(image, info, path);
-  WriteFileAtomically(encoded_, TempPathFor(path), path);
+  WriteFileAtomically(encoded_, path);
 }
 
 void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::string& path) {
   const bool exr = options_.format == ImageFormat::kExr;
+  // Encoded into memory, then written with checked writes: OpenImageIO's PNG
+  // writer ignores failed writes (on a full disk it reported success for a
+  // truncated frame; tests/robustness), and one write() per frame is cheaper.
+  // The proxy is made first so that it outlives `out`, whose destructor
+  // closes the file through it when an error cut the encoding short.
+  encoded_.clear();
+  OIIO::Filesystem::IOVecOutput proxy(encoded_);
   auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
   DOGWALK_CHECK(out->supports("ioproxy"));
@@ -162,11 +170,6 @@ void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::s
     spec.attribute("png:filter", kPngFilterNone);
     type = OIIO::TypeDesc::UINT8;
   }
-  // Encoded into memory, then written with checked writes: OpenImageIO's PNG
-  // writer ignores failed writes (on a full disk it reported success for a
-  // truncated frame; tests/robustness), and one write() per frame is cheaper.
-  encoded_.clear();
-  OIIO::Filesystem::IOVecOutput proxy(encoded_);
   bool ok = out->set_ioproxy(&proxy) && out->open(path, spec);
   if (exr) {
     for (int y0 = 0; ok && y0 < h; y0 += kExrRowsPerBlock) {

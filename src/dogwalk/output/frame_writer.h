@@ -1,7 +1,7 @@
 // Writes rendered frames as PNG (8-bit sRGB RGB) or EXR (half-float linear
-// RGBA + Z), atomically: encoded to a temporary name in the frame's folder,
-// then renamed, so a frame's name never holds a truncated file. This module is
-// the only one that includes OpenImageIO; none of its types appear here.
+// RGBA + Z), atomically: encoded in memory, written to a hidden temporary in
+// the frame's folder and renamed, so a frame's name never holds a truncated
+// file. No OpenImageIO type appears here.
 #pragma once
 
 #include <cstdint>
