@@ -1,8 +1,11 @@
 // Whole-or-nothing output files: the bytes land under the final name only
-// complete, failures name the file and the system's reason, and no
-// temporary is left behind either way.
+// complete, rewrites of what was written already land where they belong,
+// failures name the file and the system's reason, and no temporary is left
+// behind either way.
 #include "dogwalk/common/atomic_file.h"
 
+#include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,6 +28,9 @@ struct TempFolder {
     fs::create_directories(path);
   }
   ~TempFolder() { fs::remove_all(path); }
+  long Entries() const {
+    return static_cast<long>(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
+  }
 };
 
 std::vector<uint8_t> Read(const fs::path& p) {
@@ -32,31 +38,104 @@ std::vector<uint8_t> Read(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-TEST(WriteFileAtomically, WritesTheBytesAndLeavesNoTemporary) {
-  TempFolder dir;
-  std::vector<uint8_t> bytes(300000);
-  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<uint8_t>(i * 7);
-  const std::string path = (dir.path / "f.png").string();
-  WriteFileAtomically(bytes, path);
-  EXPECT_EQ(Read(path), bytes);
-  WriteFileAtomically({bytes.data(), 10}, path);
-  EXPECT_EQ(Read(path), std::vector<uint8_t>(bytes.begin(), bytes.begin() + 10));  // replaced
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
+std::vector<uint8_t> Pattern(size_t n, int seed) {
+  std::vector<uint8_t> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = static_cast<uint8_t>(i * 7 + seed);
+  return v;
 }
 
-TEST(WriteFileAtomically, MissingFolderNamesTheFileAndTheReason) {
+TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
+  TempFolder dir;
+  const std::string path = (dir.path / "f.png").string();
+  const std::vector<uint8_t> bytes = Pattern(700000, 1);  // more than one 256 KB buffer
+  {
+    AtomicFile file(path);
+    EXPECT_EQ(dir.Entries(), 1);       // the temporary
+    EXPECT_FALSE(fs::exists(path));    // nothing under the name yet
+    file.Append({bytes.data(), 300000});
+    file.Append({bytes.data() + 300000, bytes.size() - 300000});
+    EXPECT_EQ(file.size(), bytes.size());
+    file.Commit();
+  }
+  EXPECT_EQ(Read(path), bytes);
+  {
+    AtomicFile file(path);
+    file.Append({bytes.data(), 10});
+    file.Commit();
+  }
+  EXPECT_EQ(Read(path), std::vector<uint8_t>(bytes.begin(), bytes.begin() + 10));  // replaced
+  EXPECT_EQ(dir.Entries(), 1);
+}
+
+TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
+  TempFolder dir;
+  const std::string path = (dir.path / "f.exr").string();
+  std::vector<uint8_t> expected = Pattern(600000, 2);
+  {
+    AtomicFile file(path);
+    file.Append(expected);                     // 512 KB already on disk, the rest buffered
+    const std::vector<uint8_t> patch = Pattern(40000, 9);
+    file.WriteAt(patch.data(), patch.size(), 500000);  // across the flushed / buffered line
+    std::copy(patch.begin(), patch.end(), expected.begin() + 500000);
+    file.WriteAt(patch.data(), 16, 8);         // early, like OpenEXR's offset table
+    std::copy(patch.begin(), patch.begin() + 16, expected.begin() + 8);
+    file.WriteAt(patch.data(), 4, 600010);     // past the end: 10 zeros, then 4 bytes
+    expected.resize(600010, 0);
+    expected.insert(expected.end(), patch.begin(), patch.begin() + 4);
+    EXPECT_EQ(file.size(), expected.size());
+    file.Commit();
+  }
+  EXPECT_EQ(Read(path), expected);
+}
+
+TEST(AtomicFile, DestroyedWithoutCommitLeavesNothing) {
+  TempFolder dir;
+  {
+    AtomicFile file((dir.path / "f.png").string());
+    file.Append(Pattern(400000, 3));
+  }
+  EXPECT_EQ(dir.Entries(), 0);
+}
+
+TEST(AtomicFile, AFailedWriteIsReportedAtCommitWithTheSystemsReason) {
+  TempFolder dir;
+  const std::string path = (dir.path / "f.png").string();
+  // A file size limit, with SIGXFSZ ignored so that write() fails with EFBIG.
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 100000;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  {
+    AtomicFile file(path);
+    file.Append(Pattern(300000, 4));  // does not throw: libpng could not carry it
+    try {
+      file.Commit();
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(message, "cannot write " + path + ": File too large");
+  EXPECT_EQ(dir.Entries(), 0);
+}
+
+TEST(AtomicFile, MissingFolderNamesTheFileAndTheReason) {
   TempFolder dir;
   const std::string path = (dir.path / "gone" / "f.exr").string();
   try {
-    WriteFileAtomically(std::vector<uint8_t>(5, 1), path);
+    AtomicFile file(path);
     FAIL() << "no error";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": No such file or directory");
   }
-  EXPECT_TRUE(fs::is_empty(dir.path));
+  EXPECT_EQ(dir.Entries(), 0);
 }
 
-TEST(WriteFileAtomically, TakesAnotherNameWhenALeftoverHasTheNextOne) {
+TEST(AtomicFile, TakesAnotherNameWhenALeftoverHasTheNextOne) {
   // A process that had this pid before (pid 1 in a container, say) left the
   // temporaries this one would make next; they are not touched.
   TempFolder dir;
@@ -65,10 +144,14 @@ TEST(WriteFileAtomically, TakesAnotherNameWhenALeftoverHasTheNextOne) {
   const std::string stem = probe.substr(0, probe.rfind('-') + 1);
   const long next = std::stol(probe.substr(probe.rfind('-') + 1)) + 1;
   for (long n = next; n < next + 3; ++n) std::ofstream(stem + std::to_string(n)) << "someone else's";
-  WriteFileAtomically(std::vector<uint8_t>(5, 1), path);
+  {
+    AtomicFile file(path);
+    file.Append(std::vector<uint8_t>(5, 1));
+    file.Commit();
+  }
   EXPECT_EQ(Read(path), std::vector<uint8_t>(5, 1));
   for (long n = next; n < next + 3; ++n) EXPECT_EQ(Read(stem + std::to_string(n)).size(), 14u);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 4);
+  EXPECT_EQ(dir.Entries(), 4);
 }
 
 }  // namespace

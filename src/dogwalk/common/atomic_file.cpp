@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -16,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 
 namespace dogwalk {
@@ -115,31 +117,76 @@ int RemoveStaleTemporaries(const std::vector<std::string>& paths) {
   return removed;
 }
 
-void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& path) {
-  std::string temp_path = TempPathFor(path);
-  int fd = -1;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0 || errno != EEXIST) break;
-    temp_path = TempPathFor(path);  // someone's leftover has this name: not ours to touch
-  }
-  if (fd < 0) {
-    const int error = errno;
-    throw OutputError(fmt::format("cannot write {}: {}", path, std::strerror(error)));
-  }
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+namespace {
+
+// pwrite()s all of [data, data + size) at offset; false with errno set on failure.
+bool WriteAllAt(int fd, const uint8_t* data, size_t size, uint64_t offset) {
+  while (size > 0) {
+    const ssize_t n = ::pwrite(fd, data, size, static_cast<off_t>(offset));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const int error = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      Fail(temp_path, path, std::strerror(error));
+      if (n == 0) errno = ENOSPC;
+      return false;
     }
-    done += static_cast<size_t>(n);
+    data += n, size -= static_cast<size_t>(n), offset += static_cast<uint64_t>(n);
   }
-  if (::close(fd) != 0) Fail(temp_path, path, std::strerror(errno));
-  RenameIntoPlace(temp_path, path);
+  return true;
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_path_(TempPathFor(path_)) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ >= 0 || errno != EEXIST) break;
+    temp_path_ = TempPathFor(path_);  // someone's leftover has this name: not ours to touch
+  }
+  if (fd_ < 0) {
+    done_ = true;
+    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+  }
+  buffer_.reserve(kBufferBytes);
+}
+
+AtomicFile::~AtomicFile() {
+  if (done_) return;
+  ::close(fd_);
+  ::unlink(temp_path_.c_str());
+}
+
+void AtomicFile::WriteAt(const void* data, size_t size, uint64_t offset) {
+  if (error_ != 0 || size == 0) return;
+  const uint8_t* p = static_cast<const uint8_t*>(data);
+  if (offset < flushed_) {  // the part already in the file
+    const size_t n = static_cast<size_t>(std::min<uint64_t>(size, flushed_ - offset));
+    if (!WriteAllAt(fd_, p, n, offset)) {
+      error_ = errno;
+      return;
+    }
+    p += n, size -= n, offset += n;
+    if (size == 0) return;
+  }
+  const size_t at = static_cast<size_t>(offset - flushed_);
+  if (at + size > buffer_.size()) buffer_.resize(at + size);  // zeros in a gap
+  std::memcpy(buffer_.data() + at, p, size);
+  size_ = flushed_ + buffer_.size();
+  if (buffer_.size() >= kBufferBytes) Flush();
+}
+
+bool AtomicFile::Flush() {
+  if (error_ == 0 && !WriteAllAt(fd_, buffer_.data(), buffer_.size(), flushed_)) error_ = errno;
+  flushed_ += buffer_.size();
+  buffer_.clear();
+  return error_ == 0;
+}
+
+void AtomicFile::Commit() {
+  DOGWALK_CHECK(!done_);
+  Flush();
+  if (::close(fd_) != 0 && error_ == 0) error_ = errno;
+  done_ = true;
+  if (error_ != 0) Fail(temp_path_, path_, std::strerror(error_));
+  RenameIntoPlace(temp_path_, path_);
 }
 
 AtomicTextFile::AtomicTextFile(std::string path)

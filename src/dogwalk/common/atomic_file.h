@@ -20,11 +20,47 @@ namespace dogwalk {
 // machines writing into one shared folder out of each other's temporaries.
 std::string TempPathFor(const std::string& path);
 
-// Writes bytes to a new temporary (TempPathFor; another name is taken if a
-// leftover has this one) with checked write()s, then renames it to path. On
-// any failure (disk full, a file size limit, the folder gone) removes the
-// temporary and throws OutputError "cannot write <path>: <reason>".
-void WriteFileAtomically(std::span<const uint8_t> bytes, const std::string& path);
+// A binary output file written whole or not at all, for writers that write
+// as they go (the image encoders): appends are buffered, bytes already
+// written can be rewritten (OpenEXR fills in its offset table last), and
+// nothing throws until Commit(), so it can sit under C code that cannot
+// carry an exception (libpng, inside OpenImageIO). Every write() is checked;
+// the first failure (disk full, a file size limit) is kept and Commit()
+// reports it with the system's reason. OpenImageIO's own PNG file writer
+// ignores failed writes, which is why images are not written through it.
+class AtomicFile {
+ public:
+  // Creates the temporary (TempPathFor; another name is taken if a leftover
+  // has this one). Throws OutputError "cannot write <path>: <reason>".
+  explicit AtomicFile(std::string path);
+  // Removes the temporary unless committed.
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Writes size bytes at offset; past the end extends the file (a gap reads
+  // as zeros).
+  void WriteAt(const void* data, size_t size, uint64_t offset);
+  void Append(std::span<const uint8_t> bytes) { WriteAt(bytes.data(), bytes.size(), size_); }
+  uint64_t size() const { return size_; }
+  const std::string& path() const { return path_; }
+  // Writes what is buffered, closes and renames the temporary over path.
+  // Throws OutputError "cannot write <path>: <reason>" for the first
+  // failure, after removing the temporary.
+  void Commit();
+
+ private:
+  static constexpr size_t kBufferBytes = 256 * 1024;
+  bool Flush();
+  std::string path_;
+  std::string temp_path_;
+  int fd_ = -1;
+  int error_ = 0;            // errno of the first failed write, or 0
+  uint64_t flushed_ = 0;     // bytes [0, flushed_) are in the file
+  uint64_t size_ = 0;        // flushed_ + buffer_.size()
+  std::vector<uint8_t> buffer_;
+  bool done_ = false;        // committed, or the temporary is gone
+};
 
 // Removes temporaries left beside `paths` by a process of this machine that
 // no longer runs (killed with SIGKILL, or it crashed): names as

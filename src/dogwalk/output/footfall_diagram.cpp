@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -14,6 +13,7 @@
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/output/atomic_file_proxy.h"
 
 namespace dogwalk {
 namespace {
@@ -311,10 +311,10 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
 void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,
                           const std::string& path) {
   const RgbImage image = DrawFootfallDiagram(timeline, options);
-  // Encoded into memory and written with checked writes, like the frames
-  // (OpenImageIO's PNG writer ignores failed writes: docs/robustness.md).
-  std::vector<uint8_t> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  // Written through checked writes, like the frames (OpenImageIO's PNG
+  // writer ignores failed writes: docs/robustness.md).
+  AtomicFile file(path);
+  AtomicFileProxy proxy(file);
   auto out = OIIO::ImageOutput::create(path);
   if (!out || !out->supports("ioproxy")) {
     throw OutputError(fmt::format("cannot write {}: {}", path,
@@ -325,7 +325,8 @@ void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOpt
       !out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data()) || !out->close()) {
     throw OutputError(fmt::format("cannot write {}: {}", path, out->geterror()));
   }
-  WriteFileAtomically(bytes, path);
+  out.reset();  // closed: everything is in the file
+  file.Commit();
 }
 
 }  // namespace dogwalk

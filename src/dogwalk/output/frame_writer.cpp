@@ -9,13 +9,13 @@
 #include <system_error>
 
 #include <Imath/half.h>
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/output/atomic_file_proxy.h"
 #include "dogwalk/output/srgb.h"
 
 namespace dogwalk {
@@ -30,8 +30,8 @@ constexpr int kPngFilterNone = 0x08;  // PNG_FILTER_NONE from png.h
 // EXR rows go in blocks that are multiples of 16 rows (a zip line block) and
 // larger, so OpenEXR's thread pool has 16 line blocks to compress in parallel
 // per call: with 32 rows an EXR frame took 1.6x as long as writing it whole.
-// Either way the conversion buffers are rows, not frames; the encoded file is
-// held whole (docs/performance.md).
+// Either way the buffers are rows, not frames, and the encoded file goes to
+// disk as it is made (AtomicFile buffers 256 KB): docs/performance.md.
 constexpr int kExrRowsPerBlock = 256;
 
 // The background as one 8-bit sRGB RGB row, rebuilt when the size or the
@@ -128,19 +128,20 @@ FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
 }
 
 void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::string& path) {
-  Encode(image, info, path);
-  WriteFileAtomically(encoded_, path);
+  AtomicFile file(path);
+  Encode(image, info, file);
+  file.Commit();
 }
 
-void FrameWriter::Encode(const Image& image, const FrameInfo& info, const std::string& path) {
+void FrameWriter::Encode(const Image& image, const FrameInfo& info, AtomicFile& file) {
+  const std::string& path = file.path();
   const bool exr = options_.format == ImageFormat::kExr;
-  // Encoded into memory, then written with checked writes: OpenImageIO's PNG
+  // The encoder writes through the file's checked writes: OpenImageIO's PNG
   // writer ignores failed writes (on a full disk it reported success for a
-  // truncated frame; tests/robustness), and one write() per frame is cheaper.
-  // The proxy is made first so that it outlives `out`, whose destructor
-  // closes the file through it when an error cut the encoding short.
-  encoded_.clear();
-  OIIO::Filesystem::IOVecOutput proxy(encoded_);
+  // truncated frame; tests/robustness). The proxy is made first so that it
+  // outlives `out`, whose destructor closes through it when an error cut the
+  // encoding short.
+  AtomicFileProxy proxy(file);
   auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
   DOGWALK_CHECK(out->supports("ioproxy"));

@@ -1,7 +1,7 @@
 // Writes rendered frames as PNG (8-bit sRGB RGB) or EXR (half-float linear
-// RGBA + Z), atomically: encoded in memory, written to a hidden temporary in
-// the frame's folder and renamed, so a frame's name never holds a truncated
-// file. No OpenImageIO type appears here.
+// RGBA + Z), atomically: encoded into a hidden temporary in the frame's folder
+// with checked writes (common/atomic_file.h) and renamed, so a frame's name
+// never holds a truncated file. No OpenImageIO type appears here.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dogwalk/common/atomic_file.h"
 #include "dogwalk/render/image.h"
 #include "dogwalk/script/script.h"
 
@@ -44,10 +45,8 @@ class FrameWriter {
   void Write(const Image& image, const FrameInfo& info, const std::string& path);
 
  private:
-  // Encodes into encoded_; path is for messages.
-  void Encode(const Image& image, const FrameInfo& info, const std::string& path);
+  void Encode(const Image& image, const FrameInfo& info, AtomicFile& file);
   EncodeOptions options_;
-  std::vector<uint8_t> encoded_;  // the file's bytes, kept between frames
   std::vector<uint8_t> row_;     // sRGB 8-bit, PNG: one row
   std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
   // One row of the background, converted once per frame: rows are copied
