@@ -144,8 +144,8 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
       l=$(load)
       a=$(rss_mb "1min-$size-$fmt" scenes/bench-1min.txt --size "$size" --format "$fmt" --output "$OUT/mem-1min-$size-$fmt/m.####.$fmt")
       b=$(rss_mb "60min-$size-$fmt" scenes/bench-60min.txt --size "$size" --format "$fmt" --output "$OUT/mem-60min-$size-$fmt/m.####.$fmt")
-      g=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.1f", 100 * (b - a) / a }')
-      line "$size $fmt: 1 min / 60 min" "$a MiB / $b MiB  (+$g %, target within 10 %: $(verdict "${g#-}" '<=' 10))  (load $l)"
+      g=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%+.1f", 100 * (b - a) / a }')
+      line "$size $fmt: 1 min / 60 min" "$a MiB / $b MiB  ($g %, target within 10 %: $(verdict "${g#[+-]}" '<=' 10))  (load $l)"
       if [ "$size" = 1920x1080 ]; then
         line "$size $fmt: peak of both" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }') MiB  target < 200 MB (= 190.7 MiB)  $(verdict "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')" '<=' 190.7)"
       fi
