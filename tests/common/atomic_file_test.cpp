@@ -73,13 +73,15 @@ TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
   std::vector<uint8_t> expected = Pattern(600000, 2);
   {
     AtomicFile file(path);
-    file.Append(expected);                     // 512 KB already on disk, the rest buffered
+    // Three appends of 200000: the buffer (256 KB) is written out after the
+    // second, so 400000 bytes are in the file and 200000 are buffered.
+    for (size_t at = 0; at < expected.size(); at += 200000) file.Append({expected.data() + at, 200000});
     const std::vector<uint8_t> patch = Pattern(40000, 9);
-    file.WriteAt(patch.data(), patch.size(), 500000);  // across the flushed / buffered line
-    std::copy(patch.begin(), patch.end(), expected.begin() + 500000);
+    file.WriteAt(patch.data(), patch.size(), 390000);  // across the written / buffered line
+    std::copy(patch.begin(), patch.end(), expected.begin() + 390000);
     file.WriteAt(patch.data(), 16, 8);         // early, like OpenEXR's offset table
     std::copy(patch.begin(), patch.begin() + 16, expected.begin() + 8);
-    file.WriteAt(patch.data(), 4, 600010);     // past the end: 10 zeros, then 4 bytes
+    file.WriteAt(patch.data(), 4, 600010);     // past the end, buffer not empty: a gap of zeros
     expected.resize(600010, 0);
     expected.insert(expected.end(), patch.begin(), patch.begin() + 4);
     EXPECT_EQ(file.size(), expected.size());

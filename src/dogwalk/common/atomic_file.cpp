@@ -136,6 +136,7 @@ bool WriteAllAt(int fd, const uint8_t* data, size_t size, uint64_t offset) {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_path_(TempPathFor(path_)) {
+  buffer_.reserve(kBufferBytes);  // before the file exists: nothing to leak if this throws
   for (int attempt = 0; attempt < 100; ++attempt) {
     fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ >= 0 || errno != EEXIST) break;
@@ -145,7 +146,6 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_path_(Te
     done_ = true;
     throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
   }
-  buffer_.reserve(kBufferBytes);
 }
 
 AtomicFile::~AtomicFile() {
@@ -155,6 +155,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::WriteAt(const void* data, size_t size, uint64_t offset) {
+  DOGWALK_CHECK(!done_);
   if (error_ != 0 || size == 0) return;
   const uint8_t* p = static_cast<const uint8_t*>(data);
   if (offset < flushed_) {  // the part already in the file
@@ -167,7 +168,14 @@ void AtomicFile::WriteAt(const void* data, size_t size, uint64_t offset) {
     if (size == 0) return;
   }
   const size_t at = static_cast<size_t>(offset - flushed_);
-  if (at + size > buffer_.size()) buffer_.resize(at + size);  // zeros in a gap
+  if (at + size > buffer_.size()) {
+    try {
+      buffer_.resize(at + size);  // zeros in a gap (encoders leave none, or small ones)
+    } catch (const std::bad_alloc&) {
+      error_ = ENOMEM;  // no exception may cross the encoder's C code
+      return;
+    }
+  }
   std::memcpy(buffer_.data() + at, p, size);
   size_ = flushed_ + buffer_.size();
   if (buffer_.size() >= kBufferBytes) Flush();

@@ -318,7 +318,7 @@ void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOpt
   auto out = OIIO::ImageOutput::create(path);
   if (!out || !out->supports("ioproxy")) {
     throw OutputError(fmt::format("cannot write {}: {}", path,
-                                  out ? "its format cannot be written to memory" : OIIO::geterror()));
+                                  out ? "its format cannot be written through a checked file" : OIIO::geterror()));
   }
   const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
   if (!out->set_ioproxy(&proxy) || !out->open(path, spec) ||
