@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "dogwalk/app/animation.h"
-#include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/script/speed_curve.h"
@@ -17,13 +16,7 @@ namespace dogwalk::testing {
 inline constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
 inline const GaitParams& DefaultParams() {
-  static const GaitParams params = [] {
-    const DogFile dog = DogFile::Load(DefaultDogPath());
-    DiagnosticList errors;
-    GaitParams p = LoadGaitParams(dog, errors);
-    errors.ThrowIfAny();
-    return p;
-  }();
+  static const GaitParams params = LoadGaitParams(DefaultDogPath());
   return params;
 }
 

@@ -299,4 +299,12 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
   return p;
 }
 
+GaitParams LoadGaitParams(const std::string& dog_path) {
+  const DogFile dog = DogFile::Load(dog_path);
+  DiagnosticList errors;
+  GaitParams params = LoadGaitParams(dog, errors);
+  errors.ThrowIfAny();
+  return params;
+}
+
 }  // namespace dogwalk

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <limits>
+#include <string>
 
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/gait/gait.h"
@@ -99,6 +100,10 @@ struct GaitParams {
 // hysteresis; every gait's shortest period longer than any swing plus
 // min_stance_s (so a connecting state needs at most one extra cycle).
 GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors);
+// The gait part of the dog file at dog_path on its own (benchmarks, tests):
+// throws InputError for the file or its gait sections; other sections are
+// not checked.
+GaitParams LoadGaitParams(const std::string& dog_path);
 
 // Fewest paws on the ground at any instant of a steady cycle with these
 // lift-off phases and duty factor (exact, from the stance intervals).
