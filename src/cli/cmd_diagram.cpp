@@ -5,10 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "cli/cli_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/output/footfall_diagram.h"
@@ -19,7 +21,7 @@ namespace {
 
 struct DiagramOptions {
   std::string script_path;
-  std::string output_path;
+  OutputArgs output;
   double start_s = 0;
   double end_s = -1;
   int width_px = 1600;
@@ -40,7 +42,8 @@ int RunDiagram(const DiagramOptions& o) {
   options.end_s = end_s;
   options.width_px = o.width_px;
   options.title = o.script_path;
-  WriteFootfallDiagram(animation.timeline(), options, o.output_path);
+  const InterruptScope interruptible;
+  WriteFootfallDiagram(animation.timeline(), options, o.output.path, RulesFor(o.output, animation));
   return kExitOk;
 }
 
@@ -52,8 +55,7 @@ void AddDiagramCommand(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<DiagramOptions>();
   cmd->add_option("SCRIPT", o->script_path, "Speed script (format: docs/script-format.md)")
       ->required();
-  cmd->add_option("-o,--output", o->output_path, "Image to write; the extension picks the format (.png)")
-      ->required();
+  AddOutputOptions(cmd, o->output, "Image to write; the extension picks the format (.png)");
   cmd->add_option("--start", o->start_s, "First time shown, seconds (default 0)");
   cmd->add_option("--end", o->end_s, "Last time shown, seconds (default: the script's duration)");
   cmd->add_option("--width", o->width_px, "Image width in pixels (default 1600)")

@@ -1,15 +1,16 @@
 // dogwalk trace SCRIPT -o FILE: the per-frame gait state as CSV
 // (docs/trace-format.md).
-#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "cli/cli_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/trace.h"
 #include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/script/frame_selection.h"
 #include "dogwalk/script/script.h"
@@ -19,7 +20,7 @@ namespace {
 
 struct TraceOptions {
   std::string script_path;
-  std::string output_path;
+  OutputArgs output;
   std::string frames;  // empty: every frame
 };
 
@@ -33,13 +34,10 @@ int RunTrace(const TraceOptions& o) {
   } else {
     frames = ParseFrameSelection(o.frames, animation.FrameCount());
   }
-  if (o.output_path == "-") {
-    WriteTrace(animation, frames, std::cout);
-  } else {
-    AtomicTextFile file(o.output_path);
-    WriteTrace(animation, frames, file.stream());
-    file.Commit();
-  }
+  const InterruptScope interruptible;  // SIGINT between rows: nothing is left behind
+  AtomicTextFile file(o.output.path, RulesFor(o.output, animation));
+  WriteTrace(animation, frames, file.stream());
+  file.Commit();
   return kExitOk;
 }
 
@@ -51,14 +49,14 @@ void AddTraceCommand(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<TraceOptions>();
   cmd->add_option("SCRIPT", o->script_path, "Speed script (format: docs/script-format.md)")
       ->required();
-  cmd->add_option("-o,--output", o->output_path, "CSV file to write, '-' for standard output")
-      ->required();
+  AddOutputOptions(cmd, o->output, "CSV file to write");
   cmd->add_option("--frames", o->frames,
                   "Frames to trace, as for render: N, A-B, A-BxS, lists (default: all)");
   cmd->footer(
       "Columns (docs/trace-format.md): frame,time_s,speed_mps,gait,connecting, then\n"
       "L_phase,L_stance for L in LF,RF,LH,RH. Numbers have 6 decimals; a frame's row is\n"
-      "the same whatever --frames selects. The file is written whole or not at all.\n"
+      "the same whatever --frames selects. The file is written whole or not at all\n"
+      "(SIGINT or SIGTERM leave nothing: exit 130 / 143).\n"
       "\n"
       "Examples:\n"
       "  dogwalk trace scenes/demo.txt -o out/demo-trace.csv\n"

@@ -5,15 +5,19 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/cli_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/interrupt.h"
 
 namespace dogwalk {
 
 namespace {
 
 int Main(int argc, char** argv) {
+  EnsureStandardDescriptors();
+  InstallInterruptHandlers();
   CLI::App app{"dogwalk: renders a speed-over-time script as a walking, trotting and galloping "
                "wireframe dog (PNG or EXR frames)",
                "dogwalk"};
@@ -42,11 +46,14 @@ int Main(int argc, char** argv) {
   try {
     return run ? run() : kExitUsage;
   } catch (const InputError& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    Say("{}\n", e.what());
     return kExitInput;
   } catch (const OutputError& e) {
-    fmt::print(stderr, "dogwalk: {}\n", e.what());
+    Say("dogwalk: {}\n", e.what());
     return kExitOutput;
+  } catch (const Interrupted& e) {
+    Say("dogwalk: {}; nothing written\n", e.what());
+    return 128 + e.signal();
   }
 }
 
@@ -57,7 +64,7 @@ int main(int argc, char** argv) {
   try {
     return dogwalk::Main(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dogwalk: internal error: %s\n", e.what());
+    dogwalk::Say("dogwalk: internal error: {}\n", e.what());
     return dogwalk::kExitInternal;
   }
 }

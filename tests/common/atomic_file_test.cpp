@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <vector>
@@ -38,6 +39,9 @@ std::vector<uint8_t> Read(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+const OutputRules kReplace{.overwrite = true, .streams = false, .inputs = {}};
+const OutputRules kStreams{.overwrite = false, .streams = true, .inputs = {}};
+
 std::vector<uint8_t> Pattern(size_t n, int seed) {
   std::vector<uint8_t> v(n);
   for (size_t i = 0; i < n; ++i) v[i] = static_cast<uint8_t>(i * 7 + seed);
@@ -49,7 +53,7 @@ TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
   const std::string path = (dir.path / "f.png").string();
   const std::vector<uint8_t> bytes = Pattern(700000, 1);  // more than one 256 KB buffer
   {
-    AtomicFile file(path);
+    AtomicFile file(path, kReplace);
     EXPECT_EQ(dir.Entries(), 1);       // the temporary
     EXPECT_FALSE(fs::exists(path));    // nothing under the name yet
     file.Append({bytes.data(), 300000});
@@ -59,7 +63,7 @@ TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
   }
   EXPECT_EQ(Read(path), bytes);
   {
-    AtomicFile file(path);
+    AtomicFile file(path, kReplace);
     file.Append({bytes.data(), 10});
     file.Commit();
   }
@@ -72,7 +76,7 @@ TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
   const std::string path = (dir.path / "f.exr").string();
   std::vector<uint8_t> expected = Pattern(600000, 2);
   {
-    AtomicFile file(path);
+    AtomicFile file(path, kReplace);
     // Three appends of 200000: the buffer (256 KB) is written out after the
     // second, so 400000 bytes are in the file and 200000 are buffered.
     for (size_t at = 0; at < expected.size(); at += 200000) file.Append({expected.data() + at, 200000});
@@ -93,7 +97,7 @@ TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
 TEST(AtomicFile, DestroyedWithoutCommitLeavesNothing) {
   TempFolder dir;
   {
-    AtomicFile file((dir.path / "f.png").string());
+    AtomicFile file((dir.path / "f.png").string(), kReplace);
     file.Append(Pattern(400000, 3));
   }
   EXPECT_EQ(dir.Entries(), 0);
@@ -111,7 +115,7 @@ TEST(AtomicFile, AFailedWriteIsReportedAtCommitWithTheSystemsReason) {
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
   {
-    AtomicFile file(path);
+    AtomicFile file(path, kReplace);
     file.Append(Pattern(300000, 4));  // does not throw: libpng could not carry it
     try {
       file.Commit();
@@ -129,7 +133,7 @@ TEST(AtomicFile, MissingFolderNamesTheFileAndTheReason) {
   TempFolder dir;
   const std::string path = (dir.path / "gone" / "f.exr").string();
   try {
-    AtomicFile file(path);
+    AtomicFile file(path, kReplace);
     FAIL() << "no error";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": No such file or directory");
@@ -137,23 +141,111 @@ TEST(AtomicFile, MissingFolderNamesTheFileAndTheReason) {
   EXPECT_EQ(dir.Entries(), 0);
 }
 
-TEST(AtomicFile, TakesAnotherNameWhenALeftoverHasTheNextOne) {
-  // A process that had this pid before (pid 1 in a container, say) left the
-  // temporaries this one would make next; they are not touched.
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const OutputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(AtomicFile, RefusesAnExistingFileUnlessTheRulesSayOverwrite) {
   TempFolder dir;
-  const std::string path = (dir.path / "f.png").string();
-  const std::string probe = TempPathFor(path);  // .f.png.tmp-<machine>-<pid>-<n>
-  const std::string stem = probe.substr(0, probe.rfind('-') + 1);
-  const long next = std::stol(probe.substr(probe.rfind('-') + 1)) + 1;
-  for (long n = next; n < next + 3; ++n) std::ofstream(stem + std::to_string(n)) << "someone else's";
+  const std::string path = (dir.path / "t.csv").string();
+  std::ofstream(path) << "mine";
+  EXPECT_EQ(MessageOf([&] { AtomicFile file(path, OutputRules{}); }),
+            path + " already exists; pass --overwrite to replace it");
+  EXPECT_EQ(Read(path).size(), 4u);
+  EXPECT_EQ(dir.Entries(), 1);
+}
+
+TEST(AtomicFile, ReplacesALinkInsteadOfWritingThroughIt) {
+  TempFolder dir;
+  const fs::path victim = dir.path / "victim.txt", link = dir.path / "out.csv";
+  std::ofstream(victim) << "precious";
+  fs::create_symlink(victim, link);
+  EXPECT_EQ(MessageOf([&] { AtomicFile file(link.string(), OutputRules{}); }),
+            link.string() + " already exists; pass --overwrite to replace it");
   {
-    AtomicFile file(path);
-    file.Append(std::vector<uint8_t>(5, 1));
+    AtomicFile file(link.string(), kReplace);
+    file.Append(std::vector<uint8_t>(3, 'x'));
     file.Commit();
   }
-  EXPECT_EQ(Read(path), std::vector<uint8_t>(5, 1));
-  for (long n = next; n < next + 3; ++n) EXPECT_EQ(Read(stem + std::to_string(n)).size(), 14u);
-  EXPECT_EQ(dir.Entries(), 4);
+  EXPECT_FALSE(fs::is_symlink(link));
+  EXPECT_EQ(Read(link.string()), std::vector<uint8_t>(3, 'x'));
+  EXPECT_EQ(Read(victim.string()).size(), 8u);  // untouched
+}
+
+TEST(AtomicFile, NeverWritesAnInputWhateverNameReachesIt) {
+  TempFolder dir;
+  const fs::path script = dir.path / "walk.txt";
+  std::ofstream(script) << "duration 1";
+  fs::create_symlink(script, dir.path / "soft.txt");
+  fs::create_hard_link(script, dir.path / "hard.txt");
+  const OutputRules rules{.overwrite = true, .streams = true, .inputs = {script.string()}};
+  for (const char* name : {"walk.txt", "soft.txt", "hard.txt"}) {
+    const std::string path = (dir.path / name).string();
+    EXPECT_EQ(MessageOf([&] { AtomicFile file(path, rules); }),
+              "cannot write " + path + ": it is the input " + script.string() +
+                  "; choose another output file");
+  }
+  EXPECT_EQ(Read(script.string()).size(), 10u);
+}
+
+TEST(AtomicFile, WritesDevicesDirectlyAndReportsTheirErrors) {
+  const std::vector<uint8_t> bytes = Pattern(300000, 5);  // more than the buffer: a write happens
+  {
+    AtomicFile file("/dev/null", kStreams);
+    file.Append(bytes);
+    file.Commit();
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));  // not replaced by a file
+  EXPECT_EQ(MessageOf([&] {
+              AtomicFile file("/dev/full", kStreams);
+              file.Append(bytes);
+              file.Commit();
+            }),
+            "cannot write /dev/full: No space left on device");
+  // A stream cannot take back what it was sent (OpenEXR's offset table).
+  EXPECT_EQ(MessageOf([&] {
+              AtomicFile file("/dev/null", kStreams);
+              file.Append(bytes);
+              file.WriteAt(bytes.data(), 8, 0);
+              file.Commit();
+            }),
+            "cannot write /dev/null: Illegal seek");
+  // Frames are files: without OutputRules::streams a device is refused.
+  EXPECT_EQ(MessageOf([&] { AtomicFile file("/dev/null", kReplace); }),
+            "cannot write /dev/null: it is a character device, expected a regular file");
+}
+
+TEST(AtomicFile, RefusesFoldersWhateverTheRules) {
+  TempFolder dir;
+  EXPECT_EQ(MessageOf([&] { AtomicFile file(dir.path.string(), kStreams); }),
+            "cannot write " + dir.path.string() + ": it is a folder, expected a regular file");
+}
+
+TEST(AtomicTextFile, WritesThroughTheCheckedFile) {
+  TempFolder dir;
+  const std::string path = (dir.path / "t.csv").string();
+  {
+    AtomicTextFile file(path, OutputRules{});
+    for (int i = 0; i < 100000; ++i) file.stream() << i << '\n';  // past every buffer
+    EXPECT_FALSE(fs::exists(path));
+    file.Commit();
+  }
+  std::ifstream in(path);
+  int last = -1, value = 0;
+  while (in >> value) last = value;
+  EXPECT_EQ(last, 99999);
+  EXPECT_EQ(dir.Entries(), 1);
+  {
+    AtomicTextFile file(path, kReplace);
+    file.stream() << "interrupted";
+  }  // destroyed without Commit: the old file stays, no temporary
+  EXPECT_EQ(Read(path).size(), 588890u);
+  EXPECT_EQ(dir.Entries(), 1);
 }
 
 }  // namespace

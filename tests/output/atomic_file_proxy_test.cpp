@@ -34,7 +34,7 @@ TEST(AtomicFileProxy, SeeksAndWritesLikeAFile) {
   std::vector<uint8_t> expected(300000);
   for (size_t i = 0; i < expected.size(); ++i) expected[i] = static_cast<uint8_t>(i * 13);
   {
-    AtomicFile file(path);
+    AtomicFile file(path, OutputRules{.overwrite = true, .streams = false, .inputs = {}});
     AtomicFileProxy proxy(file);
     EXPECT_EQ(proxy.write(expected.data(), expected.size()), expected.size());  // 256 KB on disk
     EXPECT_EQ(proxy.tell(), 300000);
@@ -64,7 +64,7 @@ TEST(AtomicFileProxy, ALargeExrReadsBackAsWritten) {
   uint32_t x = 12345;
   for (float& p : pixels) p = static_cast<float>((x = x * 1664525u + 1013904223u) >> 8) / 16777216.0f;
   {
-    AtomicFile file(path);
+    AtomicFile file(path, OutputRules{.overwrite = true, .streams = false, .inputs = {}});
     AtomicFileProxy proxy(file);
     auto out = OIIO::ImageOutput::create("openexr");
     ASSERT_TRUE(out && out->supports("ioproxy"));

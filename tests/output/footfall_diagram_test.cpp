@@ -108,7 +108,7 @@ TEST(FootfallDiagram, AMissingFontIsAClearError) {
 TEST(FootfallDiagram, WritesAPngWholeWithNoTemporaryLeft) {
   dogwalk::testing::TempDir dir;
   const std::string path = (dir.path() / "f.png").string();
-  WriteFootfallDiagram(Demo(), {}, path);
+  WriteFootfallDiagram(Demo(), {}, path, OutputRules{});
   OIIO::ImageBuf buf(path);
   ASSERT_TRUE(buf.read()) << buf.geterror();
   EXPECT_EQ(buf.spec().width, 1600);
@@ -116,7 +116,9 @@ TEST(FootfallDiagram, WritesAPngWholeWithNoTemporaryLeft) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
                           std::filesystem::directory_iterator()),
             1);
-  EXPECT_THROW(WriteFootfallDiagram(Demo(), {}, (dir.path() / "no/f.png").string()), OutputError);
+  EXPECT_THROW(WriteFootfallDiagram(Demo(), {}, (dir.path() / "no/f.png").string(), OutputRules{}),
+               OutputError);
+  EXPECT_THROW(WriteFootfallDiagram(Demo(), {}, path, OutputRules{}), OutputError);  // exists
 }
 
 TEST(DiagramCli, WritesThePngAndRefusesBadInput) {

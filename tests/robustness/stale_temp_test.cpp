@@ -39,41 +39,55 @@ TEST(StaleTemporaries, TempPathForNamesTheFileTheHostAndTheProcess) {
       << host;
   const std::string pid = fmt::format("-{}-", getpid());
   EXPECT_EQ(rest.compare(host.size(), pid.size(), pid), 0) << rest;
-  const std::string counter = rest.substr(host.size() + pid.size());
-  EXPECT_FALSE(counter.empty());
-  EXPECT_EQ(counter.find_first_not_of("0123456789"), std::string::npos) << rest;
+  // 64 random bits: nobody can place a link at the name beforehand.
+  const std::string random = rest.substr(host.size() + pid.size());
+  EXPECT_EQ(random.size(), 16u) << rest;
+  EXPECT_EQ(random.find_first_not_of("0123456789abcdef"), std::string::npos) << rest;
+  EXPECT_NE(a.substr(a.size() - 16), b.substr(b.size() - 16));
+}
+
+TEST(StaleTemporaries, LongFileNamesGetTemporariesWithinNameMax) {
+  const std::string base(240, 'a');
+  for (const std::string& name : {base + ".0001.png", base + ".0002.png", std::string(255, 'b')}) {
+    const std::string temp = fs::path(TempPathFor("out/" + name)).filename().string();
+    EXPECT_LE(temp.size(), 255u) << temp;
+    EXPECT_EQ(temp.rfind("." + TempStem(name) + ".tmp-", 0), 0u) << temp;
+  }
+  // Cut names keep apart: the hash of the whole name follows the cut.
+  EXPECT_NE(TempStem(base + ".0001.png"), TempStem(base + ".0002.png"));
+  EXPECT_EQ(TempStem("w.0001.png"), "w.0001.png");
 }
 
 TEST(StaleTemporaries, RemovesOnlyDeadProcessesTemporariesOfTheGivenFramesOnThisMachine) {
   TempDir dir;
-  const std::string f1 = (dir.path() / "w.0001.png").string();
-  const std::string f2 = (dir.path() / "w.0002.png").string();
   // pid 2^22 + 1 is above Linux's pid_max limit, so no process has it.
   const std::string dead = std::to_string((1 << 22) + 1);
   const std::string alive = std::to_string(getppid());
   const std::string t1 = OurTag("w.0001.png"), t2 = OurTag("w.0002.png"), t3 = OurTag("w.0003.png");
-  dir.Write(t1 + dead + "-0", "partial");      // removed
-  dir.Write(t2 + dead + "-7", "partial");      // removed
-  dir.Write(t2 + alive + "-1", "in flight");   // kept: its writer runs
-  dir.Write(t2 + std::to_string(getpid()) + "-9", "an earlier process with our pid");  // removed
-  dir.Write(t3 + dead + "-0", "other frame");  // kept: not asked for
+  dir.Write(t1 + dead + "-00000000000000ab", "partial");      // removed
+  dir.Write(t2 + dead + "-0123456789abcdef", "partial");      // removed
+  dir.Write(t2 + alive + "-0000000000000001", "in flight");   // kept: its writer runs
+  dir.Write(t2 + std::to_string(getpid()) + "-0000000000000009", "an earlier process with our pid");  // removed
+  dir.Write(t3 + dead + "-0000000000000000", "other frame");  // kept: not asked for
   const std::string twin = t1.substr(0, t1.size() - 9) + "00000000-";  // same host name, other machine
   dir.Write(twin + dead + "-0", "elsewhere");                           // kept: another machine's
   dir.Write(".w.0001.png.tmp-otherhost-" + dead + "-0", "elsewhere");  // kept: another machine's
   dir.Write(".w.0001.png.tmp-" + dead + "-0", "no host");              // kept: not our name scheme
   dir.Write(t1 + "x-0", "not ours");                                    // kept: not our name scheme
   dir.Write("w.0001.png", "a frame");                                   // kept
-  EXPECT_EQ(RemoveStaleTemporaries({f1, f2}), 3);
-  EXPECT_FALSE(fs::exists(dir.path() / (t1 + dead + "-0")));
-  EXPECT_FALSE(fs::exists(dir.path() / (t2 + dead + "-7")));
-  EXPECT_FALSE(fs::exists(dir.path() / (t2 + std::to_string(getpid()) + "-9")));
-  for (const std::string& kept : {t2 + alive + "-1", t3 + dead + "-0", twin + dead + "-0",
+  const auto ours = [](std::string_view stem) { return stem == "w.0001.png" || stem == "w.0002.png"; };
+  EXPECT_EQ(RemoveStaleTemporaries(dir.path().string(), ours), 3);
+  EXPECT_FALSE(fs::exists(dir.path() / (t1 + dead + "-00000000000000ab")));
+  EXPECT_FALSE(fs::exists(dir.path() / (t2 + dead + "-0123456789abcdef")));
+  EXPECT_FALSE(fs::exists(dir.path() / (t2 + std::to_string(getpid()) + "-0000000000000009")));
+  for (const std::string& kept : {t2 + alive + "-0000000000000001", t3 + dead + "-0000000000000000",
+                                 twin + dead + "-0",
                                  ".w.0001.png.tmp-otherhost-" + dead + "-0",
                                  ".w.0001.png.tmp-" + dead + "-0", t1 + "x-0",
                                  std::string("w.0001.png")}) {
     EXPECT_TRUE(fs::exists(dir.path() / kept)) << kept;
   }
-  EXPECT_EQ(RemoveStaleTemporaries({(dir.path() / "missing" / "w.0001.png").string()}), 0);
+  EXPECT_EQ(RemoveStaleTemporaries((dir.path() / "missing").string(), ours), 0);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ Animation Animation::Load(Script script) {
   errors.ThrowIfAny();
   auto impl = std::make_unique<Impl>(std::move(script), gait, std::move(body));
   impl->dog_path = dog_path;
+  impl->inputs = {impl->script.path, dog_path, LegCyclesPath(dog)};
   return Animation(std::move(impl));
 }
 
@@ -56,6 +57,7 @@ Animation::Animation(Animation&&) noexcept = default;
 Animation& Animation::operator=(Animation&&) noexcept = default;
 
 const Script& Animation::script() const { return impl_->script; }
+const std::vector<std::string>& Animation::InputPaths() const { return impl_->inputs; }
 long long Animation::FrameCount() const { return impl_->script.FrameCount(); }
 double Animation::FrameTimeS(long long frame) const { return impl_->script.FrameTimeS(frame); }
 GaitSample Animation::GaitAt(long long frame) const { return impl_->timeline.At(FrameTimeS(frame)); }

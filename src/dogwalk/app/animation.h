@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/script/script.h"
@@ -28,6 +29,9 @@ class Animation {
   Animation& operator=(Animation&&) noexcept;
 
   const Script& script() const;
+  // Every file the animation was read from (script, dog definition, leg
+  // cycles): outputs never write over them (common/atomic_file.h).
+  const std::vector<std::string>& InputPaths() const;
   long long FrameCount() const;          // script().FrameCount()
   double FrameTimeS(long long frame) const;  // frame / fps
 

@@ -20,6 +20,7 @@ struct Animation::Impl {
 
   Script script;
   std::string dog_path;  // the dog definition that was loaded
+  std::vector<std::string> inputs;  // every file read: script, dog, leg cycles
   GaitParams gait;
   SpeedCurve speed;
   GaitTimeline timeline;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dogwalk/app/animation.h"
+#include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 
@@ -81,6 +82,7 @@ void WriteTrace(const Animation& animation, const std::vector<TraceColumnGroup>&
   out << header << '\n';
   TraceCells cells;
   for (const long long frame : frames) {
+    ThrowIfInterrupted();  // a row at a time: SIGINT leaves no partial trace
     const GaitSample gait = animation.GaitAt(frame);
     const TraceFrame f{animation, frame, gait};
     cells.Clear();

@@ -97,6 +97,14 @@ BodyParams BodyParams::Read(const DogFile& file, DiagnosticList& errors) {
   return b;
 }
 
+std::string LegCyclesPath(const DogFile& file) {
+  const DogEntry* data = file.Find("curves", "file");
+  if (data == nullptr || data->values.size() != 1) return "";
+  std::filesystem::path path = data->values[0].text;
+  if (path.is_relative()) path = std::filesystem::path(file.Folder()) / path;
+  return path.string();
+}
+
 DogModel DogModel::Load(const DogFile& file, DiagnosticList& errors) {
   const SkeletonProportions proportions = SkeletonProportions::Read(file, errors);
   const BodyParams body = BodyParams::Read(file, errors);
@@ -108,10 +116,8 @@ DogModel DogModel::Load(const DogFile& file, DiagnosticList& errors) {
   } else if (data->values.size() != 1) {
     errors.Add(data->loc, fmt::format("'file' takes 1 path, got {}", data->values.size()));
   } else {
-    std::filesystem::path path = data->values[0].text;
-    if (path.is_relative()) path = std::filesystem::path(file.Folder()) / path;
     try {
-      const DogFile cycle_file = DogFile::Load(path.string());
+      const DogFile cycle_file = DogFile::Load(LegCyclesPath(file));
       cycles = ReadLegCycles(cycle_file, errors);
       cycle_file.CheckAllRead(errors);
     } catch (const InputError& e) {

@@ -148,4 +148,8 @@ class DogModel {
   std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
 };
 
+// The leg-cycle file a dog definition names in [curves] file, resolved
+// against the dog file's folder; "" when it names none (DogModel::Load reports that).
+std::string LegCyclesPath(const DogFile& file);
+
 }  // namespace dogwalk

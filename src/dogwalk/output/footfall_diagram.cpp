@@ -12,6 +12,7 @@
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/interrupt.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/output/atomic_file_proxy.h"
 
@@ -309,23 +310,28 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
 }
 
 void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,
-                          const std::string& path) {
-  const RgbImage image = DrawFootfallDiagram(timeline, options);
+                          const std::string& path, const OutputRules& rules) {
   // Written through checked writes, like the frames (OpenImageIO's PNG
-  // writer ignores failed writes: docs/robustness.md).
-  AtomicFile file(path);
+  // writer ignores failed writes: docs/robustness.md). The path is checked
+  // before the drawing starts.
+  AtomicFile file(path, rules);
+  const RgbImage image = DrawFootfallDiagram(timeline, options);
   AtomicFileProxy proxy(file);
-  auto out = OIIO::ImageOutput::create(path);
+  // The extension picks the format; a stream without one ("-", /dev/stdout) gets PNG.
+  const std::string format_from =
+      std::filesystem::path(path).has_extension() ? path : std::string("diagram.png");
+  auto out = OIIO::ImageOutput::create(format_from);
   if (!out || !out->supports("ioproxy")) {
-    throw OutputError(fmt::format("cannot write {}: {}", path,
+    throw OutputError(fmt::format("cannot write {}: {}", file.name(),
                                   out ? "its format cannot be written through a checked file" : OIIO::geterror()));
   }
   const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->set_ioproxy(&proxy) || !out->open(path, spec) ||
+  if (!out->set_ioproxy(&proxy) || !out->open(format_from, spec) ||
       !out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data()) || !out->close()) {
-    throw OutputError(fmt::format("cannot write {}: {}", path, out->geterror()));
+    throw OutputError(fmt::format("cannot write {}: {}", file.name(), out->geterror()));
   }
   out.reset();  // closed: everything is in the file
+  ThrowIfInterrupted();
   file.Commit();
 }
 

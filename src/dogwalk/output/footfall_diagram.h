@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dogwalk/common/atomic_file.h"
 #include "dogwalk/gait/gait.h"
 
 namespace dogwalk {
@@ -59,7 +60,9 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
 // Draws and writes it (format from the extension, e.g. .png) through a
 // temporary file in the same folder renamed into place: no partial file on
 // failure. Throws OutputError.
+// `rules` say what may stand at `path` (common/atomic_file.h); "-" is
+// standard output.
 void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,
-                          const std::string& path);
+                          const std::string& path, const OutputRules& rules);
 
 }  // namespace dogwalk

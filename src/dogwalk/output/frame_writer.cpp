@@ -128,7 +128,9 @@ FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
 }
 
 void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::string& path) {
-  AtomicFile file(path);
+  // The render job has decided what happens to a file already there
+  // (RunRenderJob); a frame is a file, never a device or a FIFO.
+  AtomicFile file(path, OutputRules{.overwrite = true, .streams = false, .inputs = {}});
   Encode(image, info, file);
   file.Commit();
 }
