@@ -14,11 +14,13 @@
 
 #include <fmt/format.h>
 
+#include "cli/cli_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/render_job.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/output/path_pattern.h"
 #include "dogwalk/script/frame_selection.h"
@@ -35,14 +37,6 @@ struct RenderArgs {
   int png_compression = kDefaultPngCompression;
   bool skip_existing = false, overwrite = false, quiet = false, hud = false;
 };
-
-std::atomic<bool> g_cancel{false};
-std::atomic<int> g_signal{0};
-
-extern "C" void OnSignal(int sig) {
-  g_signal.store(sig);
-  g_cancel.store(true);
-}
 
 // "1280x720" -> width, height; InputError at --size otherwise.
 void ParseSize(const std::string& text, Setting<int>& width, Setting<int>& height) {
@@ -83,6 +77,11 @@ class Progress {
  public:
   explicit Progress(bool terminal) : terminal_(terminal), start_(Now()) {}
   void Update(long long done, long long total) {
+    if (first_ < 0) {  // the first call: frames kept on disk, not rendered by this run
+      first_ = done;
+      start_ = Now();
+      return;
+    }
     const double elapsed = Now() - start_;
     const double rate = elapsed > 0 ? (done - first_) / elapsed : 0;
     const double left = rate > 0 ? (total - done) / rate : 0;
@@ -91,20 +90,19 @@ class Progress {
       last_draw_ = elapsed;
       const int width = 30;
       const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
-      fmt::print(stderr, "\r[{}{}] {}/{} frames  {:.1f} frames/s  {} left ",
+      Say("\r[{}{}] {}/{} frames  {:.1f} frames/s  {} left ",
                  std::string(filled, '#'), std::string(width - filled, '-'), done, total, rate,
                  Clock(left));
-      if (done == total) fmt::print(stderr, "\n");
+      if (done == total) Say("\n");
       return;
     }
     const long long step = std::max(1LL, total / 10);
     if (done == total || done / step != last_line_ / step) {
       last_line_ = done;
-      fmt::print(stderr, "dogwalk: {}/{} frames ({:.0f} %), {:.1f} frames/s, {} left\n", done,
+      Say("dogwalk: {}/{} frames ({:.0f} %), {:.1f} frames/s, {} left\n", done,
                  total, 100.0 * done / total, rate, Clock(left));
     }
   }
-  void SetFirst(long long done) { first_ = done; }
 
  private:
   static double Now() {
@@ -114,7 +112,8 @@ class Progress {
   bool terminal_;
   double start_;
   double last_draw_ = -1;
-  long long last_line_ = 0, first_ = 0;
+  long long last_line_ = 0;
+  long long first_ = -1;  // frames already done when the run began; -1 before the first call
 };
 
 int RunRender(const RenderArgs& args) {
@@ -201,15 +200,15 @@ int RunRender(const RenderArgs& args) {
                                        : ExistingFrames::kRefuse;
   job.hud = s.hud.value;
   job.line_width_px = args.line_width_px.value_or(0);
-  job.cancel = &g_cancel;
+  job.cancel = &InterruptRequested();
+  job.inputs = animation.InputPaths();
 
   // Keep glibc from handing frame-sized blocks back to the kernel after every
   // frame (OpenImageIO allocates per write): without this, big EXR frames
   // spend most of their time in page faults.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  const InterruptScope interruptible;  // SIGINT, SIGTERM: finish the frames in flight, then stop
 
   const auto start = std::chrono::steady_clock::now();
   Progress progress(isatty(STDERR_FILENO) == 1);
@@ -221,19 +220,21 @@ int RunRender(const RenderArgs& args) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.cancelled) {
-    const int sig = g_signal.load();
+    const int sig = InterruptSignal() ? InterruptSignal() : SIGINT;
     // On a terminal the bar is still on its line.
-    if (!args.quiet && isatty(STDERR_FILENO) == 1) fmt::print(stderr, "\n");
-    fmt::print(stderr, "dogwalk: interrupted by {}; {} frames written, none partial (resume "
-                       "with --skip-existing)\n",
-               sig == SIGTERM ? "SIGTERM" : "SIGINT", result.rendered);
-    return 128 + (sig ? sig : SIGINT);
+    if (!args.quiet && isatty(STDERR_FILENO) == 1) Say("\n");
+    Say("dogwalk: interrupted by {}; {} frames written, none partial (resume with "
+        "--skip-existing)\n",
+        SignalName(sig), result.rendered);
+    return 128 + sig;
   }
   if (!args.quiet) {
-    fmt::print(stderr, "dogwalk: wrote {} frames to {} in {:.1f} s ({:.1f} frames/s){}\n",
-               result.rendered, pattern_text, seconds,
-               seconds > 0 ? result.rendered / seconds : 0.0,
-               result.skipped ? fmt::format("; kept {} existing", result.skipped) : "");
+    Say("dogwalk: wrote {} frames to {} in {:.1f} s ({:.1f} frames/s){}{}\n", result.rendered,
+        pattern_text, seconds, seconds > 0 ? result.rendered / seconds : 0.0,
+        result.skipped ? fmt::format("; kept {} existing", result.skipped) : "",
+        result.incomplete ? fmt::format("; rendered {} incomplete again (first: {})",
+                                        result.incomplete, result.first_incomplete)
+                          : "");
   }
   return kExitOk;
 }

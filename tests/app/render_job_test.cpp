@@ -7,9 +7,11 @@
 #include <iterator>
 #include <numeric>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/output/frame_check.h"
 #include "render/stick_dog.h"
 
 namespace dogwalk {
@@ -54,7 +56,7 @@ TEST_F(RenderJobTest, WritesEveryFrameUnderItsNumberAndReportsProgress) {
   });
   EXPECT_EQ(r.rendered, 3);
   EXPECT_EQ(r.skipped, 0);
-  EXPECT_EQ(seen, (std::vector<long long>{1, 2, 3}));
+  EXPECT_EQ(seen, (std::vector<long long>{0, 1, 2, 3}));  // 0: nothing kept, before the first frame
   for (const char* name : {"f.0000.png", "f.0003.png", "f.0017.png"})
     EXPECT_TRUE(fs::exists(dir_ / "a" / name)) << name;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "a"), fs::directory_iterator()), 3);
@@ -115,6 +117,50 @@ TEST_F(RenderJobTest, RefusesExistingFramesUnlessToldWhatToDo) {
   o.existing = ExistingFrames::kOverwrite;
   r = RunRenderJob(dog_, o);
   EXPECT_EQ(r.rendered, 6);
+}
+
+TEST_F(RenderJobTest, SkipExistingKeepsOnlyWholeFramesAndRefusesWhatIsNoFile) {
+  RenderJobOptions o = Options("a");
+  RunRenderJob(dog_, o);
+  const auto path = [&](int f) { return dir_ / "a" / fmt::format("f.{:04d}.png", f); };
+  const std::string whole = Bytes(path(0));
+  std::ofstream(path(1), std::ios::trunc).flush();                        // 0 bytes
+  std::ofstream(path(2), std::ios::trunc) << whole.substr(0, whole.size() / 2);  // cut short
+  std::ofstream(path(3), std::ios::trunc) << "not a frame\n";
+  const auto kept_stamp = fs::last_write_time(path(4));
+  o.existing = ExistingFrames::kSkip;
+  RenderJobResult r = RunRenderJob(dog_, o);
+  EXPECT_EQ(r.skipped, 3);     // 0, 4, 5
+  EXPECT_EQ(r.incomplete, 3);  // 1, 2, 3: rendered again
+  EXPECT_EQ(r.rendered, 3);
+  EXPECT_EQ(r.first_incomplete, path(1).string() + ": it is empty");
+  for (int f : {1, 2, 3}) {
+    EXPECT_EQ(FrameFileProblem(path(f).string(), ImageFormat::kPng, 160, 90), "") << f;
+  }
+  EXPECT_EQ(fs::last_write_time(path(4)), kept_stamp);
+
+  // Another size is not this render's frame either.
+  o.width_px = 100;
+  r = RunRenderJob(dog_, o);
+  EXPECT_EQ(r.incomplete, 6);
+  EXPECT_EQ(r.first_incomplete, path(0).string() + ": it is 160x90, expected 100x90");
+
+  // A folder at a frame's path: refused before anything is drawn, whatever
+  // the choice for existing frames.
+  fs::remove(path(5));
+  fs::create_directory(path(5));
+  const auto stamp = fs::last_write_time(path(0));
+  for (ExistingFrames e : {ExistingFrames::kSkip, ExistingFrames::kOverwrite}) {
+    o.existing = e;
+    try {
+      RunRenderJob(dog_, o);
+      FAIL() << "no error";
+    } catch (const OutputError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "cannot write " + path(5).string() + ": it is a folder, expected a regular file");
+    }
+    EXPECT_EQ(fs::last_write_time(path(0)), stamp);
+  }
 }
 
 TEST_F(RenderJobTest, PatternWithoutFrameNumberOnlyForOneFrame) {

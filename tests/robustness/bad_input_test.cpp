@@ -250,6 +250,38 @@ std::vector<BadInput> Catalogue() {
        {"render", "@/s.txt", "--frames", "0-9"}, 3,
        "dogwalk: @/out/f.0004.png already exists (and 1 more of the selected frames); pass "
        "--overwrite to replace existing frames or --skip-existing to keep them\n"},
+      // --- trace, export and diagram outputs (docs/robustness.md, "Outputs") ---
+      {"TraceOverItsOwnScript", {{"s.txt", kOk}}, {"trace", "@/s.txt", "-o", "@/s.txt", "--overwrite"}, 3,
+       "dogwalk: cannot write @/s.txt: it is the input @/s.txt; choose another output file\n"},
+      {"ExportOverTheDogFile", {{"s.txt", dog_script("d.dog")}, {"d.dog", dog}, {"leg-cycles.txt", cycles}},
+       {"export", "@/s.txt", "-o", "@/leg-cycles.txt", "--overwrite"}, 3,
+       "dogwalk: cannot write @/leg-cycles.txt: it is the input @/leg-cycles.txt; choose another "
+       "output file\n"},
+      {"TraceExistingOutput", {{"s.txt", kOk}, {"t.csv", "mine"}}, {"trace", "@/s.txt", "-o", "@/t.csv"}, 3,
+       "dogwalk: @/t.csv already exists; pass --overwrite to replace it\n"},
+      {"ExportExistingOutput", {{"s.txt", kOk}, {"m.bvh", "mine"}}, {"export", "@/s.txt", "-o", "@/m.bvh"}, 3,
+       "dogwalk: @/m.bvh already exists; pass --overwrite to replace it\n"},
+      {"DiagramExistingOutput", {{"s.txt", kOk}, {"d.png", "mine"}}, {"diagram", "@/s.txt", "-o", "@/d.png"}, 3,
+       "dogwalk: @/d.png already exists; pass --overwrite to replace it\n"},
+      {"TraceEmptyOutputPath", {{"s.txt", kOk}}, {"trace", "@/s.txt", "-o", ""}, 2,
+       "--output: the path is empty; expected a file name, or '-' for standard output\n"},
+      {"TraceOutputIsAFolder", {{"s.txt", kOk}, {"sub/x", "x"}}, {"trace", "@/s.txt", "-o", "@/sub", "--overwrite"}, 3,
+       "dogwalk: cannot write @/sub: it is a folder, expected a regular file\n"},
+      {"TraceToAFullDevice", {{"s.txt", kOk}}, {"trace", "@/s.txt", "-o", "/dev/full"}, 3,
+       "dogwalk: cannot write /dev/full: No space left on device\n"},
+      {"RenderFrameIsAFolder", {{"s.txt", kOk}, {"out/f.0003.png/x", "x"}},
+       {"render", "@/s.txt", "--overwrite"}, 3,
+       "dogwalk: cannot write @/out/f.0003.png: it is a folder, expected a regular file\n"},
+      {"RenderSkipOverAFolder", {{"s.txt", kOk}, {"out/f.0003.png/x", "x"}},
+       {"render", "@/s.txt", "--skip-existing"}, 3,
+       "dogwalk: cannot write @/out/f.0003.png: it is a folder, expected a regular file\n"},
+      {"RenderFrameNumberInAFolder", {{"s.txt", kOk}}, {"render", "@/s.txt", "--output", "o1/####/f.png"}, 2,
+       "--output: output pattern 'o1/####/f.png' has its frame number in a folder name (column 4); "
+       "expected the frame number in the file name, such as out/walk/walk.####.png\n"},
+      {"RenderFileNameTooLong", {{"s.txt", kOk}},
+       {"render", "@/s.txt", "--output", "o1/" + std::string(250, 'a') + ".####.png"}, 2,
+       "--output: output pattern makes file names of 259 bytes; expected at most 255 (the file "
+       "system's limit)\n"},
   };
 }
 
@@ -349,14 +381,15 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
 }
 
 TEST(BadInputDiskTest, FileSizeLimitFailsWithExit3AndLeavesNothing) {
-  // RLIMIT_FSIZE set in the child (by the shell's ulimit, with SIGXFSZ ignored
-  // so that write() fails with EFBIG): every frame is larger than the limit.
+  // RLIMIT_FSIZE set in the child by the shell's ulimit, SIGXFSZ left as it
+  // is (dogwalk ignores it itself, so write() fails with EFBIG): every frame
+  // is larger than the limit.
   TempDir dir;
   const std::string script = dir.Write("s.txt", kOk);
   for (const std::string ext : {".png", ".exr"}) {
     const fs::path out = dir.path() / ext.substr(1);
     const RunResult r = RunProgram(
-        "/bin/sh", {"-c", "ulimit -f 2 && trap '' XFSZ && exec \"$@\"", "sh", DOGWALK_BINARY,
+        "/bin/sh", {"-c", "ulimit -f 2 && exec \"$@\"", "sh", DOGWALK_BINARY,
                     "render", script, "--size", "640x360", "--threads", "2", "--quiet",
                     "--frames", "0-3", "--output", (out / ("f.####" + ext)).string()});
     EXPECT_EQ(r.exit_code, 3) << ext << r.err;

@@ -13,6 +13,7 @@
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/output/frame_check.h"
 #include "dogwalk/output/text.h"
 #include "dogwalk/render/frame_painter.h"
 
@@ -44,44 +45,71 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
                                  "selected; expected #### or %04d in the file name",
                                  options.pattern, options.frames.size()));
   }
-  for (long long f : options.frames) {
-    DOGWALK_CHECK(f >= 0 && f < source.FrameCount());
-  }
+  DOGWALK_CHECK(std::is_sorted(options.frames.begin(), options.frames.end()));
+  DOGWALK_CHECK(options.frames.empty() ||
+                (options.frames.front() >= 0 && options.frames.back() < source.FrameCount()));
+  RenderJobResult result;
+  if (options.frames.empty()) return result;
+  pattern.CheckNameLengths(options.frames.back(), FileLoc{"--output"});
+  const auto stop = [&] { return options.cancel && options.cancel->load(); };
 
-  // Decide every frame's fate before drawing anything.
-  std::vector<long long> todo;
-  long long existing = 0;
-  std::string first_existing;
-  for (long long f : options.frames) {
-    const std::string path = pattern.Format(f);
+  // Decide every frame's fate before drawing anything, from one listing of
+  // the folder (a frame-by-frame probe of ten million names took 21 s).
+  const std::string folder = pattern.Folder();
+  std::vector<long long> on_disk;  // selected frames with something at their path
+  {
     std::error_code ec;
-    if (std::filesystem::exists(path, ec)) {
-      if (existing++ == 0) first_existing = path;
-      if (options.existing == ExistingFrames::kSkip) continue;
+    for (auto it = std::filesystem::directory_iterator(folder.empty() ? "." : folder, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+      std::optional<long long> f = pattern.MatchFileName(it->path().filename().string());
+      if (f && !pattern.has_frame_number()) f = options.frames.front();  // its one frame
+      if (f && std::binary_search(options.frames.begin(), options.frames.end(), *f)) {
+        on_disk.push_back(*f);
+      }
+      if (stop()) return {.cancelled = true};
     }
-    todo.push_back(f);
+    std::sort(on_disk.begin(), on_disk.end());
   }
-  if (existing > 0 && options.existing == ExistingFrames::kRefuse) {
+  if (!on_disk.empty() && options.existing == ExistingFrames::kRefuse) {
     throw OutputError(fmt::format(
         "{} already exists{}; pass --overwrite to replace existing frames or --skip-existing "
         "to keep them",
-        first_existing,
-        existing > 1 ? fmt::format(" (and {} more of the selected frames)", existing - 1) : ""));
+        pattern.Format(on_disk.front()),
+        on_disk.size() > 1 ? fmt::format(" (and {} more of the selected frames)", on_disk.size() - 1)
+                           : ""));
   }
+  std::vector<long long> kept;  // complete frames left as they are (kSkip)
+  const OutputRules replace{.overwrite = true, .streams = false, .inputs = options.inputs};
+  for (long long f : on_disk) {
+    const std::string path = pattern.Format(f);
+    CheckOutputPath(path, replace);  // a folder, a device, an input: refused
+    if (options.existing != ExistingFrames::kSkip) continue;
+    const std::string problem = FrameFileProblem(path, options.encode.format, options.width_px,
+                                                 options.height_px);
+    if (problem.empty()) {
+      kept.push_back(f);
+    } else if (result.incomplete++ == 0) {
+      result.first_incomplete = fmt::format("{}: {}", path, problem);
+    }
+    if (stop()) return {.cancelled = true};
+  }
+  const auto is_kept = [&kept](long long f) {
+    return std::binary_search(kept.begin(), kept.end(), f);
+  };
+
   // Framing from frame 0 and the fixed camera's spot from the middle of the
   // script, whatever the selection, so split renders match whole ones.
   const Framing framing = FramingOf(source.PoseAt(0));
   const double offset_x_m = framing.center_x_m - source.TravelM(0);
   const double fixed_x_m = source.TravelM(source.FrameCount() / 2) + offset_x_m;
 
-  RenderJobResult result;
-  result.skipped = static_cast<long long>(options.frames.size() - todo.size());
-  if (!todo.empty()) PrepareOutputFolder(pattern.Format(todo.front()));
-  {
-    // Temporaries of these frames left by a killed render (docs/robustness.md).
-    std::vector<std::string> paths;
-    for (long long f : todo) paths.push_back(pattern.Format(f));
-    RemoveStaleTemporaries(paths);
+  result.skipped = static_cast<long long>(kept.size());
+  if (kept.size() < options.frames.size()) {
+    PrepareOutputFolder(pattern.Format(options.frames.front()));
+    // Temporaries of this pattern's frames left by a killed render (docs/robustness.md).
+    RemoveStaleTemporaries(folder, [&pattern](std::string_view stem) {
+      return pattern.MatchFileName(stem).has_value();
+    });
   }
   FrameStyle style = DefaultStyle(options.height_px);
   if (options.line_width_px > 0) {
@@ -93,7 +121,7 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
   std::mutex progress_mutex;
   long long done = result.skipped;
   const long long total = static_cast<long long>(options.frames.size());
-  if (progress && done > 0) progress(done, total);
+  if (progress) progress(done, total);
   std::atomic<long long> rendered{0};
   std::atomic<bool> cancelled{false};
   tbb::enumerable_thread_specific<Worker> workers(options.encode);
@@ -129,14 +157,14 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, todo.size(), 1),
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, options.frames.size(), 1),
                       [&](const tbb::blocked_range<size_t>& range) {
                         for (size_t i = range.begin(); i != range.end(); ++i) {
-                          if (options.cancel && options.cancel->load()) {
+                          if (stop()) {
                             cancelled = true;
                             return;
                           }
-                          render_one(todo[i]);
+                          if (!is_kept(options.frames[i])) render_one(options.frames[i]);
                         }
                       });
   });

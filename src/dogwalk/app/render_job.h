@@ -50,9 +50,13 @@ class AnimationSource final : public FrameSource {
   const Animation& animation_;
 };
 
+// What to do with a file already at a selected frame's path. Whatever the
+// choice, a folder, a device or a FIFO there is refused before anything is
+// drawn, and so is a frame path that is one of the inputs.
 enum class ExistingFrames {
   kRefuse,     // any selected frame already on disk: OutputError before drawing anything
-  kSkip,       // keep frames already on disk, render the others
+  kSkip,       // keep complete frames of this size and format (output/frame_check.h),
+               // render the others again
   kOverwrite,  // replace them
 };
 
@@ -68,21 +72,29 @@ struct RenderJobOptions {
   bool hud = false;               // time, speed and gait in the top-left corner
   double line_width_px = 0;       // 0: DefaultStyle(height_px)
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, no new frame starts
+  std::vector<std::string> inputs;  // files the run reads: never written (OutputRules)
 };
 
 struct RenderJobResult {
   long long rendered = 0;
-  long long skipped = 0;  // already on disk (ExistingFrames::kSkip)
+  long long skipped = 0;      // kept: complete frames already on disk (ExistingFrames::kSkip)
+  long long incomplete = 0;   // on disk but not whole frames, rendered again (kSkip)
+  std::string first_incomplete;  // "<path>: <what is wrong>" of the first of them
   bool cancelled = false;
 };
 
-// Called after each frame, one call at a time, with frames finished (rendered
+// Called once before the first frame with the frames kept (done = skipped),
+// then after each frame, one call at a time, with frames finished (rendered
 // or skipped) and the total selected.
 using RenderProgress = std::function<void(long long done, long long total)>;
 
 // Throws InputError for a pattern without a frame number when more than one
-// frame is selected, OutputError for existing frames (kRefuse), a folder that
-// cannot be made or written, or a failed write.
+// frame is selected or names too long for the file system, OutputError for
+// existing frames (kRefuse), something other than a file at a frame's path,
+// a folder that cannot be made or written, or a failed write. All of these
+// but a failed write come before the first frame is drawn. Memory: the
+// selection (8 bytes a frame) plus the frames found on disk; the folder is
+// listed once, not probed per frame.
 RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& options,
                              const RenderProgress& progress = {});
 

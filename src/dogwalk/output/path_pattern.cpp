@@ -21,6 +21,11 @@ PathPattern PathPattern::Parse(std::string_view text, const FileLoc& loc) {
     const char c = text[i];
     if (c == '#' || (c == '%' && i + 1 < text.size() && text[i + 1] != '%')) {
       if (p.padding_ >= 0) fail(fmt::format("has a second frame number at column {}{}", i + 1, kExpected));
+      if (text.find('/', i) != std::string_view::npos) {
+        fail(fmt::format("has its frame number in a folder name (column {}); expected the "
+                         "frame number in the file name, such as out/walk/walk.####.png",
+                         i + 1));
+      }
       if (c == '#') {
         size_t j = i;
         while (j < text.size() && text[j] == '#') ++j;
@@ -52,7 +57,48 @@ PathPattern PathPattern::Parse(std::string_view text, const FileLoc& loc) {
     out->push_back(c);
     ++i;
   }
+  if (text.back() == '/') fail("ends with '/'; expected a file name after the folder");
+  const size_t slash = p.prefix_.find_last_of('/');
+  p.name_start_ = slash == std::string::npos ? 0 : slash + 1;
   return p;
+}
+
+std::string PathPattern::Folder() const { return prefix_.substr(0, name_start_); }
+
+std::optional<long long> PathPattern::MatchFileName(std::string_view name) const {
+  const std::string_view head = std::string_view(prefix_).substr(name_start_);
+  if (padding_ < 0) {
+    if (name == head) return 0;
+    return std::nullopt;
+  }
+  if (name.size() <= head.size() + suffix_.size() || name.substr(0, head.size()) != head ||
+      name.substr(name.size() - suffix_.size()) != suffix_) {
+    return std::nullopt;
+  }
+  const std::string_view digits = name.substr(head.size(), name.size() - head.size() - suffix_.size());
+  if (digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  long long frame = 0;
+  for (char c : digits) frame = frame * 10 + (c - '0');
+  // Only the name Format() writes: padding as the pattern says, no extra zeros.
+  if (fmt::format("{:0{}d}", frame, padding_) != digits) return std::nullopt;
+  return frame;
+}
+
+void PathPattern::CheckNameLengths(long long last_frame, const FileLoc& loc) const {
+  constexpr size_t kNameMax = 255, kPathMax = 4095;
+  const std::string path = Format(last_frame);
+  const size_t name_bytes = path.size() - name_start_;
+  if (name_bytes > kNameMax) {
+    throw InputError(loc, fmt::format("output pattern makes file names of {} bytes; expected at "
+                                      "most {} (the file system's limit)",
+                                      name_bytes, kNameMax));
+  }
+  if (path.size() > kPathMax) {
+    throw InputError(loc, fmt::format("output pattern makes paths of {} bytes; expected at most {}",
+                                      path.size(), kPathMax));
+  }
 }
 
 std::string PathPattern::Format(long long frame) const {

@@ -1,0 +1,242 @@
+// What every output of dogwalk promises whatever stands at its path or
+// happens to the process (docs/robustness.md, "Outputs"): no link is written
+// through, devices stay devices, SIGINT / SIGTERM / a file-size limit leave
+// nothing behind with a message and an exit code, a broken stderr does not
+// change the outcome, and --skip-existing keeps only whole frames. Cases that
+// fit the catalogue's shape (refused, nothing written) are in bad_input_test.cpp.
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_binary.h"
+#include "dogwalk/output/frame_check.h"
+
+namespace dogwalk::testing {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Names in `folder`, hidden ones included, sorted.
+std::vector<std::string> Names(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Runs a shell command line with $D the dogwalk binary, in `cwd`.
+RunResult Sh(const std::string& command, const fs::path& cwd) {
+  return RunProgram("/bin/sh", {"-c", command},
+                    RunOptions{.stdin_text = {}, .cwd = cwd.string(),
+                               .env = {std::string("D=") + DOGWALK_BINARY}});
+}
+
+const std::string kShort = "duration 2\n0 0\n1 1.5\n";
+// Long enough that trace and export are still writing when the signal comes
+// (80 MB of trace), and that loading kVeryLong takes seconds.
+const std::string kLong = "duration 4000\n0 0.8\n100 3\n";
+const std::string kVeryLong = "duration 20000\n0 0.8\n100 3\n";
+
+TEST(OutputSafety, AnExistingLinkIsReplacedNeverWrittenThrough) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  dir.Write("victim.txt", "precious");
+  fs::create_symlink("victim.txt", dir.path() / "t.csv");
+  const RunResult r = Sh("$D trace s.txt -o t.csv --overwrite", dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::is_symlink(dir.path() / "t.csv"));
+  EXPECT_EQ(ReadAll(dir.path() / "victim.txt"), "precious");
+  EXPECT_EQ(ReadAll(dir.path() / "t.csv").substr(0, 6), "frame,");
+  EXPECT_EQ(Names(dir.path()), (std::vector<std::string>{"s.txt", "t.csv", "victim.txt"}));
+}
+
+TEST(OutputSafety, DevicesAndStandardOutputAreWrittenDirectly) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  RunResult file = Sh("$D trace s.txt -o t.csv", dir.path());
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  const std::string trace = ReadAll(dir.path() / "t.csv");
+  for (const char* target : {"-", "/dev/stdout", "/dev/fd/1"}) {
+    const RunResult r = Sh(std::string("$D trace s.txt -o ") + target, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << target << r.err;
+    EXPECT_EQ(r.out, trace) << target;
+  }
+  // A shell's redirection is kept (its offset and O_APPEND), not reopened.
+  const RunResult appended = Sh("echo head > a.csv && $D trace s.txt -o /dev/stdout >> a.csv", dir.path());
+  EXPECT_EQ(appended.exit_code, 0) << appended.err;
+  EXPECT_EQ(ReadAll(dir.path() / "a.csv"), "head\n" + trace);
+  const RunResult null = Sh("$D export s.txt -o /dev/null && $D diagram s.txt -o /dev/null", dir.path());
+  EXPECT_EQ(null.exit_code, 0) << null.err;
+  struct stat st {};
+  ASSERT_EQ(stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced";
+  const RunResult png = Sh("$D diagram s.txt -o - | head -c 8 | od -An -c", dir.path());
+  EXPECT_NE(png.out.find("P   N   G"), std::string::npos) << png.out;
+  // A FIFO gets the bytes in order.
+  ASSERT_EQ(mkfifo((dir.path() / "pipe").c_str(), 0600), 0);
+  const RunResult fifo = Sh("cat pipe > from-fifo.csv & $D trace s.txt -o pipe; rc=$?; wait; exit $rc", dir.path());
+  EXPECT_EQ(fifo.exit_code, 0) << fifo.err;
+  EXPECT_EQ(ReadAll(dir.path() / "from-fifo.csv"), trace);
+}
+
+// Starts dogwalk with `args` in `cwd`, waits until `ready` holds, sends
+// `sig`, and returns the exit code (128 + signal if killed) and stderr. With
+// `ignore_sigint` the child starts with SIGINT ignored, as a shell's
+// background job or nohup leaves it.
+struct Signalled {
+  int exit_code = -1;
+  std::string err;
+  bool ready = false;
+};
+Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd,
+                       const std::function<bool()>& ready, int sig, bool ignore_sigint = false) {
+  const std::string err_path = (cwd / "stderr.txt").string();
+  std::vector<std::string> all = {DOGWALK_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0 || std::freopen(err_path.c_str(), "w", stderr) == nullptr) _exit(126);
+    signal(SIGINT, ignore_sigint ? SIG_IGN : SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Signalled s;
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (!(s.ready = ready()) && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, sig);
+  if (ignore_sigint) {  // still running: the ignored SIGINT stayed ignored
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    int status = 0;
+    s.ready = s.ready && waitpid(pid, &status, WNOHANG) == 0;
+    kill(pid, SIGTERM);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  s.err = ReadAll(err_path);
+  fs::remove(err_path);
+  return s;
+}
+
+bool HasTemporary(const fs::path& folder) {
+  for (const std::string& name : Names(folder)) {
+    if (name.find(".tmp-") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
+  TempDir dir;
+  dir.Write("long.txt", kLong);
+  for (const char* command : {"trace", "export"}) {
+    for (int sig : {SIGINT, SIGTERM}) {
+      const Signalled s = RunAndSignal({command, "long.txt", "-o", "out.data"}, dir.path(),
+                                       [&] { return HasTemporary(dir.path()); }, sig);
+      EXPECT_TRUE(s.ready) << command << ": never started writing";
+      EXPECT_EQ(s.exit_code, 128 + sig) << command << s.err;
+      EXPECT_EQ(s.err, std::string("dogwalk: interrupted by ") +
+                           (sig == SIGINT ? "SIGINT" : "SIGTERM") + "; nothing written\n")
+          << command;
+      EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"long.txt"}) << command;
+    }
+  }
+  // Before any output exists (a second into loading a script that takes
+  // several) the signal ends the run at once, saying so.
+  dir.Write("very-long.txt", kVeryLong);
+  const auto start = Clock::now();
+  const Signalled early = RunAndSignal(
+      {"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
+      [&] { return Clock::now() - start > std::chrono::seconds(1); }, SIGTERM);
+  EXPECT_EQ(early.exit_code, 143);
+  EXPECT_EQ(early.err, "dogwalk: interrupted by SIGTERM\n");
+  EXPECT_EQ(Names(dir.path()), (std::vector<std::string>{"long.txt", "very-long.txt"}));
+}
+
+TEST(OutputSafety, AnInheritedIgnoredSigintStaysIgnored) {
+  TempDir dir;
+  dir.Write("long.txt", kLong);
+  const Signalled s = RunAndSignal({"trace", "long.txt", "-o", "out.csv"}, dir.path(),
+                                   [&] { return HasTemporary(dir.path()); }, SIGINT,
+                                   /*ignore_sigint=*/true);
+  EXPECT_TRUE(s.ready) << "stopped by an ignored SIGINT";
+  EXPECT_EQ(s.exit_code, 143) << s.err;  // the SIGTERM after it
+  EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"long.txt"});
+}
+
+TEST(OutputSafety, AFileSizeLimitIsExit3WithAMessageForEveryWriter) {
+  // SIGXFSZ is not ignored by the shell: dogwalk ignores it itself.
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  for (const std::string command : {"$D trace s.txt -o out.csv", "$D export s.txt -o out.bvh",
+                                    "$D render s.txt --quiet --frames 0-3 --output out.####.png"}) {
+    const RunResult r = Sh("ulimit -f 2 && " + command, dir.path());
+    EXPECT_EQ(r.exit_code, 3) << command << r.err;
+    EXPECT_NE(r.err.find(": File too large\n"), std::string::npos) << command << r.err;
+    EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"s.txt"}) << command;
+  }
+}
+
+TEST(OutputSafety, ABrokenStderrDoesNotChangeTheOutcome) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  // Progress and summary into a full or closed stderr: every frame is written, exit 0.
+  for (const std::string redirect : {"2>/dev/full", "2>&-"}) {
+    fs::remove_all(dir.path() / "out");
+    const RunResult r = Sh("$D render s.txt --size 160x90 --output out/f.####.png " + redirect, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << redirect;
+    ASSERT_EQ(Names(dir.path() / "out").size(), 60u) << redirect;
+    for (const std::string& name : Names(dir.path() / "out")) {
+      EXPECT_EQ(FrameFileProblem((dir.path() / "out" / name).string(), ImageFormat::kPng, 160, 90), "")
+          << redirect << " " << name;  // no message landed in a frame
+    }
+  }
+  // A refusal keeps its exit code when it cannot be printed.
+  EXPECT_EQ(Sh("$D check missing.txt 2>/dev/full", dir.path()).exit_code, 2);
+  EXPECT_EQ(Sh("$D check missing.txt 2>&-", dir.path()).exit_code, 2);
+}
+
+TEST(OutputSafety, SkipExistingRendersIncompleteFramesAgainAndSaysSo) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  const std::string render = "$D render s.txt --size 160x90 --frames 0-4 --output out/f.####.png";
+  ASSERT_EQ(Sh(render + " --quiet", dir.path()).exit_code, 0);
+  const std::string whole = ReadAll(dir.path() / "out/f.0002.png");
+  dir.Write("out/f.0001.png", "");
+  dir.Write("out/f.0002.png", whole.substr(0, whole.size() - 20));
+  const RunResult r = Sh(render + " --skip-existing 2>&1 | tail -n 1", dir.path());
+  EXPECT_NE(r.out.find("dogwalk: wrote 2 frames to out/f.####.png in "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; kept 3 existing; rendered 2 incomplete again (first: out/f.0001.png: it "
+                       "is empty)\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(ReadAll(dir.path() / "out/f.0002.png"), whole);
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
