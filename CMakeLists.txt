@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -83,6 +84,22 @@ target_compile_definitions(dogwalk_core PUBLIC
 target_link_libraries(dogwalk_core
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+
+# The data folder (scenes/*.txt and scenes/dogs/, laid out as in the source
+# tree) is found at run time relative to the executable (src/dogwalk/app/data_dir.h):
+# the source tree only when the executable runs from this build's folder,
+# otherwise <bin>/${DOGWALK_INSTALL_DATA_FROM_BIN}. So a copied or installed binary
+# never depends on the build tree, and an installed prefix can be moved whole.
+set(DOGWALK_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/dogwalk"
+    CACHE STRING "Where 'cmake --install' puts the data folder (scenes and dogs), under the prefix")
+if(IS_ABSOLUTE "${DOGWALK_INSTALL_DATADIR}")
+  set(_data_full "${DOGWALK_INSTALL_DATADIR}")
+else()
+  set(_data_full "${CMAKE_INSTALL_PREFIX}/${DOGWALK_INSTALL_DATADIR}")
+endif()
+file(RELATIVE_PATH DOGWALK_INSTALL_DATA_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${_data_full}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/dogwalk/app/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS "DOGWALK_BUILD_BIN_DIR=\"$<TARGET_FILE_DIR:dogwalk>\";DOGWALK_INSTALLED_DATA_FROM_BIN=\"${DOGWALK_INSTALL_DATA_FROM_BIN}\"")
 
 file(GLOB DOGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(dogwalk ${DOGWALK_CLI_SOURCES})

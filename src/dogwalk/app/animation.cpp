@@ -1,13 +1,19 @@
 #include "dogwalk/app/animation.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "dogwalk/app/animation_impl.h"
+#include "dogwalk/app/data_dir.h"
 #include "dogwalk/dog/dog_file.h"
 
 namespace dogwalk {
 
-std::string DefaultDogPath() { return DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"; }
+std::string DefaultDogPath() {
+  return (std::filesystem::path(FindDataDir(ProcessDataDirSearch())) / kDefaultDogInDataDir)
+      .generic_string();
+}
 
 namespace {
 

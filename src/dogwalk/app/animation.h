@@ -19,8 +19,7 @@ class DogModel;
 
 class Animation {
  public:
-  // Loads the dog definition the script names (default scenes/dogs/default.dog
-  // under the installed source tree), checks the script against the dog (top
+  // Loads the dog definition the script names (default: DefaultDogPath()), checks the script against the dog (top
   // speed) and builds the gait timeline. Throws InputError.
   static Animation Load(Script script);
   ~Animation();
@@ -47,7 +46,10 @@ class Animation {
   std::unique_ptr<Impl> impl_;
 };
 
-// Path of the default dog definition.
+// Path of the default dog definition, scenes/dogs/default.dog in the data
+// folder FindDataDir() finds for this process (data_dir.h): the source tree
+// when run from the build tree, <prefix>/share/dogwalk when installed.
+// Throws InputError if there is none.
 std::string DefaultDogPath();
 
 }  // namespace dogwalk
