@@ -1,12 +1,14 @@
 // dogwalk: thin command-line front end over the dogwalk_core library.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "dogwalk/app/data_dir.h"
 #include "dogwalk/common/diagnostic.h"
 
 namespace dogwalk {
@@ -19,6 +21,11 @@ int Main(int argc, char** argv) {
                "dogwalk"};
   app.set_version_flag("--version", std::string("dogwalk ") + DOGWALK_VERSION);
   app.require_subcommand(1);
+  std::string data_dir;
+  CLI::Option* data_dir_option = app.add_option("--data-dir", data_dir,
+                 "Data folder holding scenes/dogs/default.dog (default: <prefix>/share/dogwalk "
+                 "beside the installed binary; also DOGWALK_DATA_DIR)")
+      ->type_name("DIR");
   app.footer("Exit codes: 0 ok, 1 usage, 2 bad input, 3 output failure, "
              "130/143 interrupted.\nRun 'dogwalk COMMAND --help' for a command's options.");
   CommandRunner run;
@@ -40,6 +47,8 @@ int Main(int argc, char** argv) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
   try {
+    if (data_dir_option->count() > 0) SetDataDirOption(data_dir);
+    CheckDataDirOverride();
     return run ? run() : kExitUsage;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.what());
