@@ -134,6 +134,13 @@ if(_load_first)
 endif()
 target_link_libraries(dogwalk PRIVATE dogwalk_core CLI11::CLI11)
 
+# cmake --install build --prefix DIR: the binary, the data folder, the docs.
+install(TARGETS dogwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${DOGWALK_INSTALL_DATADIR}
+        FILES_MATCHING PATTERN "*.txt" PATTERN "*.dog")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(DOGWALK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -147,6 +154,12 @@ if(DOGWALK_BUILD_TESTS)
     DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
   add_dependencies(dogwalk_tests dogwalk)
   gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # The installed binary, relocated, with the source and build trees hidden
+  # (tests/install/).
+  add_test(NAME install.prefix
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh
+                   ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION})
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)
