@@ -141,6 +141,25 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${DOGWALK_INSTALL_DAT
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# cpack -G DEB (in the build folder): dogwalk_<version>_<arch>.deb installing
+# under /usr; dpkg-shlibdeps (dpkg-dev) derives Depends from the binary's libraries.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME dogwalk)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "renders a speed-over-time script as a walking dog")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "dogwalk turns a speed-over-time script into PNG or EXR frames of a wireframe dog that "
+    "walks, trots and gallops (Mizuno, Tabuchi and Muraoka's procedural dog locomotion), and "
+    "writes gait traces, footfall diagrams and BVH motion.")
+set(CPACK_PACKAGE_CONTACT "dogwalk maintainers <maintainers@users.noreply.dogwalk.example>"
+    CACHE STRING "Maintainer of the .deb package")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 if(DOGWALK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -155,11 +174,18 @@ if(DOGWALK_BUILD_TESTS)
   add_dependencies(dogwalk_tests dogwalk)
   gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   # The installed binary, relocated, with the source and build trees hidden
-  # (tests/install/).
+  # (tests/install/). Exit 77: the .deb tools are missing.
   add_test(NAME install.prefix
            COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh
                    ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR}
                    ${PROJECT_VERSION})
+  add_test(NAME install.deb
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/deb_test.sh
+                   ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION})
+  set_tests_properties(install.deb PROPERTIES SKIP_RETURN_CODE 77)
+  # Both install from the build tree, which writes its install_manifest.txt.
+  set_tests_properties(install.prefix install.deb PROPERTIES RESOURCE_LOCK dogwalk_install)
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)

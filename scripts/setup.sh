@@ -16,6 +16,7 @@ PACKAGES=(
   libpng-dev libcairo2-dev          # benchmark baselines only (scripts/bench-render.sh)
   time                              # /usr/bin/time -v: peak memory in scripts/bench-render.sh
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
+  dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries
 )
 
 missing=()
