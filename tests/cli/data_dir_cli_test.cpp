@@ -16,6 +16,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Run options that set DOGWALK_DATA_DIR (empty: as if unset).
+RunOptions WithDataDirVariable(const std::string& value) {
+  RunOptions options;
+  options.env = {"DOGWALK_DATA_DIR=" + value};
+  return options;
+}
+
 std::string ReadAll(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -60,14 +67,14 @@ TEST(DataDirCliTest, OverridesAreUsed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, expected);
-  r = RunDogwalk({"check", fast}, {.env = {"DOGWALK_DATA_DIR=" + slow}});
+  r = RunDogwalk({"check", fast}, WithDataDirVariable(slow));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, expected);
   // --data-dir wins over the environment; an empty variable counts as unset.
   r = RunDogwalk({"--data-dir", DOGWALK_SOURCE_DIR, "check", fast},
-                 {.env = {"DOGWALK_DATA_DIR=" + slow}});
+                 WithDataDirVariable(slow));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  r = RunDogwalk({"check", fast}, {.env = {"DOGWALK_DATA_DIR="}});
+  r = RunDogwalk({"check", fast}, WithDataDirVariable(""));
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -81,7 +88,7 @@ TEST(DataDirCliTest, WrongOverrideIsBadInputEvenWhenTheScriptNamesADog) {
                    "which holds scenes/dogs/default.dog (such as an installed "
                    "<prefix>/share/dogwalk or a source tree)\n");
   r = RunDogwalk({"check", "scenes/all-forms.txt"},
-                 {.env = {"DOGWALK_DATA_DIR=" + dir.path().string()}});
+                 WithDataDirVariable(dir.path().string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "DOGWALK_DATA_DIR: '" + dir.path().string() +
                        "' holds no scenes/dogs/default.dog; expected dogwalk's data folder (such "
@@ -107,7 +114,8 @@ TEST(DataDirCliTest, CopiedBinaryLooksBesideItselfNotInTheSourceTree) {
   const std::string copy = (dir.path() / "bin/dogwalk").string();
   fs::copy_file(DOGWALK_BINARY, copy);
   // The source tree still exists here, but the copy must not use it.
-  RunResult r = RunProgram(copy, {"check", "scenes/walk.txt"});
+  const RunOptions no_override = WithDataDirVariable("");
+  RunResult r = RunProgram(copy, {"check", "scenes/walk.txt"}, no_override);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "dogwalk: cannot find the default dog: looked for " + dir.path().string() +
@@ -117,12 +125,12 @@ TEST(DataDirCliTest, CopiedBinaryLooksBesideItselfNotInTheSourceTree) {
                        "data folder (the one holding scenes/dogs/default.dog), or name a dog in "
                        "the script with 'dog FILE'\n");
   // A script that names its dog needs no data folder.
-  r = RunProgram(copy, {"check", "scenes/all-forms.txt"});
+  r = RunProgram(copy, {"check", "scenes/all-forms.txt"}, no_override);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // With a data folder in the install layout beside it, it uses that one.
   const std::string fast = dir.Write("fast.txt", kFast);
   WriteDataDir(dir, "share/dogwalk", "8.5");
-  r = RunProgram(copy, {"check", fast});
+  r = RunProgram(copy, {"check", fast}, no_override);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, TooFast(fast, dir.path().string() + "/share/dogwalk/scenes/dogs/default.dog"));
 }

@@ -4,6 +4,7 @@
 # rendered by the build tree's binary ($built) into $ref, and helpers to run
 # a program with the source and build trees hidden.
 set -euo pipefail
+unset DOGWALK_DATA_DIR  # the tests set it where they mean to
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dogwalk-install-test-XXXXXX")
 tmp=$(cd "$tmp" && pwd -P)  # the installed binary sees canonical paths (/proc/self/exe)
