@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -84,6 +85,22 @@ target_link_libraries(dogwalk_core
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
 
+# The data folder (scenes/*.txt and scenes/dogs/, laid out as in the source
+# tree) is found at run time relative to the executable (src/dogwalk/app/data_dir.h):
+# the source tree only when the executable runs from this build's folder,
+# otherwise <bin>/${DOGWALK_INSTALL_DATA_FROM_BIN}. So a copied or installed binary
+# never depends on the build tree, and an installed prefix can be moved whole.
+set(DOGWALK_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/dogwalk"
+    CACHE STRING "Where 'cmake --install' puts the data folder (scenes and dogs), under the prefix")
+if(IS_ABSOLUTE "${DOGWALK_INSTALL_DATADIR}")
+  set(_data_full "${DOGWALK_INSTALL_DATADIR}")
+else()
+  set(_data_full "${CMAKE_INSTALL_PREFIX}/${DOGWALK_INSTALL_DATADIR}")
+endif()
+file(RELATIVE_PATH DOGWALK_INSTALL_DATA_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${_data_full}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/dogwalk/app/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS "DOGWALK_BUILD_BIN_DIR=\"$<TARGET_FILE_DIR:dogwalk>\";DOGWALK_INSTALLED_DATA_FROM_BIN=\"${DOGWALK_INSTALL_DATA_FROM_BIN}\"")
+
 file(GLOB DOGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(dogwalk ${DOGWALK_CLI_SOURCES})
 # Start-up: Debian's OpenImageIO brings about 260 shared libraries, and the
@@ -117,6 +134,32 @@ if(_load_first)
 endif()
 target_link_libraries(dogwalk PRIVATE dogwalk_core CLI11::CLI11)
 
+# cmake --install build --prefix DIR: the binary, the data folder, the docs.
+install(TARGETS dogwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${DOGWALK_INSTALL_DATADIR}
+        FILES_MATCHING PATTERN "*.txt" PATTERN "*.dog")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# cpack -G DEB (in the build folder): dogwalk_<version>_<arch>.deb installing
+# under /usr; dpkg-shlibdeps (dpkg-dev) derives Depends from the binary's libraries.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME dogwalk)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "renders a speed-over-time script as a walking dog")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "dogwalk turns a speed-over-time script into PNG or EXR frames of a wireframe dog that "
+    "walks, trots and gallops (Mizuno, Tabuchi and Muraoka's procedural dog locomotion), and "
+    "writes gait traces, footfall diagrams and BVH motion.")
+set(CPACK_PACKAGE_CONTACT "dogwalk maintainers <maintainers@users.noreply.dogwalk.example>"
+    CACHE STRING "Maintainer of the .deb package")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 if(DOGWALK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -130,6 +173,19 @@ if(DOGWALK_BUILD_TESTS)
     DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
   add_dependencies(dogwalk_tests dogwalk)
   gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # The installed binary, relocated, with the source and build trees hidden
+  # (tests/install/). Exit 77: the .deb tools are missing.
+  add_test(NAME install.prefix
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh
+                   ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION})
+  add_test(NAME install.deb
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/deb_test.sh
+                   ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION})
+  set_tests_properties(install.deb PROPERTIES SKIP_RETURN_CODE 77)
+  # Both install from the build tree, which writes its install_manifest.txt.
+  set_tests_properties(install.prefix install.deb PROPERTIES RESOURCE_LOCK dogwalk_install)
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)
