@@ -17,6 +17,14 @@ std::string JoinDiagnostics(const std::vector<Diagnostic>& diagnostics, size_t d
 
 }  // namespace
 
+std::string ShortenedWord(std::string_view text) {
+  constexpr size_t kMaxShown = 40;
+  if (text.size() <= kMaxShown) return std::string(text);
+  size_t cut = kMaxShown;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "...";
+}
+
 std::string Diagnostic::Format() const {
   std::string prefix = loc.file;
   if (loc.line > 0) {

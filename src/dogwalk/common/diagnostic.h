@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dogwalk {
@@ -23,6 +24,10 @@ struct Diagnostic {
   // `file:line:col: message`, leaving out the parts of loc that are unknown.
   std::string Format() const;
 };
+
+// A word of the user's input as quoted in a message: at most 40 bytes (cut on
+// a UTF-8 code point boundary), then "..." - a message never echoes a line.
+std::string ShortenedWord(std::string_view text);
 
 // The most diagnostics one input reports before it stops reading.
 inline constexpr size_t kMaxDiagnostics = 20;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "dogwalk/common/number.h"
 #include "dogwalk/common/text_file.h"
 
 namespace dogwalk {
@@ -14,14 +15,12 @@ namespace {
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-// Parses a whole token as a finite double.
-std::optional<double> ToNumber(const std::string& text) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
+// A whole token as a finite number, in the scripts' number syntax (number.h).
+std::optional<double> ToNumber(const std::string& text) { return ParseDecimalNumber(text); }
+
+// A token quoted in a message: shortened, so a file that is no dog definition
+// (`dog /etc/passwd`) is never echoed line by line.
+std::string Quoted(std::string_view text) { return ShortenedWord(text); }
 
 }  // namespace
 
@@ -31,6 +30,7 @@ DogFile DogFile::Parse(std::string_view text, const std::string& path) {
   DiagnosticList errors;
   std::set<std::string> seen_sections;
   std::set<std::string> seen_keys;  // "section\nkey"
+  bool outside_reported = false;
   int line_no = 0;
   size_t pos = 0;
   while (pos <= text.size() && !errors.full()) {
@@ -61,26 +61,33 @@ DogFile DogFile::Parse(std::string_view text, const std::string& path) {
       std::string name;
       for (const DogToken& t : tokens) name += (name.empty() ? "" : " ") + t.text;
       if (name.size() < 3 || name.back() != ']') {
-        errors.Add(first.loc, fmt::format("section header must look like '[name]', got '{}'", name));
+        errors.Add(first.loc,
+                   fmt::format("section header must look like '[name]', got '{}'", Quoted(name)));
         continue;
       }
       name = name.substr(1, name.size() - 2);
       if (!seen_sections.insert(name).second) {
-        errors.Add(first.loc, fmt::format("section '[{}]' appears twice", name));
+        errors.Add(first.loc, fmt::format("section '[{}]' appears twice", Quoted(name)));
         continue;
       }
       file.sections_.push_back({name, first.loc, {}});
       continue;
     }
     if (file.sections_.empty()) {
-      errors.Add(first.loc, fmt::format("'{}' is outside any section, expected a '[section]' "
-                                        "header first", first.text));
+      // Only the first such line: the others follow from it, and a file that
+      // is not a dog definition at all would be echoed line by line.
+      if (!outside_reported) {
+        errors.Add(first.loc, fmt::format("'{}' is outside any section, expected a '[section]' "
+                                          "header first", Quoted(first.text)));
+        outside_reported = true;
+      }
       continue;
     }
     Section& section = file.sections_.back();
     if (!seen_keys.insert(section.name + "\n" + first.text).second) {
       errors.Add(first.loc,
-                 fmt::format("'{}' is set twice in section '[{}]'", first.text, section.name));
+                 fmt::format("'{}' is set twice in section '[{}]'", Quoted(first.text),
+                             Quoted(section.name)));
       continue;
     }
     DogEntry entry{first.text, first.loc, {tokens.begin() + 1, tokens.end()}};
@@ -135,10 +142,11 @@ std::vector<double> DogFile::Numbers(const std::string& section, const std::stri
   for (const DogToken& t : e->values) {
     const std::optional<double> v = ToNumber(t.text);
     if (!v) {
-      errors.Add(t.loc, fmt::format("'{}' must be a number, got '{}'", key, t.text));
+      errors.Add(t.loc, fmt::format("'{}' must be a number, got '{}'", key, Quoted(t.text)));
       out.push_back(0.0);
     } else if (*v < min || *v > max) {
-      errors.Add(t.loc, fmt::format("'{}' must be between {} and {}, got {}", key, min, max, t.text));
+      errors.Add(t.loc,
+                 fmt::format("'{}' must be between {} and {}, got {}", key, min, max, Quoted(t.text)));
       out.push_back(0.0);
     } else {
       out.push_back(*v);
@@ -199,7 +207,8 @@ void DogFile::CheckAllRead(DiagnosticList& errors) const {
   for (const Section& s : sections_) {
     for (const DogEntry& e : s.entries) {
       if (!e.read) {
-        errors.Add(e.loc, fmt::format("unknown key '{}' in section '[{}]'", e.key, s.name));
+        errors.Add(e.loc, fmt::format("unknown key '{}' in section '[{}]'", Quoted(e.key),
+                                          Quoted(s.name)));
       }
     }
   }
