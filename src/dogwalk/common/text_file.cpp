@@ -1,10 +1,12 @@
 #include "dogwalk/common/text_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -79,38 +81,88 @@ void CheckIsText(const std::string& text, const std::string& path) {
   }
 }
 
+namespace {
+
+// What a path is when it is not a regular file, for messages.
+const char* KindOf(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+[[noreturn]] void NotRegular(const std::string& path, mode_t mode) {
+  throw InputError({path, 0, 0}, fmt::format("is {}, expected a regular text file", KindOf(mode)));
+}
+
+[[noreturn]] void TooLarge(const std::string& path, long long size) {
+  throw InputError({path, 0, 0}, fmt::format("file is {} bytes, larger than the {} MiB limit",
+                                             size, kMaxInputFileBytes >> 20));
+}
+
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
 std::string ReadTextFile(const std::string& path) {
-  namespace fs = std::filesystem;
   if (path.empty()) {
     throw InputError({}, "the file name is empty, expected the path of a text file");
   }
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) {
-    throw InputError({path, 0, 0}, "no such file");
+  // stat first (following a symlink: a link to a text file is fine), so a
+  // FIFO or a device is refused without being opened; open non-blocking, so
+  // a FIFO swapped in after the stat cannot block either; fstat the open file
+  // to close that race; then read at most one byte past the limit.
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw InputError({path, 0, 0}, "no such file");
+    throw InputError({path, 0, 0}, fmt::format("cannot read the file: {}", std::strerror(errno)));
   }
-  if (fs::is_directory(status)) {
-    throw InputError({path, 0, 0}, "is a folder, expected a text file");
+  if (S_ISDIR(st.st_mode)) throw InputError({path, 0, 0}, "is a folder, expected a text file");
+  if (!S_ISREG(st.st_mode)) NotRegular(path, st.st_mode);
+  Fd file;
+  file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (file.fd < 0) {
+    throw InputError({path, 0, 0}, fmt::format("cannot read the file: {}", std::strerror(errno)));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError({path, 0, 0}, fmt::format("cannot open: {}", std::strerror(errno)));
+  if (::fstat(file.fd, &st) != 0) {
+    throw InputError({path, 0, 0}, fmt::format("cannot read the file: {}", std::strerror(errno)));
   }
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxInputFileBytes) {
-    throw InputError({path, 0, 0}, fmt::format("file is {} bytes, larger than the {} MiB limit",
-                                               size, kMaxInputFileBytes >> 20));
+  if (S_ISDIR(st.st_mode)) throw InputError({path, 0, 0}, "is a folder, expected a text file");
+  if (!S_ISREG(st.st_mode)) NotRegular(path, st.st_mode);
+  if (static_cast<unsigned long long>(st.st_size) > kMaxInputFileBytes) {
+    TooLarge(path, static_cast<long long>(st.st_size));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    throw InputError({path, 0, 0}, fmt::format("cannot read: {}", std::strerror(errno)));
+  std::string text;
+  text.resize(static_cast<size_t>(st.st_size) + 1);
+  size_t used = 0;
+  for (;;) {
+    if (used == text.size()) {
+      if (used > kMaxInputFileBytes) {
+        throw InputError({path, 0, 0}, fmt::format("file is larger than the {} MiB limit",
+                                                   kMaxInputFileBytes >> 20));
+      }
+      // The file grew since fstat: read on, but never past the limit + 1.
+      text.resize(std::min(kMaxInputFileBytes + 1, std::max<size_t>(used * 2, 4096)));
+    }
+    const ssize_t n = ::read(file.fd, text.data() + used, text.size() - used);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw InputError({path, 0, 0}, fmt::format("cannot read the file: {}", std::strerror(errno)));
+    }
+    if (n == 0) break;
+    used += static_cast<size_t>(n);
   }
-  std::string text = std::move(buffer).str();
-  if (text.size() > kMaxInputFileBytes) {
-    throw InputError({path, 0, 0}, fmt::format("file is larger than the {} MiB limit",
-                                               kMaxInputFileBytes >> 20));
+  if (used > kMaxInputFileBytes) {
+    throw InputError({path, 0, 0},
+                     fmt::format("file is larger than the {} MiB limit", kMaxInputFileBytes >> 20));
   }
+  text.resize(used);
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
   CheckIsText(text, path);
   return text;
