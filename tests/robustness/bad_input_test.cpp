@@ -143,7 +143,7 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt: the script is empty, expected 'duration SECONDS' and/or keyframe lines "
        "'TIME SPEED'\n"},
       {"FpsZeroInScript", {{"s.txt", "fps 0\n" + kOk}}, {"render", "@/s.txt"}, 2,
-       "@/s.txt:1:5: fps must be greater than 0 and at most 1000, got '0'\n"},
+       "@/s.txt:1:5: fps must be at least 0.01 and at most 1000, got '0'\n"},
       {"SizeZeroInScript", {{"s.txt", "size 0x0\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:6: size must be 1 to 16384 pixels on each side, got '0x0'\n"},
       {"SizeMalformedInScript", {{"s.txt", "size 12xx\n" + kOk}}, {"render", "@/s.txt"}, 2,

@@ -256,9 +256,9 @@ TEST(ParserErrorTest, Settings) {
   EXPECT_EQ(Errors("duration long\n"),
             "walk.txt:1:10: duration must be a number of seconds (s, ms or min), got 'long'");
   EXPECT_EQ(Errors("duration 1\nfps 0\n"),
-            "walk.txt:2:5: fps must be greater than 0 and at most 1000, got '0'");
+            "walk.txt:2:5: fps must be at least 0.01 and at most 1000, got '0'");
   EXPECT_EQ(Errors("duration 1\nfps 1001\n"),
-            "walk.txt:2:5: fps must be greater than 0 and at most 1000, got '1001'");
+            "walk.txt:2:5: fps must be at least 0.01 and at most 1000, got '1001'");
   EXPECT_EQ(Errors("duration 1\nfps 30fps\n"),
             "walk.txt:2:5: fps must be a number of frames per second, got '30fps'");
   EXPECT_EQ(Errors("duration 1\nfps 1000\n"), "");
@@ -332,12 +332,59 @@ TEST(ParserErrorTest, EmptyAndLengthless) {
 }
 
 TEST(ParserErrorTest, TooManyFrames) {
-  EXPECT_EQ(Errors("duration 100000\nfps 1000\n"),
-            "walk.txt:1:10: duration 100000 s at 1000 fps is 100000000 frames, more than the "
+  EXPECT_EQ(Errors("duration 12000\nfps 1000\n"),
+            "walk.txt:1:10: duration 12000 s at 1000 fps is 12000000 frames, more than the "
             "10000000-frame limit");
-  EXPECT_EQ(Errors("0 0\n400000 1\n"),
-            "walk.txt:2:1: duration 400000 s at 30 fps is 12000000 frames, more than the "
+  EXPECT_EQ(Errors("fps 1000\n0 0\n12000 1\n"),
+            "walk.txt:3:1: duration 12000 s at 1000 fps is 12000000 frames, more than the "
             "10000000-frame limit");
+  EXPECT_EQ(Errors("duration 10000\nfps 1000\n"), "");  // exactly the limit
+}
+
+// Duration and fps are bounded on their own, so a low fps cannot lift the
+// frame limit's bound on the work (the gait timeline spans the duration).
+TEST(ParserErrorTest, DurationAndFpsBounds) {
+  EXPECT_EQ(Errors("duration 14400\nfps 0.01\n"), "");
+  EXPECT_EQ(Errors("duration 240min\n"), "");
+  EXPECT_EQ(Errors("duration 1e9\nfps 0.001\n"),
+            "walk.txt:1:10: duration must be at most 14400 s (4 h), got '1e9'\n"
+            "walk.txt:2:5: fps must be at least 0.01 and at most 1000, got '0.001'");
+  EXPECT_EQ(Errors("duration 1e308\nfps 1e-308\n"),
+            "walk.txt:1:10: duration must be at most 14400 s (4 h), got '1e308'\n"
+            "walk.txt:2:5: fps must be at least 0.01 and at most 1000, got '1e-308'");
+  EXPECT_EQ(Errors("duration 2000min\n"),
+            "walk.txt:1:10: duration must be at most 14400 s (4 h), got '2000min' (120000 s)");
+  EXPECT_EQ(Errors("0 0\n14401 1\n"),
+            "walk.txt:2:1: time must be at most 14400 s (4 h), got '14401'");
+  EXPECT_EQ(Errors("0 0\n25h 1\n"),
+            "walk.txt:2:3: unknown time unit 'h' in '25h', expected s, ms or min");
+  EXPECT_EQ(Errors("0 0\n241 min 1\n"),
+            "walk.txt:2:1: time must be at most 14400 s (4 h), got '241' (14460 s)");
+}
+
+// One size syntax for the script and --size (ParseImageSize).
+TEST(ImageSizeTest, OneSyntaxWithTheScriptsRules) {
+  int w = 0, h = 0;
+  EXPECT_EQ(ParseImageSize("1280x720", &w, &h), SizeParse::kOk);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  EXPECT_EQ(ParseImageSize("1x16384", &w, &h), SizeParse::kOk);
+  EXPECT_EQ(w, 1);
+  EXPECT_EQ(h, 16384);
+  for (const char* bad : {"1280x+720", "+1280x720", "1280x 720", " 1280x720", "1280x720 ",
+                          "1280X720", "1.5x720", "-1x720", "12xx", "x720", "1280x", "",
+                          "1280x720x3", "0x10x"}) {
+    EXPECT_EQ(ParseImageSize(bad, &w, &h), SizeParse::kMalformed) << "'" << bad << "'";
+  }
+  // Huge numbers saturate, never wrap (4294967360 is 2^32 + 64).
+  for (const char* big : {"4294967360x1", "1x4294967297", "16385x720", "0x0", "0x720",
+                          "99999999999999999999999x1"}) {
+    EXPECT_EQ(ParseImageSize(big, &w, &h), SizeParse::kOutOfRange) << big;
+  }
+  EXPECT_EQ(Errors("duration 1\nsize 4294967360x1\n"),
+            "walk.txt:2:6: size must be 1 to 16384 pixels on each side, got '4294967360x1'");
+  EXPECT_EQ(Errors("duration 1\nsize 1280x+720\n"),
+            "walk.txt:2:6: size must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got '1280x+720'");
 }
 
 TEST(ParserErrorTest, LongLinesAreRejectedWithAPosition) {

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "dogwalk/common/number.h"
 #include "dogwalk/script/script.h"
 
 namespace dogwalk {
@@ -62,56 +63,10 @@ class LineWords {
   int end_column_ = 0;
 };
 
-// A word as shown in a message: at most 40 bytes, cut on a code point boundary.
-std::string Shown(std::string_view text) {
-  constexpr size_t kMaxShown = 40;
-  if (text.size() <= kMaxShown) return std::string(text);
-  size_t cut = kMaxShown;
-  while (cut > 0 && !StartsColumn(text[cut])) --cut;
-  return std::string(text.substr(0, cut)) + "...";
-}
-
-// Strict decimal number at the start of `text`: [+-]digits[.digits][e[+-]digits]
-// (digits on at least one side of the point). Returns its length, 0 if none.
-// Words like "nan", "inf" or "0x10" are therefore not numbers.
-size_t NumberLength(std::string_view text) {
-  size_t i = 0;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  size_t digits = 0;
-  while (i < text.size() && IsDigit(text[i])) ++i, ++digits;
-  if (i < text.size() && text[i] == '.') {
-    ++i;
-    while (i < text.size() && IsDigit(text[i])) ++i, ++digits;
-  }
-  if (digits == 0) return 0;
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    size_t j = i + 1;
-    if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
-    if (j < text.size() && IsDigit(text[j])) {
-      while (j < text.size() && IsDigit(text[j])) ++j;
-      i = j;
-    }
-  }
-  return i;
-}
-
-// Parses the number prefix of `text`; out-of-range values become +-inf (or 0
-// on underflow), which the range checks then reject.
-double NumberValue(std::string_view number) {
-  const char* first = number.data();
-  const char* last = number.data() + number.size();
-  if (*first == '+') ++first;  // from_chars refuses a leading '+'
-  double value = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range) {
-    // Overflow if the exponent is positive or absent, underflow otherwise.
-    const size_t e = number.find_first_of("eE");
-    const bool tiny = e != std::string_view::npos && e + 1 < number.size() && number[e + 1] == '-';
-    const bool negative = number[0] == '-';
-    value = tiny ? 0.0 : (negative ? -HUGE_VAL : HUGE_VAL);
-  }
-  return value;
-}
+// A word as shown in a message (diagnostic.h).
+std::string Shown(std::string_view text) { return ShortenedWord(text); }
+size_t NumberLength(std::string_view text) { return DecimalNumberLength(text); }
+double NumberValue(std::string_view number) { return DecimalNumberValue(number); }
 
 struct Unit {
   std::string_view name;
@@ -287,6 +242,14 @@ class Parser {
     return list;
   }
 
+  // " (7200 s)" after a time written in another unit, so the limit compares
+  // with what was written; nothing for plain seconds.
+  static std::string InSeconds(const Word& word, double seconds) {
+    const double written = NumberValue(word.text.substr(0, NumberLength(word.text)));
+    if (written == seconds) return {};
+    return fmt::format(" ({:g} s)", seconds);
+  }
+
   // Reports a word left over at the end of a line.
   void ExpectEnd(LineWords& words, std::string_view after) {
     Word extra;
@@ -306,6 +269,10 @@ class Parser {
       ok = false;
     } else if (ok && std::isinf(time_s)) {
       Error(time_word.column, "time is too large, got '{}'", Shown(time_word.text));
+      ok = false;
+    } else if (ok && time_s > kMaxDurationS) {
+      Error(time_word.column, "time must be at most {} s (4 h), got '{}'{}", kMaxDurationS,
+            Shown(time_word.text), InSeconds(time_word, time_s));
       ok = false;
     }
     if (ok) {
@@ -403,6 +370,11 @@ class Parser {
                 Shown(value.text));
           return;
         }
+        if (duration_s > kMaxDurationS) {
+          Error(value.column, "duration must be at most {} s (4 h), got '{}'{}", kMaxDurationS,
+                Shown(value.text), InSeconds(value, duration_s));
+          return;
+        }
         script_.duration_s = {duration_s, loc, true};
         break;
       }
@@ -414,9 +386,9 @@ class Parser {
           return;
         }
         const double fps = NumberValue(value.text);
-        if (!(fps > 0 && fps <= kMaxFps)) {
-          Error(value.column, "fps must be greater than 0 and at most {}, got '{}'", kMaxFps,
-                Shown(value.text));
+        if (!(fps >= kMinFps && fps <= kMaxFps)) {
+          Error(value.column, "fps must be at least {} and at most {}, got '{}'", kMinFps,
+                kMaxFps, Shown(value.text));
           return;
         }
         script_.fps = {fps, loc, true};
@@ -425,12 +397,13 @@ class Parser {
       case SettingId::kSize: {
         int width = 0;
         int height = 0;
-        if (!ParseSize(value.text, &width, &height)) {
+        const SizeParse parsed = ParseImageSize(value.text, &width, &height);
+        if (parsed == SizeParse::kMalformed) {
           Error(value.column, "size must be WIDTHxHEIGHT in pixels, e.g. 1280x720, got '{}'",
                 Shown(value.text));
           return;
         }
-        if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+        if (parsed == SizeParse::kOutOfRange) {
           Error(value.column, "size must be 1 to {} pixels on each side, got '{}'", kMaxImageSide,
                 Shown(value.text));
           return;
@@ -501,23 +474,6 @@ class Parser {
         break;
     }
     ExpectEnd(words, after);
-  }
-
-  // WIDTHxHEIGHT, digits only on both sides (values above the limit saturate).
-  static bool ParseSize(std::string_view text, int* width, int* height) {
-    const size_t x = text.find('x');
-    if (x == std::string_view::npos) return false;
-    return ParseDimension(text.substr(0, x), width) && ParseDimension(text.substr(x + 1), height);
-  }
-  static bool ParseDimension(std::string_view text, int* value) {
-    if (text.empty()) return false;
-    long long v = 0;
-    for (char c : text) {
-      if (!IsDigit(c)) return false;
-      v = std::min<long long>(v * 10 + (c - '0'), kMaxImageSide + 1LL);
-    }
-    *value = static_cast<int>(v);
-    return true;
   }
 
   // Rules that need the whole file: length, keys within the duration, the
@@ -598,8 +554,38 @@ double Script::DurationS() const {
   return keys.empty() ? 0.0 : keys.back().time_s;
 }
 
-long long Script::FrameCount() const {
-  const double frames = DurationS() * fps.value;
+long long Script::FrameCount() const { return FrameCountOf(DurationS(), fps.value); }
+
+namespace {
+// One side of a size: digits only; values above the limit saturate, so a
+// number of any length is out of range and never wraps.
+bool ParseDimension(std::string_view text, int* value) {
+  if (text.empty()) return false;
+  long long v = 0;
+  for (char c : text) {
+    if (!IsDigit(c)) return false;
+    v = std::min<long long>(v * 10 + (c - '0'), kMaxImageSide + 1LL);
+  }
+  *value = static_cast<int>(v);
+  return true;
+}
+}  // namespace
+
+SizeParse ParseImageSize(std::string_view text, int* width_px, int* height_px) {
+  const size_t x = text.find('x');
+  if (x == std::string_view::npos) return SizeParse::kMalformed;
+  int w = 0, h = 0;
+  if (!ParseDimension(text.substr(0, x), &w) || !ParseDimension(text.substr(x + 1), &h)) {
+    return SizeParse::kMalformed;
+  }
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) return SizeParse::kOutOfRange;
+  *width_px = w;
+  *height_px = h;
+  return SizeParse::kOk;
+}
+
+long long FrameCountOf(double duration_s, double fps) {
+  const double frames = duration_s * fps;
   // 12 s at 30 fps is exactly 360 frames, but 0.1 s * 30 fps is
   // 3.0000000000000004 in doubles: a product within a few ulps of a whole
   // number is that number, not one frame more.

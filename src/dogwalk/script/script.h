@@ -80,12 +80,30 @@ struct Script {
 inline constexpr double kMaxScriptSpeedMps = 20.0;
 // Longest line accepted, in bytes (line ending excluded).
 inline constexpr size_t kMaxLineBytes = 4096;
-// Highest fps accepted.
+// Highest and lowest fps accepted (script or --fps). The floor keeps a frame
+// at most 100 s long, so frame times and frame rates written to files (BVH,
+// EXR) stay small, positive numbers.
 inline constexpr double kMaxFps = 1000.0;
+inline constexpr double kMinFps = 0.01;
+// Longest animation, seconds (4 h): the gait timeline is built over the whole
+// duration whatever the fps, so its cost is bounded by this, not by frames.
+inline constexpr double kMaxDurationS = 14400.0;
 // Largest image side accepted, pixels.
 inline constexpr int kMaxImageSide = 16384;
 // Most frames a script may make (duration * fps): keeps frame lists bounded.
 inline constexpr long long kMaxFrameCount = 10'000'000;
+
+// Number of frames of `duration_s` at `fps`: ceil(duration * fps), at least
+// 1, a product within 1e-9 (relative) of a whole number counting as that number.
+long long FrameCountOf(double duration_s, double fps);
+
+// How a WIDTHxHEIGHT word parsed.
+enum class SizeParse { kOk, kMalformed, kOutOfRange };
+// The one image-size syntax, for the script's `size` and `--size`: digits
+// only on both sides of one lowercase 'x' (no sign, blank or point), each side
+// 1 to kMaxImageSide. Sets the sides only on kOk; huge numbers are
+// kOutOfRange (never wrapped).
+SizeParse ParseImageSize(std::string_view text, int* width_px, int* height_px);
 
 // Parses script text (docs/script-format.md). `path` names the file in
 // messages and is the folder `dog FILE` is relative to; nothing is read from
