@@ -4,6 +4,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/app/animation.h"
+#include "dogwalk/app/render_settings.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/script/script.h"
 #include "dogwalk/script/summary.h"
@@ -20,9 +22,13 @@ namespace dogwalk {
 namespace {
 
 int RunCheck(const std::string& path) {
+  Script script = ParseScript(ReadTextFile(path), path);
+  // The settings as `render` would use them, with no options: a script that
+  // passes check is one that render accepts (output pattern, frame area, ...).
+  ResolveRenderSettings(script, RenderOverrides{});
   // Loading the animation checks the script against its dog (top speed, the
   // dog definition itself) and gives the gait timeline.
-  const Animation animation = Animation::Load(ParseScript(ReadTextFile(path), path));
+  const Animation animation = Animation::Load(std::move(script));
   SummaryRows rows = ScriptSummaryRows(animation.script());
   std::string timeline = FormatGaitTimeline(animation.timeline());
   if (!timeline.empty() && timeline.back() == '\n') timeline.pop_back();

@@ -18,6 +18,7 @@
 #include "cli/exit_codes.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/render_job.h"
+#include "dogwalk/app/render_settings.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/output/path_pattern.h"
@@ -42,24 +43,6 @@ std::atomic<int> g_signal{0};
 extern "C" void OnSignal(int sig) {
   g_signal.store(sig);
   g_cancel.store(true);
-}
-
-// "1280x720" -> width, height; InputError at --size otherwise.
-void ParseSize(const std::string& text, Setting<int>& width, Setting<int>& height) {
-  int w = 0, h = 0;
-  char x = 0;
-  int consumed = 0;
-  const bool ok = std::sscanf(text.c_str(), "%d%c%d%n", &w, &x, &h, &consumed) == 3 &&
-                  x == 'x' && consumed == static_cast<int>(text.size()) && w >= 1 && h >= 1 &&
-                  w <= kMaxImageSide && h <= kMaxImageSide && text[0] != '+' && text[0] != ' ';
-  if (!ok) {
-    throw InputError(FileLoc{"--size"},
-                     fmt::format("'{}' is not an image size; expected WIDTHxHEIGHT such as "
-                                 "1280x720, each side 1 to {} pixels",
-                                 text, kMaxImageSide));
-  }
-  width = {w, {}, true};
-  height = {h, {}, true};
 }
 
 ImageFormat FormatFromName(const std::string& name) {
@@ -119,66 +102,18 @@ class Progress {
 
 int RunRender(const RenderArgs& args) {
   Script script = ParseScript(ReadTextFile(args.script_path), args.script_path);
-  if (args.fps) {
-    if (!(*args.fps > 0 && *args.fps <= kMaxFps)) {
-      throw InputError(FileLoc{"--fps"}, fmt::format("{} is not a frame rate; expected a "
-                                                     "number above 0 and at most {}",
-                                                     *args.fps, kMaxFps));
-    }
-    script.fps = {*args.fps, {}, true};
-  }
-  if (args.size) ParseSize(*args.size, script.width, script.height);
-  // A frame buffer is 16-20 bytes a pixel per thread: cap the area at 8K UHD
-  // so a huge size is refused up front instead of running out of memory.
-  constexpr long long kMaxFramePixels = 7680LL * 4320;
-  const long long pixels = static_cast<long long>(script.width.value) * script.height.value;
-  if (pixels > kMaxFramePixels) {
-    throw InputError(args.size ? FileLoc{"--size"} : script.width.loc,
-                     fmt::format("{}x{} is {} pixels; expected at most {} (7680x4320)",
-                                 script.width.value, script.height.value, pixels,
-                                 kMaxFramePixels));
-  }
-  if (args.camera) script.camera = {CameraFromName(*args.camera), {}, true};
-  if (args.hud) script.hud = {true, {}, true};
-
-  // Pattern and format: the option, else the script, else the pattern's
-  // extension, else PNG.
-  std::string pattern_text;
-  FileLoc pattern_loc{"--output"};
-  if (args.output) {
-    pattern_text = *args.output;
-  } else if (script.output_pattern.set) {
-    pattern_text = script.output_pattern.value;
-    pattern_loc = script.output_pattern.loc;
-  }
-  ImageFormat format = ImageFormat::kPng;
-  FileLoc format_loc{"--format"};
-  std::string ext;
-  if (!pattern_text.empty()) ext = PathPattern::Parse(pattern_text, pattern_loc).Extension();
-  if (args.format) {
-    format = FormatFromName(*args.format);
-  } else if (script.format.set) {
-    format = script.format.value;
-    format_loc = script.format.loc;
-  } else if (ext == "exr") {
-    format = ImageFormat::kExr;
-  }
-  const char* format_ext = format == ImageFormat::kExr ? "exr" : "png";
-  if (pattern_text.empty()) pattern_text = DefaultPattern(args.script_path, format_ext);
-  if (ext == "png" || ext == "exr") {
-    if (ext != format_ext) {
-      throw InputError(pattern_loc, fmt::format("output pattern '{}' ends in .{} but the format "
-                                                "is {}; expected a pattern ending in .{}",
-                                                pattern_text, ext, format_ext, format_ext));
-    }
-  } else if (!ext.empty() || args.output || script.output_pattern.set) {
-    // Other names would hold PNG or EXR bytes under a misleading extension.
-    throw InputError(pattern_loc,
-                     fmt::format("output pattern '{}' {}; expected a pattern ending in .{} "
-                                 "(dogwalk writes .png and .exr frames)",
-                                 pattern_text, ext.empty() ? "has no extension" : "ends in ." + ext,
-                                 format_ext));
-  }
+  // Every setting is resolved and checked before any work (docs/robustness.md).
+  RenderOverrides overrides;
+  overrides.fps = args.fps;
+  overrides.size = args.size;
+  overrides.output = args.output;
+  if (args.format) overrides.format = FormatFromName(*args.format);
+  if (args.camera) overrides.camera = CameraFromName(*args.camera);
+  overrides.hud = args.hud;
+  overrides.line_width_px = args.line_width_px;
+  const RenderSettings settings = ResolveRenderSettings(script, overrides);
+  // Frame times come from the script's fps: the resolved one.
+  if (args.fps) script.fps = {settings.fps, {}, true};
 
   const Animation animation = Animation::Load(std::move(script));
   const AnimationSource source(animation);
@@ -189,18 +124,18 @@ int RunRender(const RenderArgs& args) {
     job.frames.resize(static_cast<size_t>(animation.FrameCount()));
     std::iota(job.frames.begin(), job.frames.end(), 0LL);
   }
-  const Script& s = animation.script();
-  job.width_px = s.width.value;
-  job.height_px = s.height.value;
-  job.camera = s.camera.value;
-  job.encode = {format, args.png_compression};
+  const std::string& pattern_text = settings.pattern;
+  job.width_px = settings.width_px;
+  job.height_px = settings.height_px;
+  job.camera = settings.camera;
+  job.encode = {settings.format, args.png_compression};
   job.pattern = pattern_text;
   job.threads = args.threads;
   job.existing = args.overwrite        ? ExistingFrames::kOverwrite
                  : args.skip_existing  ? ExistingFrames::kSkip
                                        : ExistingFrames::kRefuse;
-  job.hud = s.hud.value;
-  job.line_width_px = args.line_width_px.value_or(0);
+  job.hud = settings.hud;
+  job.line_width_px = settings.line_width_px;
   job.cancel = &g_cancel;
 
   // Keep glibc from handing frame-sized blocks back to the kernel after every

@@ -37,7 +37,7 @@ TEST(RenderCliTest, OptionErrorsSayWhatIsExpectedAndWriteNothing) {
        "each side 1 to 16384 pixels\n"},
       {{"--size", "16384x16384"}, 2,
        "--size: 16384x16384 is 268435456 pixels; expected at most 33177600 (7680x4320)\n"},
-      {{"--fps", "0"}, 2, "--fps: 0 is not a frame rate; expected a number above 0 and at most 1000\n"},
+      {{"--fps", "0"}, 2, "--fps: 0 is not a frame rate; expected a number from 0.01 to 1000\n"},
       {{"--output", (dir.path() / "a.##.b.#.png").string()}, 2,
        "--output: output pattern '" + (dir.path() / "a.##.b.#.png").string() +
            "' has a second frame number at column " +

@@ -174,9 +174,9 @@ std::vector<BadInput> Catalogue() {
       {"MissingScript", {}, {"render", "@/nope.txt"}, 2, "@/nope.txt: no such file\n"},
       // --- options --------------------------------------------------------
       {"FpsZeroOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--fps", "0"}, 2,
-       "--fps: 0 is not a frame rate; expected a number above 0 and at most 1000\n"},
+       "--fps: 0 is not a frame rate; expected a number from 0.01 to 1000\n"},
       {"FpsNanOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--fps", "nan"}, 2,
-       "--fps: nan is not a frame rate; expected a number above 0 and at most 1000\n"},
+       "--fps: nan is not a frame rate; expected a number from 0.01 to 1000\n"},
       {"SizeZeroOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--size", "0x0"}, 2,
        "--size: '0x0" + size_msg},
       {"SizeMalformedOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--size", "12xx"}, 2,
