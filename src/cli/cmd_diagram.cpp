@@ -1,6 +1,9 @@
 // dogwalk diagram SCRIPT -o FILE: the footfall (Hildebrand) diagram of a
 // script's gait timeline as an image.
+#include <cmath>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 
 #include <fmt/format.h>
@@ -21,7 +24,7 @@ struct DiagramOptions {
   std::string script_path;
   std::string output_path;
   double start_s = 0;
-  double end_s = -1;
+  std::optional<double> end_s;  // default: the script's duration
   int width_px = 1600;
 };
 
@@ -29,11 +32,28 @@ int RunDiagram(const DiagramOptions& o) {
   const Animation animation =
       Animation::Load(ParseScript(ReadTextFile(o.script_path), o.script_path));
   const double duration_s = animation.timeline().duration_s();
-  const double end_s = o.end_s < 0 ? duration_s : o.end_s;
+  // The diagram is drawn over [start, end]: both must be finite and within
+  // the script (at most kMaxDurationS), or its drawing would never end.
+  for (const auto& [name, value] : {std::pair<const char*, double>{"--start", o.start_s},
+                                    {"--end", o.end_s.value_or(duration_s)}}) {
+    if (!std::isfinite(value)) {
+      throw InputError({name, 0, 0},
+                       fmt::format("{} is not a time; expected a finite number of seconds from "
+                                   "0 to the script's duration {:g} s",
+                                   value, duration_s));
+    }
+    if (value > duration_s) {
+      throw InputError({name, 0, 0},
+                       fmt::format("{:g} s is past the end of the script; expected a time from 0 "
+                                   "to the script's duration {:g} s",
+                                   value, duration_s));
+    }
+  }
+  const double end_s = o.end_s.value_or(duration_s);
   if (o.start_s < 0 || end_s <= o.start_s) {
     throw InputError({"--start", 0, 0},
-                     fmt::format("the time range {} .. {} s is empty; --start must be >= 0 and "
-                                 "below --end", o.start_s, end_s));
+                     fmt::format("the time range {:g} .. {:g} s is empty; --start must be >= 0 "
+                                 "and below --end", o.start_s, end_s));
   }
   FootfallDiagramOptions options;
   options.start_s = o.start_s;
