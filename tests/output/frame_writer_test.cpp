@@ -131,6 +131,17 @@ TEST_F(FrameWriterTest, FpsRationals) {
   FpsRational(24000.0 / 1001, &n, &d);
   EXPECT_EQ(n, 24000);
   EXPECT_EQ(d, 1001);
+  // Every fps a script or --fps may give is a positive rational (it was
+  // 0/1000 below 0.0005 fps, before fps had a floor).
+  FpsRational(kMinFps, &n, &d);
+  EXPECT_EQ(n, 10);
+  EXPECT_EQ(d, 1000);
+  FpsRational(0.0149, &n, &d);
+  EXPECT_EQ(n, 15);
+  EXPECT_EQ(d, 1000);
+  FpsRational(kMaxFps, &n, &d);
+  EXPECT_EQ(n, 1000);
+  EXPECT_EQ(d, 1);
 }
 
 TEST_F(FrameWriterTest, UnwritableFolderFailsClearlyAndWritesNothing) {

@@ -105,6 +105,7 @@ void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
 }  // namespace
 
 void FpsRational(double fps, int* numerator, int* denominator) {
+  DOGWALK_CHECK(fps >= kMinFps && fps <= kMaxFps);
   if (std::abs(fps - std::round(fps)) < 1e-9 && fps < 2e9) {
     *numerator = static_cast<int>(std::round(fps));
     *denominator = 1;

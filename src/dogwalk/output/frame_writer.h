@@ -57,6 +57,8 @@ class FrameWriter {
 
 // The frames-per-second rational written to EXR: exact for integers and the
 // NTSC rates (29.97 or 30000/1001.0 -> 30000/1001), else rounded to 1/1000.
+// `fps` must be within kMinFps .. kMaxFps (script.h), so the rational is
+// always positive (0.01 fps -> 10/1000); anything else is a programmer error.
 void FpsRational(double fps, int* numerator, int* denominator);
 
 // Makes sure the folder that will hold `path` exists (creating missing
