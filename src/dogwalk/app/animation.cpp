@@ -4,6 +4,9 @@
 
 #include "dogwalk/app/animation_impl.h"
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
 
@@ -24,6 +27,30 @@ DogFile LoadDogFile(const Script& script, const std::string& dog_path) {
   }
 }
 
+// Nothing of the standing dog may be below the ground: proportions that pass
+// each key's range can still put the tail or the head under the paws.
+void CheckStandingPose(const DogFile& dog, const GaitParams& gait, const DogModel& body,
+                       DiagnosticList& errors) {
+  const SpeedCurve still(std::vector<SpeedKey>{});
+  const GaitTimeline standing(gait, still, 1.0);
+  const Pose pose = body.PoseAt(standing, still, 0.5);
+  // Paws stand at 0; a little float noise is not "below".
+  constexpr double kToleranceM = 1e-4;
+  int lowest = -1;
+  for (size_t i = 0; i < pose.world_m.size(); ++i) {
+    if (lowest < 0 || pose.world_m[i].y < pose.world_m[static_cast<size_t>(lowest)].y) {
+      lowest = static_cast<int>(i);
+    }
+  }
+  if (lowest < 0 || !(pose.world_m[static_cast<size_t>(lowest)].y < -kToleranceM)) return;
+  errors.Add(dog.SectionLoc("skeleton"),
+             fmt::format("the standing dog's '{}' is {:.3g} m below the ground, expected "
+                         "proportions (bone lengths, heights, tail) that keep every joint "
+                         "above the paws",
+                         body.skeleton().joints[static_cast<size_t>(lowest)].name,
+                         -pose.world_m[static_cast<size_t>(lowest)].y));
+}
+
 }  // namespace
 
 Animation Animation::Load(Script script) {
@@ -35,6 +62,8 @@ Animation Animation::Load(Script script) {
   DogModel body = DogModel::Load(dog, errors);
   // Every stage's loader must have run before this, or its keys look unknown.
   dog.CheckAllRead(errors);
+  errors.ThrowIfAny();
+  CheckStandingPose(dog, gait, body, errors);
   errors.ThrowIfAny();
   for (const SpeedKey& key : script.keys) {
     if (key.speed_mps > gait.top_speed_mps) {

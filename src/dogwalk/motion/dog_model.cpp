@@ -22,7 +22,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // How far before a segment's start the previous segment is looked up.
 constexpr double kLookBackS = 1e-7;
 // Planted paws are kept within this fraction of the leg's full length.
-constexpr double kReachFraction = 0.98;
+constexpr double kReachFraction = kLegReachFraction;
 // A swing leg's height limit rises this far above its plants' limits mid-swing.
 constexpr double kLimitEaseM = 0.3;
 // Least fraction of the curve's swing bulge kept on a long stride.

@@ -1,6 +1,7 @@
 #include "dogwalk/skeleton/dog_skeleton.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -44,6 +45,30 @@ SkeletonProportions SkeletonProportions::Read(const DogFile& file, DiagnosticLis
                fmt::format("the shoulder joints must lie below the withers by less than the "
                            "scapula ({:.3f} m), got {:.3f} m below",
                            p.scapula_m, drop));
+  }
+  // A leg must reach the ground from the joint it hangs from, with the slack
+  // the motion keeps (planted paws stay within 98 % of the leg: dog_model.cpp).
+  const struct {
+    const char* height_key;
+    double height_m;
+    const char* bones;
+    const std::array<double, 3>& leg;
+    const char* name;
+  } legs[] = {{"shoulder_height_m", p.shoulder_height_m, "humerus_m + radius_m + metacarpus_m",
+               p.leg_m[0], "fore"},
+              {"hip_height_m", p.hip_height_m, "femur_m + tibia_m + metatarsus_m", p.leg_m[1],
+               "hind"}};
+  const bool read_ok = errors.empty();  // else the values may be stand-ins
+  for (const auto& leg : legs) {
+    if (!read_ok) break;
+    const double reach_m = kLegReachFraction * (leg.leg[0] + leg.leg[1] + leg.leg[2]);
+    if (leg.height_m > reach_m) {
+      const DogEntry* e = file.Find(s, leg.height_key);
+      errors.Add(e ? e->loc : file.SectionLoc(s),
+                 fmt::format("'{}' {:.3g} m is out of the {} legs' reach, expected at most 98 % "
+                             "of {} ({:.3g} m)",
+                             leg.height_key, leg.height_m, leg.name, leg.bones, reach_m));
+    }
   }
   return p;
 }

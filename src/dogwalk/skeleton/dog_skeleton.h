@@ -14,6 +14,9 @@ namespace dogwalk {
 
 class DogFile;
 
+// Planted paws are kept within this fraction of the leg's length (motion).
+inline constexpr double kLegReachFraction = 0.98;
+
 // Every length in metres; heights above the ground in the rest pose.
 struct SkeletonProportions {
   // Legs, body outward: [0] = fore (humerus, radius/ulna, metacarpus+paw),
@@ -33,7 +36,9 @@ struct SkeletonProportions {
   double tail_base_up_m = 0.03;       // and above them
   double tail_segment_m = 0.09;       // three tail segments to tail_tip
 
-  // Reads [skeleton]; missing keys keep the defaults above.
+  // Reads [skeleton]; missing keys keep the defaults above. Bones are 0.001
+  // to 5 m; the shoulder and hip heights must be within kLegReachFraction of
+  // their legs' length (the paws reach the ground), errors at the height key.
   static SkeletonProportions Read(const DogFile& file, DiagnosticList& errors);
 };
 
