@@ -21,76 +21,11 @@
 #include <gtest/gtest.h>
 
 #include "cli/run_binary.h"
+#include "robustness/catalogue.h"
 
 namespace dogwalk::testing {
 namespace {
 namespace fs = std::filesystem;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string DefaultDog() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"); }
-std::string LegCycles() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"); }
-
-// "line:col" of the first `needle` (plus `offset` bytes) in `text`.
-std::string PositionOf(const std::string& text, const std::string& needle, size_t offset = 0) {
-  const size_t at = text.find(needle);
-  EXPECT_NE(at, std::string::npos) << needle;
-  const size_t pos = at + offset;
-  const size_t line_start = text.rfind('\n', pos == 0 ? 0 : pos - 1);
-  const size_t line = std::count(text.begin(), text.begin() + pos, '\n') + 1;
-  const size_t col = pos - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-  return std::to_string(line) + ":" + std::to_string(col);
-}
-
-std::string LineOf(const std::string& text, const std::string& needle, size_t offset = 0) {
-  const std::string pos = PositionOf(text, needle, offset);
-  return pos.substr(0, pos.find(':'));
-}
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
-// Every regular file and folder under `root`, relative, sorted.
-std::vector<std::string> Listing(const fs::path& root) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    names.push_back(fs::relative(e.path(), root).string() + (e.is_directory() ? "/" : ""));
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-struct BadInput {
-  std::string name;
-  std::map<std::string, std::string> files;  // written into the test folder first
-  // Arguments; "@" at the start of one stands for the test folder. Unless the
-  // case sets its own, render gets --output @/out/f.####.png --quiet.
-  std::vector<std::string> args;
-  int exit_code;
-  std::string err;  // "@" stands for the test folder, "%SRC%" for the source tree
-};
-
-void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
-
-const std::string kOk = "duration 1\n0 0\n1 1\n";
-
-std::string Expand(std::string s, const std::string& dir) {
-  for (auto [from, to] : {std::pair<std::string, std::string>{"%SRC%", DOGWALK_SOURCE_DIR},
-                          {"@", dir}}) {
-    for (size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) {
-      s.replace(at, from.size(), to);
-    }
-  }
-  return s;
-}
 
 std::vector<BadInput> Catalogue() {
   const std::string dog = DefaultDog();
@@ -255,23 +190,7 @@ std::vector<BadInput> Catalogue() {
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
-TEST_P(BadInputTest, IsRefusedWithItsMessageAndWritesNothing) {
-  const BadInput& c = GetParam();
-  TempDir dir;
-  const std::string d = dir.path().string();
-  for (const auto& [name, bytes] : c.files) dir.Write(name, bytes);
-  const std::vector<std::string> before = Listing(dir.path());
-  std::vector<std::string> args;
-  for (const std::string& a : c.args) args.push_back(Expand(a, d));
-  const bool has_output = std::find(args.begin(), args.end(), "--output") != args.end();
-  if (args[0] == "render" && !has_output) args.insert(args.end(), {"--output", d + "/out/f.####.png", "--quiet"});
-  const RunResult r = RunDogwalk(args);
-  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
-  EXPECT_EQ(r.err, Expand(c.err, d));
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(Listing(dir.path()), before) << "something was written";
-  for (const auto& [name, bytes] : c.files) EXPECT_EQ(ReadAll(dir.path() / name), bytes) << name;
-}
+TEST_P(BadInputTest, IsRefusedWithItsMessageAndWritesNothing) { ExpectRefused(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputTest, ::testing::ValuesIn(Catalogue()),
                          [](const auto& info) { return info.param.name; });
