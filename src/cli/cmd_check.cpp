@@ -13,6 +13,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/app/animation.h"
+#include "dogwalk/app/render_job.h"
 #include "dogwalk/app/render_settings.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/script/script.h"
@@ -25,13 +26,18 @@ int RunCheck(const std::string& path) {
   Script script = ParseScript(ReadTextFile(path), path);
   // The settings as `render` would use them, with no options: a script that
   // passes check is one that render accepts (output pattern, frame area, ...).
-  ResolveRenderSettings(script, RenderOverrides{});
+  const RenderSettings settings = ResolveRenderSettings(script, RenderOverrides{});
   // Loading the animation checks the script against its dog (top speed, the
   // dog definition itself) and gives the gait timeline.
   const Animation animation = Animation::Load(std::move(script));
   SummaryRows rows = ScriptSummaryRows(animation.script());
   std::string timeline = FormatGaitTimeline(animation.timeline());
   if (!timeline.empty() && timeline.back() == '\n') timeline.pop_back();
+  rows.emplace_back("memory", fmt::format("at most {:.1f} MiB a render thread ({}x{} {} frames)",
+                                          FrameBufferBytes(settings.width_px, settings.height_px,
+                                                           settings.format) / 1048576.0,
+                                          settings.width_px, settings.height_px,
+                                          settings.format == ImageFormat::kExr ? "EXR" : "PNG"));
   rows.emplace_back("gaits", timeline);
   const std::string summary = FormatSummary(rows);
   // Nothing is printed until the whole script is known to be good.

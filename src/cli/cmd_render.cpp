@@ -152,6 +152,12 @@ int RunRender(const RenderArgs& args) {
     on_progress = [&progress](long long done, long long total) { progress.Update(done, total); };
   }
   const RenderJobResult result = RunRenderJob(source, job, on_progress);
+  if (result.threads_capped && !args.quiet) {
+    Say("dogwalk: rendered with {} threads: each {}x{} {} frame can take up to {:.0f} MiB and "
+        "more would not fit in the memory available\n",
+        result.threads, job.width_px, job.height_px, settings.format == ImageFormat::kExr ? "EXR" : "PNG",
+        FrameBufferBytes(job.width_px, job.height_px, settings.format) / 1048576.0);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.cancelled) {

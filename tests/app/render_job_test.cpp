@@ -197,6 +197,22 @@ TEST_F(RenderJobTest, HudDrawsTextAndCancelStopsEarly) {
   EXPECT_EQ(r.rendered, 0);
 }
 
+TEST(RenderThreads, AtMostOnePerFrameAndNoMoreThanMemoryHolds) {
+  // A frame buffer drawn everywhere: RGBA float, plus depth for EXR.
+  EXPECT_EQ(FrameBufferBytes(1280, 720, ImageFormat::kPng), 1280u * 720 * 16 + 1280 * 3 + (1u << 20));
+  EXPECT_EQ(FrameBufferBytes(100, 10, ImageFormat::kExr), 100u * 10 * 20 + 256 * 100 * 10 + (1u << 20));
+  bool capped = true;
+  EXPECT_EQ(RenderThreads(8, 1000, 100, 10000, &capped), 8);
+  EXPECT_FALSE(capped);
+  EXPECT_EQ(RenderThreads(8, 3, 100, 10000, &capped), 3);  // three frames, three threads
+  EXPECT_FALSE(capped);
+  EXPECT_EQ(RenderThreads(8, 1000, 100, 350, &capped), 3);  // 350 bytes hold three buffers
+  EXPECT_TRUE(capped);
+  EXPECT_EQ(RenderThreads(8, 1000, 100, 10, &capped), 1);   // always one
+  EXPECT_TRUE(capped);
+  EXPECT_GT(AvailableMemoryBytes(), 0u);  // Linux has /proc/meminfo
+}
+
 TEST(HudText, SaysTimeSpeedAndGait) {
   GaitSample s;
   s.time_s = 3.4666;

@@ -54,7 +54,7 @@ const std::string kShort = "duration 2\n0 0\n1 1.5\n";
 // Long enough that trace and export are still writing when the signal comes
 // (80 MB of trace), and that loading kVeryLong takes seconds.
 const std::string kLong = "duration 4000\n0 0.8\n100 3\n";
-const std::string kVeryLong = "duration 20000\n0 0.8\n100 3\n";
+const std::string kVeryLong = "duration 14000\n0 0.8\n100 3\n";  // just under the 4 h cap
 
 TEST(OutputSafety, AnExistingLinkIsReplacedNeverWrittenThrough) {
   TempDir dir;
@@ -108,7 +108,7 @@ struct Signalled {
   bool ready = false;
 };
 Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd,
-                       const std::function<bool()>& ready, int sig, bool ignore_sigint = false) {
+                       const std::function<bool(pid_t)>& ready, int sig, bool ignore_sigint = false) {
   const std::string err_path = (cwd / "stderr.txt").string();
   std::vector<std::string> all = {DOGWALK_BINARY};
   all.insert(all.end(), args.begin(), args.end());
@@ -125,7 +125,7 @@ Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd
   }
   Signalled s;
   const auto deadline = Clock::now() + std::chrono::seconds(60);
-  while (!(s.ready = ready()) && Clock::now() < deadline) {
+  while (!(s.ready = ready(pid)) && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(pid, sig);
@@ -144,6 +144,17 @@ Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd
   return s;
 }
 
+// True once process `pid` handles `sig` (its SigCgt mask in /proc): it has
+// started and installed its handlers.
+bool Catches(pid_t pid, int sig) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1;
+  }
+  return false;
+}
+
 bool HasTemporary(const fs::path& folder) {
   for (const std::string& name : Names(folder)) {
     if (name.find(".tmp-") != std::string::npos) return true;
@@ -157,7 +168,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
   for (const char* command : {"trace", "export"}) {
     for (int sig : {SIGINT, SIGTERM}) {
       const Signalled s = RunAndSignal({command, "long.txt", "-o", "out.data"}, dir.path(),
-                                       [&] { return HasTemporary(dir.path()); }, sig);
+                                       [&](pid_t) { return HasTemporary(dir.path()); }, sig);
       EXPECT_TRUE(s.ready) << command << ": never started writing";
       EXPECT_EQ(s.exit_code, 128 + sig) << command << s.err;
       EXPECT_EQ(s.err, std::string("dogwalk: interrupted by ") +
@@ -166,13 +177,11 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
       EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"long.txt"}) << command;
     }
   }
-  // Before any output exists (a second into loading a script that takes
-  // several) the signal ends the run at once, saying so.
+  // Before any output exists (loading a script that takes seconds, once the
+  // handler is in place) the signal ends the run at once, saying so.
   dir.Write("very-long.txt", kVeryLong);
-  const auto start = Clock::now();
-  const Signalled early = RunAndSignal(
-      {"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
-      [&] { return Clock::now() - start > std::chrono::seconds(1); }, SIGTERM);
+  const Signalled early = RunAndSignal({"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
+                                       [](pid_t pid) { return Catches(pid, SIGTERM); }, SIGTERM);
   EXPECT_EQ(early.exit_code, 143);
   EXPECT_EQ(early.err, "dogwalk: interrupted by SIGTERM\n");
   EXPECT_EQ(Names(dir.path()), (std::vector<std::string>{"long.txt", "very-long.txt"}));
@@ -182,7 +191,7 @@ TEST(OutputSafety, AnInheritedIgnoredSigintStaysIgnored) {
   TempDir dir;
   dir.Write("long.txt", kLong);
   const Signalled s = RunAndSignal({"trace", "long.txt", "-o", "out.csv"}, dir.path(),
-                                   [&] { return HasTemporary(dir.path()); }, SIGINT,
+                                   [&](pid_t) { return HasTemporary(dir.path()); }, SIGINT,
                                    /*ignore_sigint=*/true);
   EXPECT_TRUE(s.ready) << "stopped by an ignored SIGINT";
   EXPECT_EQ(s.exit_code, 143) << s.err;  // the SIGTERM after it

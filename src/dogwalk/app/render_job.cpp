@@ -1,12 +1,15 @@
 #include "dogwalk/app/render_job.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <optional>
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -33,6 +36,34 @@ std::string HudText(const GaitSample& s) {
   const std::string gait(GaitName(s.gait));
   return fmt::format("t {:.2f} s   {:.2f} m/s   {}", s.time_s, s.speed_mps,
                      s.connecting ? "to " + gait : gait);
+}
+
+uint64_t FrameBufferBytes(int width_px, int height_px, ImageFormat format) {
+  const uint64_t w = static_cast<uint64_t>(width_px), h = static_cast<uint64_t>(height_px);
+  const bool exr = format == ImageFormat::kExr;
+  // Frame: RGBA float (+ float depth). Rows for the encoder: 8-bit RGB for
+  // PNG; blocks of 256 rows of half RGBA+Z for EXR (frame_writer.cpp).
+  return w * h * (exr ? 20 : 16) + (exr ? 256 * w * 5 * 2 : w * 3) + (1u << 20);
+}
+
+int RenderThreads(int requested, long long frames, uint64_t frame_buffer_bytes,
+                  uint64_t available_bytes, bool* capped) {
+  int threads = requested > 0 ? requested : tbb::info::default_concurrency();
+  threads = static_cast<int>(std::min<long long>(threads, std::max(1LL, frames)));
+  const uint64_t fit = std::max<uint64_t>(1, available_bytes / std::max<uint64_t>(1, frame_buffer_bytes));
+  *capped = static_cast<uint64_t>(threads) > fit;
+  return *capped ? static_cast<int>(fit) : threads;
+}
+
+uint64_t AvailableMemoryBytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  uint64_t kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit) {
+    if (key == "MemAvailable:") return kib * 1024;
+  }
+  return 0;
 }
 
 RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& options,
@@ -154,7 +185,16 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     }
   };
 
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  const uint64_t available = AvailableMemoryBytes();
+  const int threads = RenderThreads(
+      options.threads, static_cast<long long>(options.frames.size() - kept.size()),
+      FrameBufferBytes(options.width_px, options.height_px, options.encode.format),
+      available > 0 ? available * 3 / 4 : UINT64_MAX, &result.threads_capped);
+  result.threads = threads;
+  // TBB allows as many workers as cores unless told otherwise; asking for
+  // more prints a warning on stderr (even under --quiet) and ignores it.
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(std::max(threads, tbb::info::default_concurrency())));
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, options.frames.size(), 1),

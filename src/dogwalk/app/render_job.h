@@ -81,7 +81,25 @@ struct RenderJobResult {
   long long incomplete = 0;   // on disk but not whole frames, rendered again (kSkip)
   std::string first_incomplete;  // "<path>: <what is wrong>" of the first of them
   bool cancelled = false;
+  int threads = 0;            // render threads used
+  bool threads_capped = false;  // fewer than asked for: their frames would not fit in memory
 };
+
+// The most memory one render thread holds for a frame of this size and
+// format, bytes: its frame buffer drawn everywhere (16 bytes a pixel, 20 with
+// EXR's depth; frames are sparse, so most take far less) plus its encoder's
+// row buffers and 1 MiB for the encoder's own state. Peak memory of a render
+// is about the libraries' share (docs/performance.md) plus threads times this.
+uint64_t FrameBufferBytes(int width_px, int height_px, ImageFormat format);
+
+// Threads a render of `frames` frames uses: `requested` (0: all cores), at
+// most one per frame, and at most as many as `available_bytes` holds at
+// FrameBufferBytes each (at least 1). Sets *capped when memory lowered it.
+int RenderThreads(int requested, long long frames, uint64_t frame_buffer_bytes,
+                  uint64_t available_bytes, bool* capped);
+
+// MemAvailable of /proc/meminfo in bytes, or 0 when it cannot be read.
+uint64_t AvailableMemoryBytes();
 
 // Called once before the first frame with the frames kept (done = skipped),
 // then after each frame, one call at a time, with frames finished (rendered
