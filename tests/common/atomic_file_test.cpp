@@ -160,6 +160,20 @@ TEST(AtomicFile, RefusesAnExistingFileUnlessTheRulesSayOverwrite) {
   EXPECT_EQ(dir.Entries(), 1);
 }
 
+TEST(AtomicFile, AFileThatAppearsWhileWritingIsKeptUnlessOverwriting) {
+  TempFolder dir;
+  const std::string path = (dir.path / "t.csv").string();
+  EXPECT_EQ(MessageOf([&] {
+              AtomicFile file(path, OutputRules{});
+              file.Append(std::vector<uint8_t>(3, 'x'));
+              std::ofstream(path) << "another writer's";  // between the check and the rename
+              file.Commit();
+            }),
+            path + " already exists; pass --overwrite to replace it");
+  EXPECT_EQ(Read(path).size(), 16u);
+  EXPECT_EQ(dir.Entries(), 1);  // and no temporary
+}
+
 TEST(AtomicFile, ReplacesALinkInsteadOfWritingThroughIt) {
   TempFolder dir;
   const fs::path victim = dir.path / "victim.txt", link = dir.path / "out.csv";

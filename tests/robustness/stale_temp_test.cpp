@@ -51,7 +51,7 @@ TEST(StaleTemporaries, LongFileNamesGetTemporariesWithinNameMax) {
   for (const std::string& name : {base + ".0001.png", base + ".0002.png", std::string(255, 'b')}) {
     const std::string temp = fs::path(TempPathFor("out/" + name)).filename().string();
     EXPECT_LE(temp.size(), 255u) << temp;
-    EXPECT_EQ(temp.rfind("." + TempStem(name) + ".tmp-", 0), 0u) << temp;
+    EXPECT_EQ(temp.rfind(fmt::format(".{}.tmp-", TempStem(name)), 0), 0u) << temp;
   }
   // Cut names keep apart: the hash of the whole name follows the cut.
   EXPECT_NE(TempStem(base + ".0001.png"), TempStem(base + ".0002.png"));

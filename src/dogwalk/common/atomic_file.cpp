@@ -242,6 +242,7 @@ int RemoveStaleTemporaries(const std::string& folder,
 AtomicFile::AtomicFile(std::string path, const OutputRules& rules)
     : path_(std::move(path)), name_(path_ == "-" ? "standard output" : path_) {
   const bool stream = CheckOutputPath(path_, rules);
+  replace_ = rules.overwrite;
   buffer_.reserve(kBufferBytes);  // before the file exists: nothing to leak if this throws
   if (stream) {
     if (const std::optional<int> fd = DescriptorOf(path_)) {
@@ -317,8 +318,26 @@ void AtomicFile::Commit() {
   if (::close(fd_) != 0 && error_ == 0) error_ = errno;
   done_ = true;
   if (error_ != 0) Fail(temp_path_, name_, std::strerror(error_));
-  if (!temp_path_.empty() && ::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    Fail(temp_path_, name_, std::strerror(errno));
+  if (temp_path_.empty()) return;
+  if (replace_) {
+    if (::rename(temp_path_.c_str(), path_.c_str()) != 0) Fail(temp_path_, name_, std::strerror(errno));
+    return;
+  }
+  // Not to replace: a file that appeared since the constructor looked (another
+  // process writing the same name) is kept. renameat2 refuses atomically; where
+  // the file system lacks it, link() does the same.
+  int rc = ::renameat2(AT_FDCWD, temp_path_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE);
+  if (rc != 0 && errno == EINVAL) {
+    rc = ::link(temp_path_.c_str(), path_.c_str());
+    if (rc == 0) ::unlink(temp_path_.c_str());
+  }
+  if (rc != 0) {
+    const int error = errno;
+    ::unlink(temp_path_.c_str());
+    if (error == EEXIST) {
+      throw OutputError(fmt::format("{} already exists; pass --overwrite to replace it", path_));
+    }
+    Refuse(name_, std::strerror(error));
   }
 }
 

@@ -84,9 +84,10 @@ class AtomicFile {
   const std::string& path() const { return path_; }
   // How messages name the output: the path, or "standard output".
   const std::string& name() const { return name_; }
-  // Writes what is buffered, closes and renames the temporary over path.
-  // Throws OutputError "cannot write <path>: <reason>" for the first
-  // failure, after removing the temporary.
+  // Writes what is buffered, closes and renames the temporary over path
+  // (without OutputRules::overwrite, only if nothing has appeared there
+  // meanwhile: "<path> already exists; ..."). Throws OutputError "cannot
+  // write <path>: <reason>" for the first failure, after removing the temporary.
   void Commit();
 
  private:
@@ -101,6 +102,7 @@ class AtomicFile {
   uint64_t size_ = 0;        // flushed_ + buffer_.size()
   std::vector<uint8_t> buffer_;
   bool done_ = false;        // committed, or the temporary is gone
+  bool replace_ = false;     // OutputRules::overwrite
 };
 
 // Removes temporaries in `folder` left by a process of this machine that no
