@@ -1,6 +1,5 @@
 // dogwalk render SCRIPT: draws the script's dog frame by frame and writes PNG
 // or EXR frames (docs/render.md). Options override the script's settings.
-#include <malloc.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -138,11 +137,6 @@ int RunRender(const RenderArgs& args) {
   job.cancel = &InterruptRequested();
   job.inputs = animation.InputPaths();
 
-  // Keep glibc from handing frame-sized blocks back to the kernel after every
-  // frame (OpenImageIO allocates per write): without this, big EXR frames
-  // spend most of their time in page faults.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const InterruptScope interruptible;  // SIGINT, SIGTERM: finish the frames in flight, then stop
 
   const auto start = std::chrono::steady_clock::now();

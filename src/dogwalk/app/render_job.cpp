@@ -1,5 +1,7 @@
 #include "dogwalk/app/render_job.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -185,6 +187,11 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     }
   };
 
+  // Keep glibc from handing frame-sized blocks back to the kernel after every
+  // frame (OpenImageIO allocates per write): without this, big EXR frames
+  // spend most of their time in page faults.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const uint64_t available = AvailableMemoryBytes();
   const int threads = RenderThreads(
       options.threads, static_cast<long long>(options.frames.size() - kept.size()),
