@@ -21,6 +21,8 @@
 #include <gtest/gtest.h>
 
 #include "cli/run_binary.h"
+#include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/text_file.h"
 #include "dogwalk/output/frame_check.h"
 
 namespace dogwalk::testing {
@@ -245,6 +247,69 @@ TEST(OutputSafety, SkipExistingRendersIncompleteFramesAgainAndSaysSo) {
             std::string::npos)
       << r.out;
   EXPECT_EQ(ReadAll(dir.path() / "out/f.0002.png"), whole);
+}
+
+// Regression cases the hardening review found handled well; they stay so.
+TEST(OutputSafety, ConcurrentRendersIntoOneFolderLeaveWholeFramesOnly) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  const std::string render = "$D render s.txt --size 160x90 --threads 1 --quiet --output out/f.####.png";
+  // Two halves side by side, then the same range twice at once (both render
+  // what is missing; the frames are the same bytes whoever wins the rename).
+  const RunResult halves = Sh("(" + render + " --frames 0-29 & " + render +
+                                  " --frames 30-59; a=$?; wait $!; b=$?; exit $((a + b)))",
+                              dir.path());
+  EXPECT_EQ(halves.exit_code, 0) << halves.err;
+  const RunResult twice = Sh("(" + render + " --frames 20-59 --skip-existing & " + render +
+                                 " --frames 10-59 --skip-existing; a=$?; wait $!; b=$?; exit $((a + b)))",
+                             dir.path());
+  EXPECT_EQ(twice.exit_code, 0) << twice.err;
+  const std::vector<std::string> names = Names(dir.path() / "out");
+  EXPECT_EQ(names.size(), 60u);
+  for (const std::string& name : names) {
+    EXPECT_EQ(FrameFileProblem((dir.path() / "out" / name).string(), ImageFormat::kPng, 160, 90), "")
+        << name;
+  }
+}
+
+TEST(OutputSafety, ALinkNamedLikeADeadRendersTemporaryIsNeitherFollowedNorRemoved) {
+  TempDir dir;
+  dir.Write("s.txt", kShort);
+  dir.Write("victim.txt", "precious");
+  ASSERT_EQ(Sh("$D render s.txt --frames 0 --size 160x90 --quiet --output out/f.####.png", dir.path()).exit_code, 0);
+  // This machine's tag, as a temporary of frame 1 by a process that no longer runs.
+  std::string tag;
+  for (const std::string& name : Names(dir.path() / "out")) tag = name;  // f.0000.png
+  const std::string probe = fs::path(TempPathFor((dir.path() / "out/f.0001.png").string())).filename().string();
+  const std::string dead = probe.substr(0, probe.rfind('-', probe.rfind('-') - 1)) + "-4194305-00000000000000ab";
+  fs::create_symlink(dir.path() / "victim.txt", dir.path() / "out" / dead);
+  const RunResult r = Sh("$D render s.txt --frames 0-3 --size 160x90 --quiet --skip-existing "
+                         "--output out/f.####.png", dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadAll(dir.path() / "victim.txt"), "precious");
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "out" / dead)) << "a link is not ours to remove";
+  EXPECT_EQ(Names(dir.path() / "out").size(), 5u);
+}
+
+TEST(OutputSafety, AScriptOfTheLargestSizeIsReadAndOneByteMoreIsRefused) {
+  TempDir dir;
+  // 256 MiB of comment lines (each under the 4096-byte line limit).
+  const std::string head = "duration 2\n0 1\n";
+  const std::string line = std::string(4000, '#') + "\n";
+  std::string text = head;
+  text.reserve(kMaxInputFileBytes + 1);
+  while (text.size() + line.size() <= kMaxInputFileBytes) text += line;
+  text += std::string(kMaxInputFileBytes - text.size() - 1, '#') + "\n";
+  ASSERT_EQ(text.size(), kMaxInputFileBytes);
+  dir.Write("big.txt", text);
+  const RunResult ok = Sh("$D check big.txt > /dev/null", dir.path());
+  EXPECT_EQ(ok.exit_code, 0) << ok.err.substr(0, 300);
+  text.insert(0, "#");
+  dir.Write("big.txt", text);
+  const RunResult refused = Sh("$D check big.txt", dir.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err.substr(0, 8), "big.txt:") << refused.err;
+  EXPECT_NE(refused.err.find("256 MiB"), std::string::npos) << refused.err;
 }
 
 }  // namespace
