@@ -1,20 +1,29 @@
 // The Cairo baseline (issue 6): what many users would reach for - Cairo
-// drawing the same frames and writing them with its own PNG writer
-// (cairo_surface_write_to_png: libpng with its defaults). Poses come from
-// dogwalk_core and are projected with dogwalk's Camera exactly as
-// `dogwalk render` does (same framing, same follow offset, same line width
-// and dot radius, same colours converted to sRGB); Cairo draws the ground line
-// and its marks, a soft shadow (a radial gradient), the bones (round caps) and
-// the joint dots - far side, centre, near side - anti-aliased, into one RGB24
-// surface per thread, and writes frame after frame into --output.
+// drawing the same frames. Poses come from dogwalk_core and are projected with
+// dogwalk's Camera exactly as `dogwalk render` does (same framing, same follow
+// offset, same line width and dot radius, same colours converted to sRGB);
+// Cairo draws the ground line and its marks, a soft shadow (a radial
+// gradient), the bones (round caps) and the joint dots - far side, centre,
+// near side - anti-aliased, into one RGB24 surface per thread, and writes frame
+// after frame into --output in one of two ways:
+//   --png cairo   (default) cairo_surface_write_to_png: libpng with its
+//                 defaults, zlib level 6 and adaptive row filters;
+//   --png libpng  the surface's pixels (xRGB words) packed into 8-bit RGB rows
+//                 and encoded by plain libpng at --level (default 1) and
+//                 --filter (default none): with the defaults, dogwalk's own
+//                 PNG settings, so the difference is what the drawing costs.
 // Evaluation and projection are done first, untimed; the wall time of drawing
 // plus writing is timed, and drawing alone is reported too (summed thread time).
 //   cairo_baseline scenes/bench.txt --output /tmp/cairo --threads 2 [--frames 0-599] [--size 1280x720]
-// Prints one line: cairo_baseline frames=N threads=T ms_per_frame=X draw_ms_per_frame=D bytes_per_frame=B
+//       [--png cairo|libpng] [--level 0-9] [--filter none|adaptive]
+// Prints one line: cairo_baseline frames=N threads=T png=cairo|libpng level=L filter=F
+// ms_per_frame=X draw_ms_per_frame=D bytes_per_frame=B (level and filter are
+// libpng's defaults, 6 and adaptive, for --png cairo)
 #include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numeric>
 #include <string>
@@ -28,6 +37,7 @@
 #include "dogwalk/render/camera.h"
 #include "dogwalk/render/frame_painter.h"
 #include "dogwalk/script/frame_selection.h"
+#include "png_encode.h"
 #include "tool_util.h"
 
 namespace dogwalk {
@@ -132,14 +142,45 @@ void Draw(cairo_t* cr, const Skeleton& skeleton, const Projected& p, const Frame
   }
 }
 
+// --png libpng: packs the surface's rows (CAIRO_FORMAT_RGB24: one native-endian
+// 32-bit word a pixel, 0x00RRGGBB) into 8-bit RGB one row at a time, as
+// dogwalk converts its rows, and encodes them with plain libpng.
+void WritePacked(cairo_surface_t* surface, std::vector<unsigned char>& row,
+                 const std::string& path, int level, bench::PngFilter filter) {
+  const int width = cairo_image_surface_get_width(surface);
+  const int height = cairo_image_surface_get_height(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  row.resize(static_cast<size_t>(width) * 3);
+  bench::EncodePngRgb(path, width, height, level, filter, [&](int y) {
+    const auto* words = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < width; ++x) {
+      row[3 * x] = static_cast<unsigned char>(words[x] >> 16);
+      row[3 * x + 1] = static_cast<unsigned char>(words[x] >> 8);
+      row[3 * x + 2] = static_cast<unsigned char>(words[x]);
+    }
+    return row.data();
+  });
+}
+
 int Run(int argc, char** argv) {
   using namespace dogwalk::bench;
   const Flags flags(argc, argv,
-                    "cairo_baseline SCRIPT --output DIR [--threads N] [--frames SEL] [--size WxH]");
+                    "cairo_baseline SCRIPT --output DIR [--threads N] [--frames SEL] [--size WxH] "
+                    "[--png cairo|libpng] [--level 0-9] [--filter none|adaptive]");
   if (flags.positional().size() != 1) flags.Fail("expected one SCRIPT");
   const std::string script_path = flags.positional()[0];
   const std::string output = flags.Get("output");
   const int threads = flags.GetInt("threads", DefaultThreads());
+  const std::string png_writer = flags.GetOr("png", "cairo");
+  if (png_writer != "cairo" && png_writer != "libpng") flags.Fail("--png must be cairo or libpng");
+  const bool own_writer = png_writer == "cairo";
+  const int level = own_writer ? 6 : flags.GetInt("level", 1);
+  const PngFilter filter =
+      own_writer ? PngFilter::kAdaptive : ParsePngFilter(flags.GetOr("filter", "none"));
+  if (own_writer && (flags.GetOr("level", "") != "" || flags.GetOr("filter", "") != "")) {
+    flags.Fail("--level and --filter go with --png libpng; --png cairo keeps libpng's defaults");
+  }
   Script script = ParseScript(ReadTextFile(script_path), script_path);
   const std::string size = flags.GetOr("size", "");
   if (!size.empty()) {
@@ -176,6 +217,7 @@ int Run(int argc, char** argv) {
 
   std::vector<cairo_surface_t*> surfaces(threads);
   for (auto& s : surfaces) s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px);
+  std::vector<std::vector<unsigned char>> rows(threads);  // one RGB row per thread
   std::vector<double> draw_s(threads, 0);
   const double start = NowS();
   ParallelFor(frames.size(), threads, [&](size_t i, int t) {
@@ -187,7 +229,10 @@ int Run(int argc, char** argv) {
     draw_s[t] += NowS() - t0;
     char name[64];
     std::snprintf(name, sizeof name, "/cairo.%04lld.png", projected[i].frame);
-    if (cairo_surface_write_to_png(surfaces[t], (output + name).c_str()) != CAIRO_STATUS_SUCCESS) {
+    if (!own_writer) {
+      WritePacked(surfaces[t], rows[t], output + name, level, filter);
+    } else if (cairo_surface_write_to_png(surfaces[t], (output + name).c_str()) !=
+               CAIRO_STATUS_SUCCESS) {
       std::fprintf(stderr, "error: cannot write %s%s\n", output.c_str(), name);
       std::exit(1);
     }
@@ -197,9 +242,10 @@ int Run(int argc, char** argv) {
   long long bytes = 0;
   for (const auto& f : ListFiles(output, ".png")) bytes += std::filesystem::file_size(f);
   const double n = static_cast<double>(frames.size());
-  std::printf("cairo_baseline frames=%zu threads=%d ms_per_frame=%.3f draw_ms_per_frame=%.3f "
-              "bytes_per_frame=%lld\n",
-              frames.size(), threads, 1000 * wall_s / n,
+  std::printf("cairo_baseline frames=%zu threads=%d png=%s level=%d filter=%s ms_per_frame=%.3f "
+              "draw_ms_per_frame=%.3f bytes_per_frame=%lld\n",
+              frames.size(), threads, png_writer.c_str(), level, PngFilterName(filter),
+              1000 * wall_s / n,
               1000 * std::accumulate(draw_s.begin(), draw_s.end(), 0.0) / n,
               bytes / static_cast<long long>(frames.size()));
   return 0;

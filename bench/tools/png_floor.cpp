@@ -1,11 +1,12 @@
 // The PNG encode floor (issue 6): the least any program must spend to write
 // dogwalk's frames as PNG. It decodes the PNGs a `dogwalk render` wrote
 // (untimed, a batch at a time, into memory as 8-bit RGB), then encodes them
-// again with plain libpng - zlib level --level (default 1), no row filter,
-// RGB 8-bit like the product - on --threads threads into --output, one file
-// per frame, and prints the wall time of the encodes only, per frame.
+// again with plain libpng (png_encode.h) - zlib level --level (default 1), row
+// filter --filter (default none), RGB 8-bit: the product's settings - on
+// --threads threads into --output, one file per frame, and prints the wall
+// time of the encodes only, per frame.
 //   png_floor --input out/bench --output /tmp/floor --threads 2
-// Prints one line: png_floor frames=N threads=T level=L ms_per_frame=X (wall)
+// Prints one line: png_floor frames=N threads=T level=L filter=F ms_per_frame=X (wall)
 // cpu_ms_per_frame=C (thread CPU time of the encodes) bytes_per_frame=B
 #include <png.h>
 
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "png_encode.h"
 #include "tool_util.h"
 
 namespace {
@@ -45,43 +47,17 @@ Frame Decode(const std::filesystem::path& path) {
   return f;
 }
 
-// Returns the file size.
-long Encode(const Frame& f, const std::string& path, int level) {
-  FILE* file = std::fopen(path.c_str(), "wb");
-  if (!file) {
-    std::perror(path.c_str());
-    std::exit(1);
-  }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    std::fprintf(stderr, "error: libpng failed on %s\n", path.c_str());
-    std::exit(1);
-  }
-  png_init_io(png, file);
-  png_set_compression_level(png, level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, f.width, f.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  png_write_info(png, info);
-  const size_t stride = static_cast<size_t>(f.width) * 3;
-  for (int y = 0; y < f.height; ++y) png_write_row(png, f.rgb.data() + y * stride);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  const long size = std::ftell(file);
-  std::fclose(file);
-  return size;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dogwalk::bench;
   const Flags flags(argc, argv,
-                    "png_floor --input DIR --output DIR [--threads N] [--level 0-9] [--batch K]");
+                    "png_floor --input DIR --output DIR [--threads N] [--level 0-9] "
+                    "[--filter none|adaptive] [--batch K]");
   const std::string input = flags.Get("input"), output = flags.Get("output");
   const int threads = flags.GetInt("threads", DefaultThreads());
   const int level = flags.GetInt("level", 1);
+  const PngFilter filter = ParsePngFilter(flags.GetOr("filter", "none"));
   const size_t batch = static_cast<size_t>(flags.GetInt("batch", 64));
   std::filesystem::create_directories(output);
   const auto files = ListFiles(input, ".png");
@@ -99,7 +75,10 @@ int main(int argc, char** argv) {
     const double start = NowS();
     ParallelFor(n, threads, [&](size_t i, int t) {
       const double c0 = ThreadCpuS();
-      sizes[i] = Encode(frames[i], output + "/" + frames[i].name, level);
+      const Frame& f = frames[i];
+      const size_t stride = static_cast<size_t>(f.width) * 3;
+      sizes[i] = EncodePngRgb(output + "/" + f.name, f.width, f.height, level, filter,
+                              [&](int y) { return f.rgb.data() + y * stride; });
       cpu_s[t] += ThreadCpuS() - c0;
     });
     encode_s += NowS() - start;
@@ -107,9 +86,9 @@ int main(int argc, char** argv) {
   }
   double cpu = 0;
   for (double c : cpu_s) cpu += c;
-  std::printf("png_floor frames=%zu threads=%d level=%d ms_per_frame=%.3f cpu_ms_per_frame=%.3f "
+  std::printf("png_floor frames=%zu threads=%d level=%d filter=%s ms_per_frame=%.3f cpu_ms_per_frame=%.3f "
               "bytes_per_frame=%lld\n",
-              files.size(), threads, level, 1000 * encode_s / files.size(),
+              files.size(), threads, level, PngFilterName(filter), 1000 * encode_s / files.size(),
               1000 * cpu / files.size(),
               bytes / static_cast<long long>(files.size()));
   return 0;
