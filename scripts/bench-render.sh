@@ -3,7 +3,11 @@
 # (docs/performance.md). Renders scenes/bench.txt (600 frames, 1280x720) and
 # compares, on the same frames and thread count:
 #   PNG  dogwalk render  vs  build/png_floor (libpng level 1, no filter, encode only)
-#                        vs  build/cairo_baseline (Cairo drawing + cairo_surface_write_to_png)
+#                        vs  build/cairo_baseline --png libpng (Cairo drawing, then the same
+#                            libpng settings as dogwalk: level 1, no filter)
+#        dogwalk render --png-compression 6 (level 6, no filter)
+#                        vs  build/cairo_baseline (Cairo drawing + cairo_surface_write_to_png:
+#                            libpng's defaults, level 6 with adaptive filters)
 #   EXR  dogwalk render --format exr  vs  build/exr_floor (OIIO writing the same buffers)
 # then 1 vs 2 threads, peak RSS of a 1-minute and a 60-minute script (same
 # 300 frames) at 1280x720 and 1920x1080, gait and pose evaluation speed, and
@@ -64,6 +68,7 @@ ms_per_frame() { awk -v s="$1" -v n="$2" 'BEGIN { printf "%.3f", 1000 * s / n }'
 verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == "<=") ? v <= t : v >= t; print ok ? "ok" : "MISSED" }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 line() { printf '%-44s %s\n' "$1" "$2"; }
+bytes_per_frame() { echo $(( $(du -cb "$1"/*.png | tail -1 | cut -f1) / $2 )); }
 
 FRAMES=$("$DW" check "$SCENE" | awk '$1 == "frames" { print $2 }')
 echo "== dogwalk bench-render  $(date -u '+%Y-%m-%d %H:%M UTC')  commit $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
@@ -74,29 +79,54 @@ render_png() { "$DW" render "$SCENE" --output "$OUT/png/bench.####.png" --overwr
 
 if [[ " $SECTIONS " == *" png "* ]]; then
   echo; echo "== PNG 1280x720 (ms per frame of wall time)"
-  rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo"
+  rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo" "$OUT/cairo-1" "$OUT/png-6" "$OUT/cairo-6"
   render_png "$THREADS"   # warm: creates the files, so later runs replace them like the floor does
-  # Render and floor alternate, so both see the same machine (a shared VM
+  cairo_run() { "$BUILD/cairo_baseline" "$SCENE" --threads "$THREADS" "$@"; }
+  # Render, floor and Cairo alternate, so all see the same machine (a shared VM
   # drifts by 10 % over minutes); the best of REPEAT of each is kept.
-  l=$(load); s=""; floor_ms=""
+  # Equal PNG settings first: dogwalk's own (zlib level 1, no row filter).
+  l=$(load); s=""; floor_ms=""; cairo1_ms=""; draw_ms=""
   for _ in $(seq "$REPEAT"); do
     s=$(min_of "$s" "$(wall_s render_png "$THREADS")")
     floor_ms=$(min_of "$floor_ms" "$("$BUILD/png_floor" --input "$OUT/png" --output "$OUT/png-floor" --threads "$THREADS" --level 1 | field ms_per_frame)")
+    out=$(cairo_run --output "$OUT/cairo-1" --png libpng --level 1 --filter none)
+    cairo1_ms=$(min_of "$cairo1_ms" "$(echo "$out" | field ms_per_frame)")
+    draw_ms=$(min_of "$draw_ms" "$(echo "$out" | field draw_ms_per_frame)")
   done
   render_ms=$(ms_per_frame "$s" "$FRAMES"); floor_ms=$(awk -v v="$floor_ms" 'BEGIN { printf "%.3f", v }')
+  cairo1_ms=$(awk -v v="$cairo1_ms" 'BEGIN { printf "%.3f", v }'); draw_ms=$(awk -v v="$draw_ms" 'BEGIN { printf "%.3f", v }')
+  echo "-- equal PNG settings: zlib level 1, no row filter, 8-bit RGB (dogwalk's default)"
   line "dogwalk render (whole process)" "$render_ms ms  (load $l)"
   line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
-  l=$(load); cairo_out=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS")
-  cairo_ms=$(echo "$cairo_out" | field ms_per_frame)
-  for _ in $(seq 2 "$REPEAT"); do
-    v=$("$BUILD/cairo_baseline" "$SCENE" --output "$OUT/cairo" --threads "$THREADS" | field ms_per_frame)
-    cairo_ms=$(min_of "$cairo_ms" "$v")
-  done
-  cairo_ms=$(awk -v v="$cairo_ms" 'BEGIN { printf "%.3f", v }')
-  line "cairo_baseline (draw + write_to_png)" "$cairo_ms ms  (draw alone $(echo "$cairo_out" | field draw_ms_per_frame) ms of thread time; load $l)"
+  line "cairo_baseline --png libpng (level 1, none)" "$cairo1_ms ms  (draw alone $draw_ms ms of thread time)"
   r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
-  r=$(ratio "$cairo_ms" "$render_ms"); line "cairo / render (speed-up)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
-  line "bytes per frame: dogwalk / floor / cairo" "$(( $(du -cb "$OUT"/png/*.png | tail -1 | cut -f1) / FRAMES )) / $(( $(du -cb "$OUT"/png-floor/*.png | tail -1 | cut -f1) / FRAMES )) / $(( $(du -cb "$OUT"/cairo/*.png | tail -1 | cut -f1) / FRAMES ))"
+  r=$(ratio "$cairo1_ms" "$render_ms"); line "cairo / render (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
+
+  # Cairo's own settings: cairo_surface_write_to_png keeps libpng's defaults,
+  # level 6 with adaptive row filters. dogwalk has no row filters, so the
+  # closest it comes is --png-compression 6 (level 6, no filter); the third
+  # run, Cairo through plain libpng at level 6 without filters, is dogwalk's
+  # setting exactly and shows what the filters cost.
+  render_png6() { "$DW" render "$SCENE" --png-compression 6 --output "$OUT/png-6/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
+  render_png6
+  l=$(load); s6=""; cairo_ms=""; cairo6_ms=""
+  for _ in $(seq "$REPEAT"); do
+    s6=$(min_of "$s6" "$(wall_s render_png6)")
+    cairo_ms=$(min_of "$cairo_ms" "$(cairo_run --output "$OUT/cairo" | field ms_per_frame)")
+    cairo6_ms=$(min_of "$cairo6_ms" "$(cairo_run --output "$OUT/cairo-6" --png libpng --level 6 --filter none | field ms_per_frame)")
+  done
+  render6_ms=$(ms_per_frame "$s6" "$FRAMES")
+  cairo_ms=$(awk -v v="$cairo_ms" 'BEGIN { printf "%.3f", v }'); cairo6_ms=$(awk -v v="$cairo6_ms" 'BEGIN { printf "%.3f", v }')
+  echo "-- Cairo's own PNG settings: cairo_surface_write_to_png, zlib level 6 with adaptive row filters"
+  line "dogwalk render --png-compression 6" "$render6_ms ms  (level 6, no row filter; load $l)"
+  line "cairo_baseline (write_to_png)" "$cairo_ms ms  (level 6, adaptive filters)"
+  line "cairo_baseline --png libpng (level 6, none)" "$cairo6_ms ms  (dogwalk's level-6 settings)"
+  r=$(ratio "$cairo_ms" "$render6_ms"); line "cairo write_to_png / render level 6" "$r   (filters differ: adaptive against none)"
+  r6=$(ratio "$cairo6_ms" "$render6_ms"); line "cairo libpng level 6 / render level 6" "$r6   (equal settings at level 6)"
+  b=$(bytes_per_frame "$OUT/png" "$FRAMES")/$(bytes_per_frame "$OUT/png-floor" "$FRAMES")/$(bytes_per_frame "$OUT/cairo-1" "$FRAMES")
+  line "bytes/frame, level 1: dogwalk/floor/cairo" "${b//\// \/ }"
+  b=$(bytes_per_frame "$OUT/png-6" "$FRAMES")/$(bytes_per_frame "$OUT/cairo-6" "$FRAMES")/$(bytes_per_frame "$OUT/cairo" "$FRAMES")
+  line "bytes/frame, level 6: dogwalk/cairo/cairo's own" "${b//\// \/ }  (no filter / no filter / adaptive)"
 fi
 
 if [[ " $SECTIONS " == *" exr "* ]]; then
