@@ -15,7 +15,11 @@
 #   scripts/bench-render.sh                 # everything, best of 3 runs each
 #   REPEAT=5 THREADS=2 scripts/bench-render.sh
 #   SECTIONS="png exr" scripts/bench-render.sh   # png exr scaling memory eval compression
+#   BENCH_FRAMES=150 scripts/bench-render.sh  # quick: the first 150 frames of every render
+#                                             # (memory and compression: at most 300 and 150 as always)
+#   FIGURES=FILE scripts/bench-render.sh      # also append each figure as a Markdown row to FILE
 # Take figures on a quiet machine: the load average is printed next to each.
+# scripts/figures.sh runs this with FIGURES set to make docs/figures.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -68,20 +72,36 @@ ms_per_frame() { awk -v s="$1" -v n="$2" 'BEGIN { printf "%.3f", 1000 * s / n }'
 verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == "<=") ? v <= t : v >= t; print ok ? "ok" : "MISSED" }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 line() { printf '%-44s %s\n' "$1" "$2"; }
+# With FIGURES=FILE, each section appends a Markdown table to FILE and each
+# figure a row: figure ID WHAT VALUE TARGET LOAD (docs/figures.md, scripts/figures.sh).
+figures_section() {
+  [ -n "${FIGURES:-}" ] || return 0
+  SECTION_CMD="REPEAT=$REPEAT BENCH_FRAMES=$FRAMES SECTIONS=$2 scripts/bench-render.sh"
+  printf '\n### %s\n\n| id | figure | measured | target | load | command |\n|---|---|---|---|---|---|\n' "$1" >> "$FIGURES"
+}
+figure() {
+  [ -n "${FIGURES:-}" ] || return 0
+  printf '| <a id="%s"></a>`%s` | %s | %s | %s | %s | `%s` |\n' "$1" "$1" "$2" "$3" "$4" "$5" "$SECTION_CMD" >> "$FIGURES"
+}
 bytes_per_frame() { echo $(( $(du -cb "$1"/*.png | tail -1 | cut -f1) / $2 )); }
 
-FRAMES=$("$DW" check "$SCENE" | awk '$1 == "frames" { print $2 }')
+ALL_FRAMES=$("$DW" check "$SCENE" | awk '$1 == "frames" { print $2 }')
+FRAMES=${BENCH_FRAMES:-$ALL_FRAMES}
+[ "$FRAMES" -ge 1 ] && [ "$FRAMES" -le "$ALL_FRAMES" ] || { echo "bench-render: BENCH_FRAMES must be 1 to $ALL_FRAMES" >&2; exit 1; }
+SEL=(--frames "0-$((FRAMES - 1))")
+MEM_FRAMES=$(( FRAMES < 300 ? FRAMES : 300 )); LEVEL_FRAMES=$(( FRAMES < 150 ? FRAMES : 150 ))
 echo "== dogwalk bench-render  $(date -u '+%Y-%m-%d %H:%M UTC')  commit $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "scene: $SCENE, $FRAMES frames at 1280x720; threads $THREADS; best of $REPEAT runs"
+echo "scene: $SCENE, frames 0-$((FRAMES - 1)) of $ALL_FRAMES at 1280x720; threads $THREADS; best of $REPEAT runs"
 
-render_png() { "$DW" render "$SCENE" --output "$OUT/png/bench.####.png" --overwrite --quiet --threads "$1" "${@:2}"; }
+render_png() { "$DW" render "$SCENE" "${SEL[@]}" --output "$OUT/png/bench.####.png" --overwrite --quiet --threads "$1" "${@:2}"; }
 
 if [[ " $SECTIONS " == *" png "* ]]; then
   echo; echo "== PNG 1280x720 (ms per frame of wall time)"
+  figures_section "PNG 1280x720, $THREADS threads, ms per frame of wall time" png
   rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo" "$OUT/cairo-1" "$OUT/png-6" "$OUT/cairo-6"
   render_png "$THREADS"   # warm: creates the files, so later runs replace them like the floor does
-  cairo_run() { "$BUILD/cairo_baseline" "$SCENE" --threads "$THREADS" "$@"; }
+  cairo_run() { "$BUILD/cairo_baseline" "$SCENE" "${SEL[@]}" --threads "$THREADS" "$@"; }
   # Render, floor and Cairo alternate, so all see the same machine (a shared VM
   # drifts by 10 % over minutes); the best of REPEAT of each is kept.
   # Equal PNG settings first: dogwalk's own (zlib level 1, no row filter).
@@ -100,14 +120,16 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
   line "cairo_baseline --png libpng (level 1, none)" "$cairo1_ms ms  (draw alone $draw_ms ms of thread time)"
   r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
+  figure png-floor "dogwalk render / png_floor (render $render_ms ms, floor $floor_ms ms)" "**$r**" "<= 1.25 ($(verdict "$r" '<=' 1.25))" "$l"
   r=$(ratio "$cairo1_ms" "$render_ms"); line "cairo / render (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
+  figure cairo-equal "Cairo / dogwalk at equal PNG settings, level 1, no filter (Cairo $cairo1_ms ms, of which drawing $draw_ms ms of thread time; dogwalk $render_ms ms)" "**${r}x**" ">= 2 ($(verdict "$r" '>=' 2))" "$l"
 
   # Cairo's own settings: cairo_surface_write_to_png keeps libpng's defaults,
   # level 6 with adaptive row filters. dogwalk has no row filters, so the
   # closest it comes is --png-compression 6 (level 6, no filter); the third
   # run, Cairo through plain libpng at level 6 without filters, is dogwalk's
   # setting exactly and shows what the filters cost.
-  render_png6() { "$DW" render "$SCENE" --png-compression 6 --output "$OUT/png-6/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
+  render_png6() { "$DW" render "$SCENE" "${SEL[@]}" --png-compression 6 --output "$OUT/png-6/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
   render_png6
   l=$(load); s6=""; cairo_ms=""; cairo6_ms=""
   for _ in $(seq "$REPEAT"); do
@@ -122,17 +144,22 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   line "cairo_baseline (write_to_png)" "$cairo_ms ms  (level 6, adaptive filters)"
   line "cairo_baseline --png libpng (level 6, none)" "$cairo6_ms ms  (dogwalk's level-6 settings)"
   r=$(ratio "$cairo_ms" "$render6_ms"); line "cairo write_to_png / render level 6" "$r   (filters differ: adaptive against none)"
+  figure cairo-own "Cairo with cairo_surface_write_to_png (level 6, adaptive filters: $cairo_ms ms) / dogwalk --png-compression 6 (level 6, no filter: $render6_ms ms)" "**${r}x**" "" "$l"
   r6=$(ratio "$cairo6_ms" "$render6_ms"); line "cairo libpng level 6 / render level 6" "$r6   (equal settings at level 6)"
+  figure cairo-6 "Cairo through libpng at level 6, no filter ($cairo6_ms ms) / dogwalk --png-compression 6 ($render6_ms ms): equal settings at level 6" "**${r6}x**" "" "$l"
   b=$(bytes_per_frame "$OUT/png" "$FRAMES")/$(bytes_per_frame "$OUT/png-floor" "$FRAMES")/$(bytes_per_frame "$OUT/cairo-1" "$FRAMES")
   line "bytes/frame, level 1: dogwalk/floor/cairo" "${b//\// \/ }"
+  figure png-bytes-1 "bytes per frame at level 1, no filter: dogwalk / png_floor / Cairo" "${b//\// \/ }" "" ""
   b=$(bytes_per_frame "$OUT/png-6" "$FRAMES")/$(bytes_per_frame "$OUT/cairo-6" "$FRAMES")/$(bytes_per_frame "$OUT/cairo" "$FRAMES")
   line "bytes/frame, level 6: dogwalk/cairo/cairo's own" "${b//\// \/ }  (no filter / no filter / adaptive)"
+  figure png-bytes-6 "bytes per frame at level 6: dogwalk / Cairo without filters / Cairo's write_to_png with adaptive filters" "${b//\// \/ }" "" ""
 fi
 
 if [[ " $SECTIONS " == *" exr "* ]]; then
   echo; echo "== EXR 1280x720, half RGBA + Z, zip (ms per frame of wall time)"
+  figures_section "EXR 1280x720, half RGBA + Z, zip, $THREADS threads, ms per frame of wall time" exr
   rm -rf "$OUT/exr" "$OUT/exr-floor"
-  render_exr() { "$DW" render "$SCENE" --format exr --output "$OUT/exr/bench.####.exr" --overwrite --quiet --threads "$THREADS"; }
+  render_exr() { "$DW" render "$SCENE" "${SEL[@]}" --format exr --output "$OUT/exr/bench.####.exr" --overwrite --quiet --threads "$THREADS"; }
   render_exr
   l=$(load); s=""; exr_floor_ms=""
   for _ in $(seq "$REPEAT"); do
@@ -143,12 +170,15 @@ if [[ " $SECTIONS " == *" exr "* ]]; then
   line "dogwalk render --format exr" "$exr_ms ms  (load $l)"
   line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (alternating with the render)"
   r=$(ratio "$exr_ms" "$exr_floor_ms"); line "render / OIIO alone" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
+  figure exr-floor "dogwalk render --format exr / exr_floor (render $exr_ms ms, OIIO alone $exr_floor_ms ms)" "**$r**" "<= 1.25 ($(verdict "$r" '<=' 1.25))" "$l"
   l=$(load); v=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads -1)
   line "(exr_floor without OpenEXR's pool, exr_threads -1)" "$v ms  (load $l)"
+  figure exr-no-pool "exr_floor without OpenEXR's pool (exr_threads -1), ms per frame" "$v" "" "$l"
 fi
 
 if [[ " $SECTIONS " == *" scaling "* ]]; then
   echo; echo "== Scaling (PNG 1280x720, whole process)"
+  figures_section "Scaling (PNG 1280x720, whole process)" scaling
   l=$(load); s1=""; s2=""
   for _ in $(seq "$REPEAT"); do  # alternating, like the PNG section
     s1=$(min_of "$s1" "$(wall_s render_png 1)")
@@ -157,18 +187,22 @@ if [[ " $SECTIONS " == *" scaling "* ]]; then
   line "1 thread" "$(ms_per_frame "$s1" "$FRAMES") ms per frame  (load $l)"
   line "2 threads" "$(ms_per_frame "$s2" "$FRAMES") ms per frame"
   r=$(ratio "$s1" "$s2"); line "speed-up 2 threads / 1" "$r   target >= 1.8   $(verdict "$r" '>=' 1.8)"
+  figure scaling "2 threads against 1 ($(ms_per_frame "$s1" "$FRAMES") -> $(ms_per_frame "$s2" "$FRAMES") ms per frame of a whole $FRAMES-frame render)" "**$r**" ">= 1.8 ($(verdict "$r" '>=' 1.8))" "$l"
 fi
 
 if [[ " $SECTIONS " == *" memory "* ]]; then
-  echo; echo "== Peak resident memory (the same 300 frames of a 1-minute and a 60-minute script)"
+  echo; echo "== Peak resident memory (the same $MEM_FRAMES frames of a 1-minute and a 60-minute script)"
+  figures_section "Peak resident memory, $THREADS threads (the same $MEM_FRAMES frames of a 1-minute and a 60-minute script)" memory
   rss_mb() {  # rss_mb NAME ARGS...: runs dogwalk render under /usr/bin/time -v, prints MB
     local name=$1; shift
     rm -rf "$OUT/mem-$name"
-    /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames 0-299 --quiet --threads "$THREADS" >/dev/null
+    /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames "0-$((MEM_FRAMES - 1))" --quiet --threads "$THREADS" >/dev/null
     awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-$name.time"
   }
   /usr/bin/time -v -o "$OUT/mem-check.time" "$DW" check scenes/bench-60min.txt >/dev/null
-  line "no frames (dogwalk check: libraries, dog, timeline)" "$(awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-check.time") MiB"
+  v=$(awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-check.time")
+  line "no frames (dogwalk check: libraries, dog, timeline)" "$v MiB"
+  figure rss-check "peak RSS with no frame (dogwalk check of the 60-minute script: libraries, dog, timeline)" "$v MiB" "" "$(load)"
   for size in 1280x720 1920x1080; do
     for fmt in png exr; do
       l=$(load)
@@ -176,14 +210,19 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
       b=$(rss_mb "60min-$size-$fmt" scenes/bench-60min.txt --size "$size" --format "$fmt" --output "$OUT/mem-60min-$size-$fmt/m.####.$fmt")
       g=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%+.1f", 100 * (b - a) / a }')
       line "$size $fmt: 1 min / 60 min" "$a MiB / $b MiB  ($g %, target within 10 %: $(verdict "${g#[+-]}" '<=' 10))  (load $l)"
+      figure "rss-$size-$fmt" "peak RSS $size $fmt: 1-minute / 60-minute script (difference)" "$a / $b MiB ($g %)" "within 10 % ($(verdict "${g#[+-]}" '<=' 10))" "$l"
       if [ "$size" = 1920x1080 ]; then
-        line "$size $fmt: peak of both" "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }') MiB  target < 200 MB (= 190.7 MiB)  $(verdict "$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')" '<=' 190.7)"
+        peak=$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')
+        line "$size $fmt: peak of both" "$peak MiB  target < 200 MB (= 190.7 MiB)  $(verdict "$peak" '<=' 190.7)"
+        figure "rss-peak-$fmt" "peak RSS at $size $fmt, the larger of both scripts" "**$peak MiB**" "< 200 MB = 190.7 MiB ($(verdict "$peak" '<=' 190.7))" "$l"
       fi
     done
   done
 fi
 
 if [[ " $SECTIONS " == *" eval "* ]]; then
+  # Not written to FIGURES: scripts/bench-google.sh is the source of these two
+  # figures in docs/figures.md (the same benchmarks, with the others).
   echo; echo "== Evaluation (one core; Google Benchmark items_per_second)"
   ips() { "$@" --benchmark_format=csv 2>/dev/null | awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "items_per_second") c = i } NR > 1 { printf "%.0f", $c }'; }
   l=$(load)
@@ -194,19 +233,23 @@ if [[ " $SECTIONS " == *" eval "* ]]; then
 fi
 
 if [[ " $SECTIONS " == *" compression "* ]]; then
-  echo; echo "== PNG compression (--png-compression; frames 0-149, $THREADS threads, whole process)"
+  echo; echo "== PNG compression (--png-compression; frames 0-$((LEVEL_FRAMES - 1)), $THREADS threads, whole process)"
+  figures_section "PNG compression (--png-compression; frames 0-$((LEVEL_FRAMES - 1)) of the bench scene, $THREADS threads, whole process)" compression
+  l=$(load)
   declare -A level_ms level_bytes
   for level in 0 1 3 6 9; do
     rm -rf "$OUT/level-$level"
-    run_level() { "$DW" render "$SCENE" --frames 0-149 --png-compression "$level" --output "$OUT/level-$level/c.####.png" --overwrite --quiet --threads "$THREADS"; }
+    run_level() { "$DW" render "$SCENE" --frames "0-$((LEVEL_FRAMES - 1))" --png-compression "$level" --output "$OUT/level-$level/c.####.png" --overwrite --quiet --threads "$THREADS"; }
     run_level
-    level_ms[$level]=$(ms_per_frame "$(best_wall_s run_level)" 150)
-    level_bytes[$level]=$(( $(du -cb "$OUT/level-$level"/*.png | tail -1 | cut -f1) / 150 ))
+    level_ms[$level]=$(ms_per_frame "$(best_wall_s run_level)" "$LEVEL_FRAMES")
+    level_bytes[$level]=$(( $(du -cb "$OUT/level-$level"/*.png | tail -1 | cut -f1) / LEVEL_FRAMES ))
   done
   printf '%-6s %13s %16s %12s %12s\n' level "ms per frame" "bytes per frame" "time vs 1" "size vs 1"
   for level in 0 1 3 6 9; do
     printf '%-6s %13s %16s %12s %12s\n' "$level" "${level_ms[$level]}" "${level_bytes[$level]}" \
       "$(ratio "${level_ms[$level]}" "${level_ms[1]}")" "$(ratio "${level_bytes[$level]}" "${level_bytes[1]}")"
+    figure "level-$level" "--png-compression $level: ms per frame, bytes per frame (time, size against level 1)" \
+      "${level_ms[$level]} ms, ${level_bytes[$level]} B ($(ratio "${level_ms[$level]}" "${level_ms[1]}"), $(ratio "${level_bytes[$level]}" "${level_bytes[1]}"))" "" "$l"
   done
   echo "(load $(load))"
 fi
