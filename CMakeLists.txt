@@ -186,6 +186,10 @@ if(DOGWALK_BUILD_TESTS)
   set_tests_properties(install.deb PROPERTIES SKIP_RETURN_CODE 77)
   # Both install from the build tree, which writes its install_manifest.txt.
   set_tests_properties(install.prefix install.deb PROPERTIES RESOURCE_LOCK dogwalk_install)
+  # Measured figures stand only in docs/figures.md (scripts/figures.sh writes it);
+  # other docs link to its rows. Reads Markdown only, runs no benchmark.
+  add_test(NAME docs.figures_have_one_source
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh ${PROJECT_SOURCE_DIR})
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)
