@@ -20,7 +20,6 @@ export REPEAT=${REPEAT:-1}
 export MIN_TIME=${MIN_TIME:-0.1}
 export BENCH_FRAMES=${BENCH_FRAMES:-150}
 OUT_FILE=${FIGURES_OUT:-docs/figures.md}
-[ -x "$BUILD/dogwalk_tests" ] || { echo "figures: $BUILD/dogwalk_tests missing; build first (scripts/setup.sh)" >&2; exit 1; }
 
 commit=$(git rev-parse --short HEAD)
 if [ -z "$(git status --porcelain 2>/dev/null)" ]; then tree="clean working tree"; else tree="working tree dirty: uncommitted changes were measured"; fi
@@ -28,8 +27,20 @@ start_load=$(cut -d' ' -f1-3 /proc/loadavg)
 start_date=$(date -u '+%Y-%m-%d %H:%M UTC')
 body=$(mktemp); trap 'rm -f "$body"' EXIT
 
+# The eval section is left out: bench-google.sh runs the same benchmarks.
+FIGURES=$body SECTIONS="png exr scaling memory compression" scripts/bench-render.sh
+FIGURES=$body scripts/bench-google.sh
+
 # Test counts: what the test binary itself lists (parameterised cases of a suite).
-count_cases() { "$BUILD/dogwalk_tests" --gtest_list_tests --gtest_filter="$1" | grep -c '^  '; }
+# A missing binary leaves the rows, saying so, rather than lose the run.
+count_cases() {
+  if [ -x "$BUILD/dogwalk_tests" ]; then
+    "$BUILD/dogwalk_tests" --gtest_list_tests --gtest_filter="$1" | grep -c '^  '
+  else
+    echo "figures: $BUILD/dogwalk_tests missing; test counts not taken" >&2
+    echo "not counted ($BUILD/dogwalk_tests was not built)"
+  fi
+}
 {
   printf '\n### Test cases\n\n| id | what | count | command |\n|---|---|---|---|\n'
   printf '| <a id="catalogue"></a>`catalogue` | bad-input catalogue cases (tests/robustness/bad_input_test.cpp, `Catalogue/BadInputTest`) | %s | `%s --gtest_list_tests --gtest_filter='\''Catalogue/*'\''` |\n' \
@@ -37,10 +48,6 @@ count_cases() { "$BUILD/dogwalk_tests" --gtest_list_tests --gtest_filter="$1" | 
   printf '| <a id="bounds"></a>`bounds` | bounds cases refused (tests/robustness/bounds_test.cpp, `Bounds/BoundsTest`) | %s | `%s --gtest_list_tests --gtest_filter='\''Bounds/*'\''` |\n' \
     "$(count_cases 'Bounds/*')" "$BUILD/dogwalk_tests"
 } >> "$body"
-
-# The eval section is left out: bench-google.sh runs the same benchmarks.
-FIGURES=$body SECTIONS="png exr scaling memory compression" scripts/bench-render.sh
-FIGURES=$body scripts/bench-google.sh
 
 nproc=$(nproc)
 end_load=$(cut -d' ' -f1-3 /proc/loadavg)
