@@ -190,6 +190,8 @@ if(DOGWALK_BUILD_TESTS)
   # other docs link to its rows. Reads Markdown only, runs no benchmark.
   add_test(NAME docs.figures_have_one_source
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs.check_figures_self_test
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh --self-test)
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)

@@ -3,6 +3,7 @@
 # docs/figures.md (written by scripts/figures.sh) may hold, or links to a row
 # of it that does not exist. Cheap: reads Markdown, runs no benchmark.
 #   scripts/check-figures.sh [REPO_DIR]     # CTest: docs.figures_have_one_source
+#   scripts/check-figures.sh --self-test    # CTest: docs.check_figures_self_test
 # Checked in README.md and docs/*.md other than docs/figures.md, in prose and
 # tables; code (fenced blocks and `spans`) is left out, since an example of a
 # message (`35.2 frames/s`) is not a figure. The figures, one pattern each:
@@ -17,6 +18,48 @@
 # commit its number was measured at (history: "before the sparse frame
 # (349091b) peak RSS at 1920x1080 was 196.9 MiB (PNG)").
 set -euo pipefail
+
+# --self-test: the check on a made-up tree, so it is known to catch what it
+# claims to and pass what it claims to (CTest: docs.check_figures_self_test).
+if [ "${1:-}" = --self-test ]; then
+  tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+  mkdir "$tmp/docs"
+  echo '| <a id="pose"></a>`pose` | 337,568 frames/s, 4.44x faster than Cairo |' > "$tmp/docs/figures.md"
+  cat > "$tmp/docs/bad.md" <<'DOC'
+Pose evaluation: 4.7 µs CPU per frame, about 210,000
+frames/s; gait alone 4.1 million frames/s; building 4 900–6 100 script seconds per second.
+A render takes 2.1 ms of wall time per frame, 1.19-1.23x what plain libpng takes.
+| PNG against Cairo | **4.44x** |
+It peaks at 139 MiB (PNG). Its cases (55 in the table) and 32
+cases more. See [pose](figures.md#nope).
+DOC
+  cat > "$tmp/README.md" <<'DOC'
+Targets: render <= 1.25x the encode floor, >= 200,000 frames/s, >= 2x faster than Cairo.
+Before the sparse frame (349091b) it peaked at 196.9 MiB (PNG).
+Progress reads `35.2 frames/s`; pose evaluation: [figures.md#pose](docs/figures.md#pose).
+```
+dogwalk: wrote 480 frames in 13.6 s (35.3 frames/s)
+```
+DOC
+  out=$("$0" "$tmp" 2>/dev/null) && { echo "self-test: the check passed a tree with figures in it" >&2; exit 1; }
+  expected="docs/bad.md:1: time per evaluation: 4.7 µs CPU per frame
+docs/bad.md:1: evaluation rate: 210,000 frames/s
+docs/bad.md:2: evaluation rate: 4.1 million frames/s
+docs/bad.md:2: evaluation rate: 4 900–6 100 script seconds per second
+docs/bad.md:3: whole-render time: 2.1 ms of wall time per frame
+docs/bad.md:3: ratio to a floor: 1.19-1.23x what plain libpng
+docs/bad.md:4: speed-up against Cairo: 4.44x
+docs/bad.md:5: peak memory: 139 MiB (PNG)
+docs/bad.md:5: test case count: 55 in the table
+docs/bad.md:5: test case count: 32 cases
+docs/bad.md: links to figures.md#nope, which docs/figures.md does not have"
+  if [ "$(sort <<< "$out")" != "$(sort <<< "$expected")" ]; then
+    echo "self-test: expected" >&2; echo "$expected" >&2; echo "got" >&2; echo "$out" >&2; exit 1
+  fi
+  echo "check-figures self-test: ok"
+  exit 0
+fi
+
 repo=${1:-$(dirname "$0")/..}
 cd "$repo"
 [ -f docs/figures.md ] || { echo "check-figures: docs/figures.md missing (scripts/figures.sh writes it)" >&2; exit 1; }
