@@ -42,29 +42,35 @@ if [ -n "${FIGURES:-}" ]; then
   printf '\n### Inner loops (Google Benchmark, one thread, --benchmark_min_time=%s)\n\n' "$MIN_TIME" >> "$FIGURES"
   printf '| id | benchmark | CPU time per iteration | rate | load | command |\n|---|---|---|---|---|---|\n' >> "$FIGURES"
 fi
-printf '%-44s %16s %22s\n' benchmark "cpu per iter" rate
+printf '%-44s %24s %24s\n' benchmark "CPU time per iteration" rate
 for p in $PROGRAMS; do
   l=$(cut -d' ' -f1 /proc/loadavg)
   cmd="$BUILD/$p --benchmark_min_time=$MIN_TIME"
-  # name, CPU time and its unit, items/s (or empty), the counters worth showing.
+  # name, CPU and wall time and their unit, items/s (or empty), the counters
+  # worth showing; '|'-separated, since read would merge empty tab fields.
   "$BUILD/$p" --benchmark_min_time="$MIN_TIME" --benchmark_format=json 2>/dev/null |
     jq -r '.benchmarks[] | select(.run_type != "aggregate") |
-           [.name, (.cpu_time | tostring), .time_unit, ((.items_per_second // "") | tostring),
+           [.name, .cpu_time, .real_time, .time_unit, (.items_per_second // ""),
             ([(if .table_kib then "tables \(.table_kib | floor) KiB" else empty end),
-              (if .bytes then "file \(.bytes | floor) B" else empty end)] | join(", "))] | @tsv' |
-    while IFS=$'\t' read -r name cpu unit ips extra; do
-      if [ "$unit" = ns ] && awk -v v="$cpu" 'BEGIN { exit !(v >= 1000) }'; then
-        cpu=$(awk -v v="$cpu" 'BEGIN { print v / 1000 }'); unit=us
-      fi
-      [ "$unit" = us ] && unit=µs
-      cpu=$(awk -v v="$cpu" 'BEGIN { printf (v < 10 ? "%.3f" : "%.1f"), v }')
+              (if .bytes then "file \(.bytes | floor) B" else empty end)] | join(", "))]
+           | map(tostring) | join("|")' |
+    while IFS='|' read -r name cpu real unit ips extra; do
+      # A time in the unit that keeps it from 1 to 1000 where it can, 4 digits.
+      human() {
+        awk -v v="$1" -v u="$unit" 'BEGIN { split("ns us ms s", n, " "); for (i = 1; i <= 4; ++i) if (n[i] == u) k = i
+          while (v >= 1000 && k < 4) { v /= 1000; ++k } while (v < 1 && k > 1) { v *= 1000; --k }
+          printf "%.4g %s", v, (n[k] == "us" ? "µs" : n[k]) }'
+      }
+      shown="$(human "$cpu")"
+      # Wall time too where it is 20 % more: work done on other threads (OpenEXR's pool).
+      awk -v c="$cpu" -v r="$real" 'BEGIN { exit !(r > 1.2 * c) }' && shown="$shown (wall $(human "$real"))"
       rate=""
       [ -n "$ips" ] && rate="$(grouped "$ips") $(unit_of "$name")"
-      printf '%-44s %16s %22s  %s\n' "$p $name" "$cpu $unit" "$rate" "${extra:+($extra)}"
+      printf '%-44s %24s %24s  %s\n' "$p $name" "$shown" "$rate" "${extra:+($extra)}"
       if [ -n "${FIGURES:-}" ]; then
         id=$(id_of "$p" "$name")
-        printf '| <a id="%s"></a>`%s` | `%s` `%s`%s | %s %s | %s | %s | `%s --benchmark_filter='\''^%s$'\''` |\n' \
-          "$id" "$id" "$p" "$name" "${extra:+ ($extra)}" "$cpu" "$unit" "${rate:-}" "$l" "$cmd" "$name" >> "$FIGURES"
+        printf '| <a id="%s"></a>`%s` | `%s` `%s`%s | %s | %s | %s | `%s --benchmark_filter='\''^%s$'\''` |\n' \
+          "$id" "$id" "$p" "$name" "${extra:+ ($extra)}" "$shown" "${rate:-}" "$l" "$cmd" "$name" >> "$FIGURES"
       fi
     done
 done
