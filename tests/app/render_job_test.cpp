@@ -13,6 +13,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/frame_check.h"
 #include "render/stick_dog.h"
+#include "test_util.h"
 
 namespace dogwalk {
 namespace {
@@ -20,14 +21,6 @@ namespace fs = std::filesystem;
 
 class RenderJobTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dogwalk_job_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   RenderJobOptions Options(const std::string& sub, ImageFormat format = ImageFormat::kPng) {
     RenderJobOptions o;
     o.frames.resize(6);
@@ -38,11 +31,8 @@ class RenderJobTest : public ::testing::Test {
     o.pattern = (dir_ / sub / (format == ImageFormat::kPng ? "f.####.png" : "f.####.exr")).string();
     return o;
   }
-  static std::string Bytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
   testing::StickDog dog_{40, 2.0};
 };
 
@@ -81,10 +71,10 @@ TEST_F(RenderJobTest, SameBytesForAnyThreadCountAndSplit) {
       RunRenderJob(dog_, split);
       for (int f = 0; f < 6; ++f) {
         const std::string name = fs::path(PathPattern::Parse(one.pattern, {}).Format(f)).filename();
-        const std::string bytes = Bytes(dir_ / "one" / name);
+        const std::string bytes = testing::ReadAll(dir_ / "one" / name);
         EXPECT_FALSE(bytes.empty());
-        EXPECT_EQ(bytes, Bytes(dir_ / "two" / name)) << name;
-        EXPECT_EQ(bytes, Bytes(dir_ / "split" / name)) << name;
+        EXPECT_EQ(bytes, testing::ReadAll(dir_ / "two" / name)) << name;
+        EXPECT_EQ(bytes, testing::ReadAll(dir_ / "split" / name)) << name;
       }
     }
   }
@@ -123,7 +113,7 @@ TEST_F(RenderJobTest, SkipExistingKeepsOnlyWholeFramesAndRefusesWhatIsNoFile) {
   RenderJobOptions o = Options("a");
   RunRenderJob(dog_, o);
   const auto path = [&](int f) { return dir_ / "a" / fmt::format("f.{:04d}.png", f); };
-  const std::string whole = Bytes(path(0));
+  const std::string whole = testing::ReadAll(path(0));
   std::ofstream(path(1), std::ios::trunc).flush();                        // 0 bytes
   std::ofstream(path(2), std::ios::trunc) << whole.substr(0, whole.size() / 2);  // cut short
   std::ofstream(path(3), std::ios::trunc) << "not a frame\n";
@@ -187,7 +177,7 @@ TEST_F(RenderJobTest, HudDrawsTextAndCancelStopsEarly) {
   hud.hud = true;
   RunRenderJob(dog_, plain);
   RunRenderJob(dog_, hud);
-  EXPECT_NE(Bytes(dir_ / "plain" / "f.0005.png"), Bytes(dir_ / "hud" / "f.0005.png"));
+  EXPECT_NE(testing::ReadAll(dir_ / "plain" / "f.0005.png"), testing::ReadAll(dir_ / "hud" / "f.0005.png"));
 
   std::atomic<bool> cancel{true};
   RenderJobOptions o = Options("cancelled");

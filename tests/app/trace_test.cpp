@@ -4,9 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iterator>
-
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,15 +16,6 @@
 namespace dogwalk {
 namespace {
 
-Script DemoLikeScript() {
-  Script s;
-  s.path = "mem.txt";
-  s.duration_s = {16.0, {}, true};
-  const double keys[][2] = {{0, 0},     {1, 0},    {2.5, 0.9}, {5, 0.9},  {6.5, 2.4}, {8.5, 2.4},
-                            {9.5, 6.5}, {11.5, 6.5}, {12.5, 0.9}, {14, 0.9}, {15, 0}};
-  for (const auto& k : keys) s.keys.push_back({k[0], k[1], Segment::kLinear, {1, 1}});
-  return s;
-}
 
 std::string Trace(const Animation& a, const std::vector<long long>& frames) {
   std::ostringstream out;
@@ -58,12 +46,12 @@ std::string FirstCells(const std::string& line, int n) {
 }
 
 TEST(Trace, HeaderIsTheDocumentedColumns) {
-  const Animation a = Animation::Load(DemoLikeScript());
+  const Animation a = Animation::Load(testing::DemoScript());
   EXPECT_EQ(FirstCells(Lines(Trace(a, {}))[0], 13), kGaitHeader);
 }
 
 TEST(Trace, RowsFollowTheTimelineWithFixedFormatting) {
-  const Animation a = Animation::Load(DemoLikeScript());
+  const Animation a = Animation::Load(testing::DemoScript());
   EXPECT_EQ(a.FrameCount(), 480);
   const std::vector<std::string> lines = Lines(Trace(a, {0, 240}));
   ASSERT_EQ(lines.size(), 3u);
@@ -76,14 +64,14 @@ TEST(Trace, RowsFollowTheTimelineWithFixedFormatting) {
 }
 
 TEST(Trace, AnyFramesRowIsTheSameWhicheverRangeIsAsked) {
-  const Animation full_anim = Animation::Load(DemoLikeScript());
+  const Animation full_anim = Animation::Load(testing::DemoScript());
   std::vector<long long> all;
   for (long long f = 0; f < full_anim.FrameCount(); ++f) all.push_back(f);
   const std::vector<std::string> full = Lines(Trace(full_anim, all));
   // A fresh Animation per range: nothing may carry over from earlier queries.
   for (const std::vector<long long>& frames : std::vector<std::vector<long long>>{
            {479}, {300, 301, 302}, {5, 77, 123, 400}, {450, 10}}) {
-    const Animation a = Animation::Load(DemoLikeScript());
+    const Animation a = Animation::Load(testing::DemoScript());
     const std::vector<std::string> part = Lines(Trace(a, frames));
     ASSERT_EQ(part.size(), frames.size() + 1);
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -105,7 +93,7 @@ TEST(Trace, CellsFormatNumbersWithSixDecimalsAndNoNegativeZero) {
 }
 
 TEST(Trace, LaterStagesAppendAColumnGroupWithoutChangingEarlierColumns) {
-  const Animation a = Animation::Load(DemoLikeScript());
+  const Animation a = Animation::Load(testing::DemoScript());
   std::vector<TraceColumnGroup> groups = TraceColumns(a);
   groups.push_back({{"extra_a", "extra_b"}, [](const TraceFrame& f, TraceCells& c) {
                       c.Integer(f.frame * 2);
@@ -121,33 +109,32 @@ TEST(Trace, LaterStagesAppendAColumnGroupWithoutChangingEarlierColumns) {
 }
 
 TEST(Animation, RefusesASpeedAboveTheDogsTopSpeedAtTheKey) {
-  Script s = DemoLikeScript();
+  // The demo's gallop key, 11.5 s at 6.5 m/s, asked at 9.5 m/s: reported at
+  // that key's speed, where the demo file has it.
+  Script s = testing::DemoScript();
+  ASSERT_EQ(s.keys[7].speed_mps, 6.5);
   s.keys[7].speed_mps = 9.5;
-  s.keys[7].at = {9, 1};
-  s.keys[7].speed_at = {9, 7};
+  const std::string at = fmt::format("{}:{}:{}", s.path, s.keys[7].speed_at.line, s.keys[7].speed_at.column);
   try {
     Animation::Load(s);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "mem.txt:9:7: speed 9.5 m/s is above the dog's top speed 9 m/s (set at " +
+              at + ": speed 9.5 m/s is above the dog's top speed 9 m/s (set at " +
                   DefaultDogPath() + ":" +
-                  std::to_string(Animation::Load(DemoLikeScript()).timeline().params().top_speed_loc.line) +
+                  std::to_string(Animation::Load(testing::DemoScript()).timeline().params().top_speed_loc.line) +
                   ")");
   }
 }
 
 TEST(Animation, LoadsTheDogTheScriptNames) {
   testing::TempDir dir;
-  std::ifstream in(DefaultDogPath());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = testing::ReadAll(DefaultDogPath());
   const std::string from = "top_speed_mps 9.0";
   text.replace(text.find(from), from.size(), "top_speed_mps 8.5");
-  Script s = DemoLikeScript();
+  Script s = testing::DemoScript();
   // The dog's leg-cycle data sits beside it.
-  std::ifstream cycles(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt");
-  dir.Write("leg-cycles.txt", std::string((std::istreambuf_iterator<char>(cycles)),
-                                          std::istreambuf_iterator<char>()));
+  dir.Write("leg-cycles.txt", testing::ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"));
   s.dog_path = {dir.Write("slow.dog", text), {}, true};
   const Animation a = Animation::Load(s);
   EXPECT_EQ(a.timeline().params().top_speed_mps, 8.5);
@@ -163,7 +150,7 @@ TEST(Animation, LoadsTheDogTheScriptNames) {
 }
 
 TEST(Animation, PoseIsTheBodyModelsPoseAtTheFramesTime) {
-  const Animation a = Animation::Load(DemoLikeScript());
+  const Animation a = Animation::Load(testing::DemoScript());
   EXPECT_EQ(a.skeleton().joints.size(), a.body().skeleton().joints.size());
   for (long long frame : {0LL, 100LL, 333LL}) {
     const Pose p = a.PoseAt(frame);

@@ -23,11 +23,6 @@ RunOptions WithDataDirVariable(const std::string& value) {
   return options;
 }
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // A data folder under `root` holding the default dog with its top speed set
 // to `top_speed` and the leg cycles beside it.
 void WriteDataDir(const TempDir& dir, const std::string& root, const std::string& top_speed) {

@@ -122,11 +122,6 @@ TEST(MakeVideoTest, AssemblesAnOddSizedSequenceFromItsFirstFrame) {
 namespace dogwalk::testing {
 namespace {
 
-std::string ReadBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(RenderCliTest, RendersTheSameBytesOnAnyThreadCountWithProgressLines) {
   TempDir dir;
   const std::string a = (dir.path() / "a" / "demo.####.png").string();
@@ -146,7 +141,7 @@ TEST(RenderCliTest, RendersTheSameBytesOnAnyThreadCountWithProgressLines) {
   EXPECT_EQ(r.err, "");
   for (int f = 200; f < 210; ++f) {
     const std::string name = "demo.0" + std::to_string(f) + ".png";
-    EXPECT_EQ(ReadBytes(dir.path() / "a" / name), ReadBytes(dir.path() / "b" / name)) << name;
+    EXPECT_EQ(ReadAll(dir.path() / "a" / name), ReadAll(dir.path() / "b" / name)) << name;
   }
   // Resume: delete two frames, --skip-existing renders exactly those again.
   fs::remove(dir.path() / "a" / "demo.0203.png");
@@ -156,7 +151,7 @@ TEST(RenderCliTest, RendersTheSameBytesOnAnyThreadCountWithProgressLines) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("wrote 2 frames"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("; kept 8 existing\n"), std::string::npos) << r.err;
-  EXPECT_EQ(ReadBytes(dir.path() / "a" / "demo.0207.png"), ReadBytes(dir.path() / "b" / "demo.0207.png"));
+  EXPECT_EQ(ReadAll(dir.path() / "a" / "demo.0207.png"), ReadAll(dir.path() / "b" / "demo.0207.png"));
 }
 
 TEST(RenderCliTest, ExrFromTheExtensionAndDefaultPattern) {
@@ -171,7 +166,7 @@ TEST(RenderCliTest, ExrFromTheExtensionAndDefaultPattern) {
   r = RunDogwalk({"render", "my walk.txt", "--frames", "3", "--size", "32x18", "--quiet",
                   "--output", "e/w.#.exr"}, in_dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(ReadBytes(dir.path() / "e" / "w.3.exr").substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
+  EXPECT_EQ(ReadAll(dir.path() / "e" / "w.3.exr").substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ extern char** environ;
 #include <string_view>
 #include <vector>
 
+#include "test_util.h"
+
 namespace dogwalk::testing {
 
 struct RunResult {
@@ -140,36 +142,5 @@ inline RunResult RunProgram(const std::string& program, const std::vector<std::s
 inline RunResult RunDogwalk(const std::vector<std::string>& args, const RunOptions& options = {}) {
   return RunProgram(DOGWALK_BINARY, args, options);
 }
-
-// A fresh empty folder under the system temp folder, removed with its
-// contents when this object goes out of scope.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "dogwalk-test-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
-    }
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-  // Writes `bytes` verbatim to `name` inside the folder; returns the full path.
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    const std::filesystem::path file = path_ / name;
-    std::filesystem::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file.string();
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace dogwalk::testing

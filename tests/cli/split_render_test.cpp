@@ -18,16 +18,6 @@ namespace dogwalk::testing {
 namespace {
 namespace fs = std::filesystem;
 
-// Every file in a folder (hidden temporaries included) with its bytes.
-std::map<std::string, std::string> Files(const fs::path& folder) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    files[e.path().filename().string()] = {std::istreambuf_iterator<char>(in), {}};
-  }
-  return files;
-}
-
 TEST(SplitRenderTest, ThreeParallelChunksEqualOneWholeRender) {
   TempDir dir;
   // 1 s at 30 fps = frames 0-29: a walk speeding into a trot.
@@ -50,7 +40,7 @@ TEST(SplitRenderTest, ThreeParallelChunksEqualOneWholeRender) {
       {"render", script, "--quiet", "--output", (dir.path() / "whole" / "s.####.png").string()});
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
 
-  const auto split = Files(dir.path() / "split"), all = Files(dir.path() / "whole");
+  const auto split = Contents(dir.path() / "split"), all = Contents(dir.path() / "whole");
   ASSERT_EQ(all.size(), 30u);
   EXPECT_EQ(all.begin()->first, "s.0000.png");
   EXPECT_EQ(all.rbegin()->first, "s.0029.png");  // the overshoot was clamped, not an error

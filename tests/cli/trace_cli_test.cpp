@@ -45,17 +45,9 @@ TEST(TraceCli, WritesAFileWholeAndIsByteStable) {
   testing::TempDir dir;
   const std::string path = (dir.path() / "t.csv").string();
   ASSERT_EQ(RunDogwalk({"trace", "scenes/demo.txt", "-o", path}).exit_code, 0);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), RunDogwalk({"trace", "scenes/demo.txt", "-o", "-"}).out);
+  EXPECT_EQ(testing::ReadAll(path), RunDogwalk({"trace", "scenes/demo.txt", "-o", "-"}).out);
   // Only the file itself is left in the folder: no temporary.
-  int entries = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
-    (void)e;
-    ++entries;
-  }
-  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(testing::Names(dir.path()), std::vector<std::string>{"t.csv"});
 }
 
 TEST(TraceCli, BadInputLeavesNoFile) {

@@ -17,26 +17,18 @@
 #include <gtest/gtest.h>
 
 #include "dogwalk/common/diagnostic.h"
+#include "test_util.h"
 
 namespace dogwalk {
 namespace {
 namespace fs = std::filesystem;
 
-struct TempFolder {
-  fs::path path = fs::temp_directory_path() / ("dogwalk_atomic_" + std::to_string(::getpid()));
-  TempFolder() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempFolder() { fs::remove_all(path); }
-  long Entries() const {
-    return static_cast<long>(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
-  }
-};
+// Entries in the test folder, hidden temporaries included.
+long Entries(const testing::TempDir& dir) { return static_cast<long>(testing::Names(dir.path()).size()); }
 
 std::vector<uint8_t> Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  const std::string bytes = testing::ReadAll(p);
+  return {bytes.begin(), bytes.end()};
 }
 
 const OutputRules kReplace{.overwrite = true, .streams = false, .inputs = {}};
@@ -49,12 +41,12 @@ std::vector<uint8_t> Pattern(size_t n, int seed) {
 }
 
 TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
-  TempFolder dir;
-  const std::string path = (dir.path / "f.png").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "f.png").string();
   const std::vector<uint8_t> bytes = Pattern(700000, 1);  // more than one 256 KB buffer
   {
     AtomicFile file(path, kReplace);
-    EXPECT_EQ(dir.Entries(), 1);       // the temporary
+    EXPECT_EQ(Entries(dir), 1);       // the temporary
     EXPECT_FALSE(fs::exists(path));    // nothing under the name yet
     file.Append({bytes.data(), 300000});
     file.Append({bytes.data() + 300000, bytes.size() - 300000});
@@ -68,12 +60,12 @@ TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
     file.Commit();
   }
   EXPECT_EQ(Read(path), std::vector<uint8_t>(bytes.begin(), bytes.begin() + 10));  // replaced
-  EXPECT_EQ(dir.Entries(), 1);
+  EXPECT_EQ(Entries(dir), 1);
 }
 
 TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
-  TempFolder dir;
-  const std::string path = (dir.path / "f.exr").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "f.exr").string();
   std::vector<uint8_t> expected = Pattern(600000, 2);
   {
     AtomicFile file(path, kReplace);
@@ -95,17 +87,17 @@ TEST(AtomicFile, RewritesWrittenAndBufferedBytesAndFillsGapsWithZeros) {
 }
 
 TEST(AtomicFile, DestroyedWithoutCommitLeavesNothing) {
-  TempFolder dir;
+  testing::TempDir dir;
   {
-    AtomicFile file((dir.path / "f.png").string(), kReplace);
+    AtomicFile file((dir.path() / "f.png").string(), kReplace);
     file.Append(Pattern(400000, 3));
   }
-  EXPECT_EQ(dir.Entries(), 0);
+  EXPECT_EQ(Entries(dir), 0);
 }
 
 TEST(AtomicFile, AFailedWriteIsReportedAtCommitWithTheSystemsReason) {
-  TempFolder dir;
-  const std::string path = (dir.path / "f.png").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "f.png").string();
   // A file size limit, with SIGXFSZ ignored so that write() fails with EFBIG.
   rlimit old{};
   ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
@@ -126,19 +118,19 @@ TEST(AtomicFile, AFailedWriteIsReportedAtCommitWithTheSystemsReason) {
   setrlimit(RLIMIT_FSIZE, &old);
   signal(SIGXFSZ, old_handler);
   EXPECT_EQ(message, "cannot write " + path + ": File too large");
-  EXPECT_EQ(dir.Entries(), 0);
+  EXPECT_EQ(Entries(dir), 0);
 }
 
 TEST(AtomicFile, MissingFolderNamesTheFileAndTheReason) {
-  TempFolder dir;
-  const std::string path = (dir.path / "gone" / "f.exr").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "gone" / "f.exr").string();
   try {
     AtomicFile file(path, kReplace);
     FAIL() << "no error";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": No such file or directory");
   }
-  EXPECT_EQ(dir.Entries(), 0);
+  EXPECT_EQ(Entries(dir), 0);
 }
 
 std::string MessageOf(const std::function<void()>& f) {
@@ -151,18 +143,18 @@ std::string MessageOf(const std::function<void()>& f) {
 }
 
 TEST(AtomicFile, RefusesAnExistingFileUnlessTheRulesSayOverwrite) {
-  TempFolder dir;
-  const std::string path = (dir.path / "t.csv").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "t.csv").string();
   std::ofstream(path) << "mine";
   EXPECT_EQ(MessageOf([&] { AtomicFile file(path, OutputRules{}); }),
             path + " already exists; pass --overwrite to replace it");
   EXPECT_EQ(Read(path).size(), 4u);
-  EXPECT_EQ(dir.Entries(), 1);
+  EXPECT_EQ(Entries(dir), 1);
 }
 
 TEST(AtomicFile, ReplacesALinkInsteadOfWritingThroughIt) {
-  TempFolder dir;
-  const fs::path victim = dir.path / "victim.txt", link = dir.path / "out.csv";
+  testing::TempDir dir;
+  const fs::path victim = dir.path() / "victim.txt", link = dir.path() / "out.csv";
   std::ofstream(victim) << "precious";
   fs::create_symlink(victim, link);
   EXPECT_EQ(MessageOf([&] { AtomicFile file(link.string(), OutputRules{}); }),
@@ -178,14 +170,14 @@ TEST(AtomicFile, ReplacesALinkInsteadOfWritingThroughIt) {
 }
 
 TEST(AtomicFile, NeverWritesAnInputWhateverNameReachesIt) {
-  TempFolder dir;
-  const fs::path script = dir.path / "walk.txt";
+  testing::TempDir dir;
+  const fs::path script = dir.path() / "walk.txt";
   std::ofstream(script) << "duration 1";
-  fs::create_symlink(script, dir.path / "soft.txt");
-  fs::create_hard_link(script, dir.path / "hard.txt");
+  fs::create_symlink(script, dir.path() / "soft.txt");
+  fs::create_hard_link(script, dir.path() / "hard.txt");
   const OutputRules rules{.overwrite = true, .streams = true, .inputs = {script.string()}};
   for (const char* name : {"walk.txt", "soft.txt", "hard.txt"}) {
-    const std::string path = (dir.path / name).string();
+    const std::string path = (dir.path() / name).string();
     EXPECT_EQ(MessageOf([&] { AtomicFile file(path, rules); }),
               "cannot write " + path + ": it is the input " + script.string() +
                   "; choose another output file");
@@ -221,14 +213,14 @@ TEST(AtomicFile, WritesDevicesDirectlyAndReportsTheirErrors) {
 }
 
 TEST(AtomicFile, RefusesFoldersWhateverTheRules) {
-  TempFolder dir;
-  EXPECT_EQ(MessageOf([&] { AtomicFile file(dir.path.string(), kStreams); }),
-            "cannot write " + dir.path.string() + ": it is a folder, expected a regular file");
+  testing::TempDir dir;
+  EXPECT_EQ(MessageOf([&] { AtomicFile file(dir.path().string(), kStreams); }),
+            "cannot write " + dir.path().string() + ": it is a folder, expected a regular file");
 }
 
 TEST(AtomicTextFile, WritesThroughTheCheckedFile) {
-  TempFolder dir;
-  const std::string path = (dir.path / "t.csv").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "t.csv").string();
   {
     AtomicTextFile file(path, OutputRules{});
     for (int i = 0; i < 100000; ++i) file.stream() << i << '\n';  // past every buffer
@@ -239,13 +231,13 @@ TEST(AtomicTextFile, WritesThroughTheCheckedFile) {
   int last = -1, value = 0;
   while (in >> value) last = value;
   EXPECT_EQ(last, 99999);
-  EXPECT_EQ(dir.Entries(), 1);
+  EXPECT_EQ(Entries(dir), 1);
   {
     AtomicTextFile file(path, kReplace);
     file.stream() << "interrupted";
   }  // destroyed without Commit: the old file stays, no temporary
   EXPECT_EQ(Read(path).size(), 588890u);
-  EXPECT_EQ(dir.Entries(), 1);
+  EXPECT_EQ(Entries(dir), 1);
 }
 
 }  // namespace

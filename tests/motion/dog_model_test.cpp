@@ -12,17 +12,13 @@
 
 #include "motion/motion_fixture.h"
 #include "motion/steady_gait.h"
+#include "test_util.h"
 
 namespace dogwalk::testing {
 namespace {
 
-std::vector<SpeedKey> DemoKeys() {
-  const double k[][2] = {{0, 0},     {1, 0},      {2.5, 0.9},  {5, 0.9},  {6.5, 2.4}, {8.5, 2.4},
-                         {9.5, 6.5}, {11.5, 6.5}, {12.5, 0.9}, {14, 0.9}, {15, 0}};
-  std::vector<SpeedKey> keys;
-  for (const auto& v : k) keys.push_back({v[0], v[1], Segment::kLinear, {}});
-  return keys;
-}
+// scenes/demo.txt: stand, walk, trot, gallop, walk, stop over 16 s.
+std::vector<SpeedKey> DemoKeys() { return DemoScript().keys; }
 
 struct MotionRun {
   const DefaultDog& dog;

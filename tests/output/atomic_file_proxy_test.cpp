@@ -15,22 +15,15 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 namespace dogwalk {
 namespace {
 namespace fs = std::filesystem;
 
-struct Folder {
-  fs::path path = fs::temp_directory_path() / ("dogwalk_proxy_" + std::to_string(::getpid()));
-  Folder() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Folder() { fs::remove_all(path); }
-};
-
 TEST(AtomicFileProxy, SeeksAndWritesLikeAFile) {
-  Folder dir;
-  const std::string path = (dir.path / "f.bin").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "f.bin").string();
   std::vector<uint8_t> expected(300000);
   for (size_t i = 0; i < expected.size(); ++i) expected[i] = static_cast<uint8_t>(i * 13);
   {
@@ -50,15 +43,14 @@ TEST(AtomicFileProxy, SeeksAndWritesLikeAFile) {
     EXPECT_EQ(proxy.size(), expected.size());
     file.Commit();
   }
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_EQ(std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {}), expected);
+  EXPECT_EQ(testing::ReadAll(path), std::string(expected.begin(), expected.end()));
 }
 
 TEST(AtomicFileProxy, ALargeExrReadsBackAsWritten) {
   // 512x512 float RGBA of noise: several MB, so OpenEXR's offset table is
   // written back over bytes already on disk.
-  Folder dir;
-  const std::string path = (dir.path / "noise.exr").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "noise.exr").string();
   const int w = 512, h = 512;
   std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
   uint32_t x = 12345;

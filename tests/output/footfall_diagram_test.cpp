@@ -10,18 +10,17 @@
 #include "cli/run_binary.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "gait/gait_test_util.h"
+#include "test_util.h"
 
 namespace dogwalk {
 namespace {
 
-using testing::Curve;
 using testing::Timeline;
 
+// scenes/demo.txt's timeline.
 const GaitTimeline& Demo() {
-  static const GaitTimeline tl = Timeline(
-      Curve({{0, 0}, {1, 0}, {2.5, 0.9}, {5, 0.9}, {6.5, 2.4}, {8.5, 2.4}, {9.5, 6.5},
-             {11.5, 6.5}, {12.5, 0.9}, {14, 0.9}, {15, 0}}),
-      16.0);
+  static const GaitTimeline tl =
+      Timeline(SpeedCurve(testing::DemoScript().keys), testing::DemoScript().DurationS());
   return tl;
 }
 

@@ -25,11 +25,6 @@ std::string WriteFrame(const fs::path& dir, ImageFormat format) {
   return path;
 }
 
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 void Put(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
@@ -42,7 +37,7 @@ TEST_P(FrameCheckTest, AWholeFramePassesAndEveryCutOrChangeFails) {
   const std::string path = WriteFrame(dir.path(), format);
   EXPECT_EQ(FrameFileProblem(path, format, 120, 80), "");
   EXPECT_EQ(FrameFileProblem(path, format, 121, 80), "it is 120x80, expected 121x80");
-  const std::string whole = Bytes(path);
+  const std::string whole = testing::ReadAll(path);
   const std::string other = (dir.path() / "cut").string();
   // Every length short of the whole file is refused.
   for (size_t n = 0; n < whole.size(); n += (n < 64 ? 1 : 7)) {
@@ -66,7 +61,7 @@ TEST_P(FrameCheckTest, AWholeFramePassesAndEveryCutOrChangeFails) {
 TEST(FrameCheck, APngWithAChangedByteFailsItsChecksum) {
   testing::TempDir dir;
   const std::string path = WriteFrame(dir.path(), ImageFormat::kPng);
-  std::string bytes = Bytes(path);
+  std::string bytes = testing::ReadAll(path);
   bytes[bytes.size() / 2] ^= 0x10;  // inside the image data
   Put(path, bytes);
   EXPECT_EQ(FrameFileProblem(path, ImageFormat::kPng, 120, 80), "a chunk's checksum is wrong");

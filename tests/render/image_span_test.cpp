@@ -22,6 +22,7 @@
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/render/image.h"
 #include "dogwalk/render/raster.h"
+#include "test_util.h"
 
 namespace dogwalk {
 namespace {
@@ -57,11 +58,6 @@ std::vector<float> DenseDepth(const Image& image) {
 
 bool SameFloats(const Image& a, const Image& b) {
   return SameBits(a.DenseRgba(), b.DenseRgba()) && SameBits(DenseDepth(a), DenseDepth(b));
-}
-
-std::string Bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Which pixels of row y are inside a drawn chunk, checking the chunks are
@@ -190,9 +186,8 @@ TEST(ImageSpanTest, NewBackgroundOrNewSizeClearsEverything) {
 // The writers convert only the drawn chunks; the files must be what converting
 // every pixel gives, and the same from a reused image as from a fresh one.
 TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
-  const fs::path dir = fs::temp_directory_path() / ("dogwalk_span_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::TempDir tmp;
+  const fs::path& dir = tmp.path();
   // 2049 x 300: 64-px chunks with a partial last one, and two 256-row EXR blocks.
   for (const auto& [w, h] : {std::pair{96, 54}, std::pair{2049, 300}}) {
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
@@ -211,7 +206,7 @@ TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
       writer.Write(reused, {}, (dir / ("reused-" + size + ext)).string());
       FrameWriter other({format, 1});
       other.Write(fresh, {}, (dir / ("fresh-" + size + ext)).string());
-      EXPECT_EQ(Bytes(dir / ("reused-" + size + ext)), Bytes(dir / ("fresh-" + size + ext)))
+      EXPECT_EQ(testing::ReadAll(dir / ("reused-" + size + ext)), testing::ReadAll(dir / ("fresh-" + size + ext)))
           << ext;
     }
     OIIO::ImageBuf png((dir / ("reused-" + size + ".png")).string());
@@ -235,7 +230,6 @@ TEST(ImageSpanTest, WrittenFramesMatchAFullConversion) {
     EXPECT_EQ(mismatches, 0u);
     EXPECT_GT(drawn, 100u);  // the comparison saw drawing, not only background
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -20,13 +20,6 @@
 namespace dogwalk::testing {
 namespace fs = std::filesystem;
 
-inline std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 inline std::string DefaultDog() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog"); }
 inline std::string LegCycles() { return ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"); }
 
@@ -50,16 +43,6 @@ inline std::string Replace(std::string text, const std::string& from, const std:
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return text.replace(at, from.size(), to);
-}
-
-// Every regular file and folder under `root`, relative, sorted.
-inline std::vector<std::string> Listing(const fs::path& root) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    names.push_back(fs::relative(e.path(), root).string() + (e.is_directory() ? "/" : ""));
-  }
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 struct BadInput {

@@ -16,17 +16,6 @@ namespace dogwalk::testing {
 namespace {
 namespace fs = std::filesystem;
 
-std::map<std::string, std::string> Contents(const fs::path& folder) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    files[e.path().filename().string()] = s.str();
-  }
-  return files;
-}
-
 // Walk into trot into gallop, so frames show every gait and connecting state.
 const std::string kScript = "duration 3\n0 0\n1 1.6\n2 4\n3 4\n";
 

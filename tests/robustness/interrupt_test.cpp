@@ -26,23 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// name -> bytes of every file in a folder (hidden ones included).
-std::map<std::string, std::string> Contents(const fs::path& folder) {
-  std::map<std::string, std::string> files;
-  if (!fs::exists(folder)) return files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    files[e.path().filename().string()] = ReadAll(e.path());
-  }
-  return files;
-}
-
 int CountFrames(const fs::path& folder) {
   int n = 0;
   std::error_code ec;
@@ -120,7 +103,9 @@ class InterruptTest : public ::testing::Test {
   // Every file in `folder` is a finished frame, byte-identical to the
   // reference's frame of the same name; returns how many there are.
   static size_t ExpectOnlyWholeFrames(const std::string& folder) {
-    const auto files = Contents(dir_->path() / folder);
+    // No folder yet is no frame yet.
+    const fs::path path = dir_->path() / folder;
+    const auto files = fs::exists(path) ? Contents(path) : std::map<std::string, std::string>{};
     for (const auto& [name, bytes] : files) {
       const auto ref = reference_->find(name);
       if (ref == reference_->end()) {
@@ -142,6 +127,22 @@ class InterruptTest : public ::testing::Test {
         << "the resumed render differs from the uninterrupted one";
   }
 
+  // SIGINT and SIGTERM: exit 128 + the signal, only whole frames left, the
+  // message counts them, the stop is prompt, and --skip-existing completes it.
+  static void ExpectStoppedCleanly(const std::string& folder, int signal_number, const std::string& signal_name) {
+    const Stopped s = RenderAndSignal(folder, signal_number);
+    EXPECT_EQ(s.exit_code, 128 + signal_number) << s.err;
+    const size_t kept = ExpectOnlyWholeFrames(folder);
+    EXPECT_GE(kept, 2u);
+    EXPECT_LT(kept, 60u) << "the render was not stopped";
+    EXPECT_EQ(s.err, "dogwalk: interrupted by " + signal_name + "; " + std::to_string(kept) +
+                         " frames written, none partial (resume with --skip-existing)\n");
+    // A stop between frames takes at most about one frame; 20 s means a hang.
+    EXPECT_LT(s.stop_s, 20.0);
+    std::printf("%s: stopped %.3f s after the signal with %zu frames\n", signal_name.c_str(), s.stop_s, kept);
+    ExpectResumeCompletes(folder);
+  }
+
   static TempDir* dir_;
   static std::string script_;
   static std::map<std::string, std::string>* reference_;
@@ -153,32 +154,9 @@ std::map<std::string, std::string>* InterruptTest::reference_ = nullptr;
 
 TEST_F(InterruptTest, ReferenceHasEveryFrame) { EXPECT_EQ(reference_->size(), 60u); }
 
-TEST_F(InterruptTest, SigintStopsWith130AndLeavesOnlyWholeFrames) {
-  const Stopped s = RenderAndSignal("int", SIGINT);
-  EXPECT_EQ(s.exit_code, 130) << s.err;
-  const size_t kept = ExpectOnlyWholeFrames("int");
-  EXPECT_GE(kept, 2u);
-  EXPECT_LT(kept, 60u) << "the render was not stopped";
-  EXPECT_EQ(s.err, "dogwalk: interrupted by SIGINT; " + std::to_string(kept) +
-                       " frames written, none partial (resume with --skip-existing)\n");
-  // A stop between frames takes at most about one frame; 20 s means a hang.
-  EXPECT_LT(s.stop_s, 20.0);
-  std::printf("SIGINT: stopped %.3f s after the signal with %zu frames\n", s.stop_s, kept);
-  ExpectResumeCompletes("int");
-}
+TEST_F(InterruptTest, SigintStopsWith130AndLeavesOnlyWholeFrames) { ExpectStoppedCleanly("int", SIGINT, "SIGINT"); }
 
-TEST_F(InterruptTest, SigtermStopsWith143AndLeavesOnlyWholeFrames) {
-  const Stopped s = RenderAndSignal("term", SIGTERM);
-  EXPECT_EQ(s.exit_code, 143) << s.err;
-  const size_t kept = ExpectOnlyWholeFrames("term");
-  EXPECT_GE(kept, 2u);
-  EXPECT_LT(kept, 60u) << "the render was not stopped";
-  EXPECT_EQ(s.err, "dogwalk: interrupted by SIGTERM; " + std::to_string(kept) +
-                       " frames written, none partial (resume with --skip-existing)\n");
-  EXPECT_LT(s.stop_s, 20.0);
-  std::printf("SIGTERM: stopped %.3f s after the signal with %zu frames\n", s.stop_s, kept);
-  ExpectResumeCompletes("term");
-}
+TEST_F(InterruptTest, SigtermStopsWith143AndLeavesOnlyWholeFrames) { ExpectStoppedCleanly("term", SIGTERM, "SIGTERM"); }
 
 TEST_F(InterruptTest, SigkillLeavesNoTruncatedFrameAndSkipExistingResumesToTheSameBytes) {
   const Stopped s = RenderAndSignal("kill", SIGKILL);
