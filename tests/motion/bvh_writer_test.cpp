@@ -146,7 +146,8 @@ TEST(BvhExportTest, ExportedMotionReproducesThePosesOfEveryFrame) {
             (std::vector<std::string>{"Xposition", "Yposition", "Zposition", "Zrotation",
                                       "Xrotation", "Yrotation"}));
   double worst = 0;
-  for (long long f = 0; f < a.FrameCount(); f += 7) {
+  ASSERT_EQ(static_cast<long long>(bvh.motion.size()), a.FrameCount());
+  for (long long f = 0; f < a.FrameCount(); ++f) {
     const std::vector<Vec3> got = BvhPositions(bvh, bvh.motion[f]);
     const Pose want = a.PoseAt(f);
     for (size_t j = 0; j < bvh.joints.size(); ++j) {
