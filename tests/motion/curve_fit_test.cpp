@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -123,12 +124,30 @@ TEST(LegCurvesTest, FitReportFollowsTheFlickAndBeatsOneQuinticPerPhase) {
     EXPECT_LT(e.stance_rms_deg, 1.5);
     EXPECT_NEAR(e.sample_max_deg, std::fabs(e.wrap_mismatch_deg) / 2, 0.051);
   }
-  // The fore paw's flick in trot and gallop swing: one quintic misses by 5-8 deg rms.
+  // Against one quintic per phase, numerically. (1) Everywhere: apart from
+  // the lift-off knot, where it takes the mean of the two filmed values, the
+  // piecewise fit passes every sample exactly (its rms over the 22 values is
+  // that of the two half-wrap errors, |wrap| / (2 sqrt 11)), while one quintic
+  // leaves an error at its own samples in every curve. (2) Where one quintic
+  // fails, the fore paw's flick in trot and gallop swing (4.8 and 8.0 deg rms),
+  // even the piecewise fit's pessimistic leave-one-out error is at most 0.7
+  // of the quintic's error at the samples it was fitted to.
+  int flicks = 0;
   for (const CurveFitError& e : report) {
+    const std::string name = fmt::format("{} {} {}", GaitName(e.gait), e.fore ? "fore" : "hind",
+                                         SegmentName(e.fore, e.segment));
+    EXPECT_NEAR(e.sample_rms_deg, std::fabs(e.wrap_mismatch_deg) / (2 * std::sqrt(11.0)), 0.002) << name;
+    EXPECT_GT(e.single_swing_rms_deg + e.single_stance_rms_deg, 0.05) << name;
     if (e.fore && e.segment == 2 && e.gait != Gait::kWalk) {
-      EXPECT_GT(e.single_swing_rms_deg, 4.0);
+      ++flicks;
+      fmt::print("{} swing: one quintic {:.2f} deg rms at its samples; piecewise {:.2f} deg rms left "
+                 "out one at a time ({:.2f} of it), 0 at the samples\n",
+                 name, e.single_swing_rms_deg, e.swing_rms_deg, e.swing_rms_deg / e.single_swing_rms_deg);
+      EXPECT_GT(e.single_swing_rms_deg, 4.0) << name;
+      EXPECT_LT(e.swing_rms_deg, 0.7 * e.single_swing_rms_deg) << name;
     }
   }
+  EXPECT_EQ(flicks, 2);
   fmt::print("worst swing leave-one-out rms {:.2f} deg\n", worst_swing_rms);
 }
 
