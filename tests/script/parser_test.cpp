@@ -512,8 +512,9 @@ TEST(ParserPropertyTest, RandomScriptsKeepTheRules) {
         text += std::to_string(next() % 22) + (next() % 3 == 0 ? "km/h" : "");
         if (next() % 3 == 0) text += next() % 2 ? " ease" : " hold";
       } else if (kind < 8) {
-        const std::string setting = words[15 + next() % 4 * 2];  // duration, size, format, dog...
-        text += setting + " " + words[next() % words.size()];
+        static const char* const kSettings[] = {"duration", "fps",    "size", "camera",
+                                                "format",   "output", "dog",  "hud"};
+        text += std::string(kSettings[next() % 8]) + " " + words[next() % words.size()];
       } else {
         const int count = static_cast<int>(next() % 5);
         for (int w = 0; w < count; ++w) text += words[next() % words.size()] + " ";
