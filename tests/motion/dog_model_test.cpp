@@ -250,13 +250,15 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
 
 TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   // The mocap's speeds, cycles and duty factors (fore legs), steady.
+  // Bound: the measured figure (docs/motion.md: 5.6, 5.5, 3.4 deg) plus about 0.4 deg.
   struct Filmed {
     SteadyGait gait;
     double speed_mps;
+    double bound_deg;
   };
-  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62},
-                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96},
-                           {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96}};
+  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62, 6.0},
+                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96, 5.9},
+                           {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96, 3.8}};
   for (const Filmed& f : filmed) {
     const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});
     MotionFrame frame;
@@ -276,9 +278,9 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
       }
     }
     const double rms_deg = std::sqrt(sum_sq / n) * 180 / std::numbers::pi;
-    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.1f} deg rms\n",
-               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg);
-    EXPECT_LT(rms_deg, 8.0);
+    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.2f} deg rms (bound {:.1f})\n",
+               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg);
+    EXPECT_LT(rms_deg, f.bound_deg);
   }
 }
 
