@@ -143,4 +143,50 @@ inline RunResult RunDogwalk(const std::vector<std::string>& args, const RunOptio
   return RunProgram(DOGWALK_BINARY, args, options);
 }
 
+// Whether the program runs as root, which passes every permission check.
+inline bool RunningAsRoot() { return geteuid() == 0; }
+
+// Root reads and writes whatever a file's mode says because it holds
+// CAP_DAC_OVERRIDE and CAP_DAC_READ_SEARCH. Without them the kernel checks the
+// mode for uid 0 as for anyone, so a chmod refusal is real for root too: this
+// runs dogwalk with both dropped from its bounding set (setpriv), and as
+// another user it is RunDogwalk. FileModesUnenforceable() says why it cannot.
+inline RunResult RunDogwalkUnderFileModes(const std::vector<std::string>& args) {
+  if (!RunningAsRoot()) return RunDogwalk(args);
+  std::vector<std::string> all = {"--bounding-set=-dac_override,-dac_read_search", "--", DOGWALK_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  return RunProgram("/usr/bin/setpriv", all);
+}
+
+// "" when RunDogwalkUnderFileModes makes file modes bind; else why not.
+inline std::string FileModesUnenforceable() {
+  if (!RunningAsRoot()) return "";
+  if (access("/usr/bin/setpriv", X_OK) != 0) return "running as root without /usr/bin/setpriv (util-linux)";
+  const RunResult r = RunProgram("/usr/bin/setpriv", {"--bounding-set=-dac_override,-dac_read_search", "--", "/bin/true"});
+  if (r.exit_code != 0) return "running as root, and setpriv cannot drop CAP_DAC_OVERRIDE: " + r.err;
+  return "";
+}
+
+// Runs `script` with /bin/sh ("$1"... = `args`) in a private mount namespace,
+// so what it mounts is seen by nobody else and vanishes with it: `unshare -m`
+// as root, `unshare -rm` (a user namespace in which we are root) otherwise.
+// Even root gets EROFS from a read-only bind mount, and a small tmpfs fills.
+inline RunResult RunInPrivateMounts(const std::string& script, const std::vector<std::string>& args) {
+  std::vector<std::string> all = {RunningAsRoot() ? "-m" : "-rm", "/bin/sh", "-c", script, "sh"};
+  all.insert(all.end(), args.begin(), args.end());
+  return RunProgram("/usr/bin/unshare", all);
+}
+
+// "" when RunInPrivateMounts can mount; else why not (no unshare, user
+// namespaces disabled, no CAP_SYS_ADMIN in a container).
+inline std::string PrivateMountsUnavailable() {
+  if (access("/usr/bin/unshare", X_OK) != 0) return "no /usr/bin/unshare (util-linux)";
+  const RunResult r = RunInPrivateMounts("mount -t tmpfs -o size=4k tmpfs /mnt", {});
+  if (r.exit_code != 0) {
+    return std::string(RunningAsRoot() ? "unshare -m" : "unshare -rm (user namespaces)") +
+           " cannot mount here: " + r.err;
+  }
+  return "";
+}
+
 }  // namespace dogwalk::testing

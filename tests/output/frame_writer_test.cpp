@@ -1,12 +1,24 @@
 #include "dogwalk/output/frame_writer.h"
 
+#include <linux/capability.h>
+#include <poll.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
 
+#include <fmt/format.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -14,6 +26,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/render/raster.h"
+#include "test_util.h"
 
 namespace dogwalk {
 namespace {
@@ -22,24 +35,38 @@ namespace fs = std::filesystem;
 class FrameWriterTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dogwalk_writer_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     image_.Resize(64, 32);
     image_.Clear({0.18f, 0.5f, 1.0f, 1});
     DrawLine(image_, {4, 16}, {60, 16}, 3, {0, 0, 0, 1}, 2.5f, 2.5f);
   }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all);
-    fs::remove_all(dir_);
+  // What writing a frame into dir_ and PrepareOutputFolder on it say.
+  struct Refusals {
+    std::string write = "no error", prepare = "no error";
+  };
+  Refusals TryToWrite() const {
+    Refusals r;
+    FrameWriter writer({ImageFormat::kPng, 1});
+    const std::string path = (dir_ / "f.png").string();
+    try {
+      writer.Write(image_, {}, path);
+    } catch (const OutputError& e) {
+      r.write = e.what();
+    }
+    try {
+      PrepareOutputFolder(path);
+    } catch (const OutputError& e) {
+      r.prepare = e.what();
+    }
+    return r;
   }
-  static std::string Bytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
+  // Both refuse with the system's `reason`, and nothing is left in dir_.
+  void ExpectUnwritable(const Refusals& got, const std::string& reason) const {
+    EXPECT_EQ(got.write, "cannot write " + (dir_ / "f.png").string() + ": " + reason);
+    EXPECT_EQ(got.prepare, "output folder " + dir_.string() + " is not writable: " + reason);
+    EXPECT_EQ(testing::Names(dir_), std::vector<std::string>{});
   }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
   Image image_;
 };
 
@@ -69,9 +96,9 @@ TEST_F(FrameWriterTest, SameFrameGivesSameBytes) {
   png.Write(image_, info, (dir_ / "b.png").string());
   exr.Write(image_, info, (dir_ / "b.exr").string());
   for (const char* ext : {".png", ".exr"}) {
-    const std::string a = Bytes(dir_ / (std::string("a") + ext));
+    const std::string a = testing::ReadAll(dir_ / (std::string("a") + ext));
     EXPECT_FALSE(a.empty());
-    EXPECT_EQ(a, Bytes(dir_ / (std::string("b") + ext))) << ext;
+    EXPECT_EQ(a, testing::ReadAll(dir_ / (std::string("b") + ext))) << ext;
   }
 }
 
@@ -144,20 +171,117 @@ TEST_F(FrameWriterTest, FpsRationals) {
   EXPECT_EQ(d, 1);
 }
 
-TEST_F(FrameWriterTest, UnwritableFolderFailsClearlyAndWritesNothing) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root can write anywhere";
-  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
-  FrameWriter writer({ImageFormat::kPng, 1});
-  const std::string path = (dir_ / "f.png").string();
-  try {
-    writer.Write(image_, {}, path);
-    FAIL() << "no error";
-  } catch (const OutputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("cannot write " + path + ": ", 0), 0u) << e.what();
+// Capabilities are per thread: dropping CAP_DAC_OVERRIDE and
+// CAP_DAC_READ_SEARCH from this thread's effective and permitted sets makes
+// file modes bind it even as root (access() checks the permitted set).
+bool DropFileOverridesInThisThread() {
+  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+  __user_cap_data_struct data[_LINUX_CAPABILITY_U32S_3]{};
+  if (syscall(SYS_capget, &header, data) != 0) return false;
+  for (int cap : {CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH}) {
+    data[cap / 32].effective &= ~(1u << (cap % 32));
+    data[cap / 32].permitted &= ~(1u << (cap % 32));
   }
-  EXPECT_THROW(PrepareOutputFolder(path), OutputError);
-  fs::permissions(dir_, fs::perms::owner_all);
-  EXPECT_TRUE(fs::is_empty(dir_));
+  return syscall(SYS_capset, &header, data) == 0;
+}
+
+TEST_F(FrameWriterTest, UnwritableFolderFailsClearlyAndWritesNothing) {
+  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() != 0) return ExpectUnwritable(TryToWrite(), "Permission denied");
+  // Root: the same chmod, in a thread without root's override.
+  Refusals got;
+  std::thread([&] {
+    if (!DropFileOverridesInThisThread()) {
+      ADD_FAILURE() << "running as root and cannot drop CAP_DAC_OVERRIDE: " << std::strerror(errno);
+      return;
+    }
+    got = TryToWrite();
+  }).join();
+  ExpectUnwritable(got, "Permission denied");
+}
+
+// Makes `folder` read-only for this thread: a mount namespace of its own,
+// made private so nothing propagates back, with the folder bind-mounted
+// read-only over itself. As another user it first enters a user namespace in
+// which it is root (only a single-threaded process may). "" or what failed.
+std::string BindReadOnlyInOwnNamespace(const char* folder) {
+  const uid_t uid = ::geteuid();
+  const gid_t gid = ::getegid();
+  if (uid != 0) {
+    if (unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0) return std::string("unshare(CLONE_NEWUSER): ") + std::strerror(errno);
+    const auto put = [](const char* file, const std::string& text) {
+      std::ofstream out(file);
+      out << text;
+      return static_cast<bool>(out.flush());
+    };
+    if (!put("/proc/self/setgroups", "deny") || !put("/proc/self/uid_map", fmt::format("0 {} 1", uid)) ||
+        !put("/proc/self/gid_map", fmt::format("0 {} 1", gid))) {
+      return "cannot map our ids in the user namespace";
+    }
+  } else if (unshare(CLONE_NEWNS) != 0) {
+    return std::string("unshare(CLONE_NEWNS): ") + std::strerror(errno);
+  }
+  if (mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+      mount(folder, folder, nullptr, MS_BIND, nullptr) != 0 ||
+      mount(nullptr, folder, nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0) {
+    return std::string("bind-mounting the folder read-only: ") + std::strerror(errno);
+  }
+  return "";
+}
+
+// A read-only file system refuses root too. As root the write runs in a
+// thread with the folder read-only in its own mount namespace (it ends with
+// the thread); as another user in a forked child, single-threaded, which may
+// enter a user namespace, and which reports the two messages through a pipe.
+TEST_F(FrameWriterTest, ReadOnlyFolderFailsClearlyAndWritesNothing) {
+  Refusals got;
+  if (::geteuid() == 0) {
+    std::string failed;
+    std::thread([&] {
+      failed = BindReadOnlyInOwnNamespace(dir_.c_str());
+      if (failed.empty()) got = TryToWrite();
+    }).join();
+    ASSERT_EQ(failed, "") << "running as root";
+  } else {
+    int fds[2];
+    ASSERT_EQ(pipe(fds), 0);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      close(fds[0]);
+      const std::string failed = BindReadOnlyInOwnNamespace(dir_.c_str());
+      Refusals r;
+      if (failed.empty()) r = TryToWrite();
+      const std::string report = failed.empty() ? r.write + '\n' + r.prepare : failed;
+      (void)!write(fds[1], report.data(), report.size());
+      _exit(failed.empty() ? 0 : 2);
+    }
+    close(fds[1]);
+    std::string report;
+    char buffer[4096];
+    pollfd in{fds[0], POLLIN, 0};
+    // A child that hangs fails the test after 30 s instead of hanging it.
+    while (poll(&in, 1, 30000) == 1) {
+      const ssize_t n = read(fds[0], buffer, sizeof buffer);
+      if (n <= 0) break;
+      report.append(buffer, static_cast<size_t>(n));
+    }
+    close(fds[0]);
+    kill(pid, SIGKILL);  // gone already unless it hung
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+      GTEST_SKIP() << "not root, and no user namespace here to mount in (" << report
+                   << "); BadInputPermissionsTest.ReadOnlyOutputFolder skips likewise";
+    }
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child failed or hung: " << report;
+    const size_t cut = report.find('\n');
+    ASSERT_NE(cut, std::string::npos) << report;
+    got = {report.substr(0, cut), report.substr(cut + 1)};
+  }
+  ExpectUnwritable(got, "Read-only file system");
+  // The mount ended with its namespace: the folder is writable here.
+  EXPECT_EQ(::access(dir_.c_str(), W_OK), 0);
 }
 
 TEST_F(FrameWriterTest, PrepareCreatesMissingFoldersAndRefusesAFileInTheWay) {

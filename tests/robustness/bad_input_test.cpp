@@ -3,7 +3,6 @@
 // the real binary. Each case asserts the whole of stderr (file:line:col and what
 // was expected), the exit code, an empty stdout, and that nothing was written:
 // after the run the test folder holds exactly the files the case put there.
-#include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -227,32 +226,53 @@ TEST_P(BadInputTest, IsRefusedWithItsMessageAndWritesNothing) { ExpectRefused(Ge
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputTest, ::testing::ValuesIn(Catalogue()),
                          [](const auto& info) { return info.param.name; });
 
-bool RunningAsRoot() { return geteuid() == 0; }
-
-// Permission cases: root reads and writes whatever the mode says, so they can
-// only be tested as another user; under root they are skipped, saying why.
+// Permission cases. Root passes permission checks by its capabilities, so as
+// root the binary runs without CAP_DAC_OVERRIDE and CAP_DAC_READ_SEARCH
+// (RunDogwalkUnderFileModes): the same chmod, the same refusal, for every user.
 TEST(BadInputPermissionsTest, UnreadableScript) {
-  if (RunningAsRoot()) GTEST_SKIP() << "running as root, where chmod 000 does not stop reading";
+  if (const std::string why = FileModesUnenforceable(); !why.empty()) GTEST_SKIP() << why;
   TempDir dir;
   const std::string script = dir.Write("s.txt", kOk);
   ASSERT_EQ(chmod(script.c_str(), 0), 0);
-  const RunResult r = RunDogwalk({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
+  const RunResult r =
+      RunDogwalkUnderFileModes({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, script + ": cannot read the file: Permission denied\n");
-  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(Listing(dir.path()), std::vector<std::string>{"s.txt"});
 }
 
 TEST(BadInputPermissionsTest, UnwritableOutputFolder) {
-  if (RunningAsRoot()) GTEST_SKIP() << "running as root, where chmod 555 does not stop writing";
+  if (const std::string why = FileModesUnenforceable(); !why.empty()) GTEST_SKIP() << why;
   TempDir dir;
   const std::string script = dir.Write("s.txt", kOk);
   fs::create_directories(dir.path() / "out");
   ASSERT_EQ(chmod((dir.path() / "out").c_str(), 0555), 0);
-  const RunResult r = RunDogwalk({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
+  const RunResult r =
+      RunDogwalkUnderFileModes({"render", script, "--output", dir.path().string() + "/out/f.####.png"});
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.err, "dogwalk: output folder " + dir.path().string() +
                        "/out is not writable: Permission denied\n");
+  EXPECT_EQ(r.out, "");
   EXPECT_TRUE(fs::is_empty(dir.path() / "out"));
+}
+
+// A read-only file system refuses every user, root included: the output folder
+// is bind-mounted read-only in a private mount namespace (RunInPrivateMounts).
+TEST(BadInputPermissionsTest, ReadOnlyOutputFolder) {
+  if (const std::string why = PrivateMountsUnavailable(); !why.empty()) GTEST_SKIP() << why;
+  TempDir dir;
+  const std::string script = dir.Write("s.txt", kOk);
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out);
+  const RunResult r = RunInPrivateMounts(
+      "mount --bind \"$1\" \"$1\" && mount -o remount,bind,ro \"$1\" \"$1\" || exit 99; shift; exec \"$@\"",
+      {out.string(), DOGWALK_BINARY, "render", script, "--output", (out / "f.####.png").string()});
+  ASSERT_NE(r.exit_code, 99) << "the read-only bind mount failed: " << r.err;
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "dogwalk: output folder " + out.string() + " is not writable: Read-only file system\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::is_empty(out));
 }
 
 // A full disk: frames that fit are kept whole, the one that does not fit is
@@ -270,23 +290,28 @@ void ExpectOnlyCompleteFrames(const fs::path& folder, const std::string& ext) {
   }
 }
 
+// The 64 KB tmpfs is mounted in a private mount namespace (as root, or as
+// anyone where user namespaces are allowed); what the render left on it is
+// copied out, hidden temporaries included, before the namespace ends.
 TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
+  if (const std::string why = PrivateMountsUnavailable(); !why.empty()) {
+    GTEST_SKIP() << why << "; FileSizeLimitFailsWithExit3AndLeavesNothing covers a full disk";
+  }
   TempDir dir;
   const fs::path mnt = dir.path() / "small";
-  fs::create_directories(mnt);
-  if (mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) {
-    GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno)
-                 << "); FileSizeLimit covers a full disk";
-  }
-  struct Unmount {
-    const fs::path& path;
-    ~Unmount() { umount(path.c_str()); }
-  } unmount{mnt};
   for (const std::string ext : {".png", ".exr"}) {
     const std::string script = dir.Write("s.txt", kOk);
     const fs::path out = mnt / ext.substr(1);
-    const RunResult r = RunDogwalk({"render", script, "--size", "640x360", "--threads", "1",
-                                    "--quiet", "--output", (out / ("f.####" + ext)).string()});
+    const fs::path left = dir.path() / ("left-" + ext.substr(1));
+    fs::create_directories(mnt);
+    fs::create_directories(left);
+    const RunResult r = RunInPrivateMounts(
+        "mount -t tmpfs -o size=64k tmpfs \"$1\" || exit 99; m=$1; left=$2; shift 2; \"$@\"; rc=$?; "
+        "cp -a \"$m\"/. \"$left\" || exit 98; exit $rc",
+        {mnt.string(), left.string(), DOGWALK_BINARY, "render", script, "--size", "640x360", "--threads", "1",
+         "--quiet", "--output", (out / ("f.####" + ext)).string()});
+    ASSERT_NE(r.exit_code, 99) << "the tmpfs mount failed: " << r.err;
+    ASSERT_NE(r.exit_code, 98) << "copying the tmpfs out failed: " << r.err;
     EXPECT_EQ(r.exit_code, 3) << ext << r.err;
     // The reason is the write's own error, not a guess.
     EXPECT_TRUE(std::regex_match(r.err, std::regex("dogwalk: cannot write " + out.string() +
@@ -294,8 +319,10 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
                                                    ": No space left on device\n")))
         << r.err;
     EXPECT_EQ(r.out, "");
-    ExpectOnlyCompleteFrames(out, ext);
-    fs::remove_all(out);
+    ASSERT_TRUE(fs::is_directory(left / ext.substr(1))) << ext;
+    EXPECT_FALSE(fs::is_empty(left / ext.substr(1))) << ext << ": no frame fitted, so the test proves little";
+    ExpectOnlyCompleteFrames(left / ext.substr(1), ext);
+    EXPECT_TRUE(fs::is_empty(mnt)) << "the tmpfs was mounted outside the namespace";
   }
 }
 
