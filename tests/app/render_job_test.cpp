@@ -32,7 +32,7 @@ class RenderJobTest : public ::testing::Test {
     return o;
   }
   testing::TempDir tmp_;
-  const fs::path dir_ = tmp_.path();
+  const fs::path dir_ = tmp_.path() / "job";  // not made: a failed job must not make it
   testing::StickDog dog_{40, 2.0};
 };
 
