@@ -37,9 +37,24 @@ RunResult Sh(const std::string& command, const fs::path& cwd) {
 
 const std::string kShort = "duration 2\n0 0\n1 1.5\n";
 // Long enough that trace and export are still writing when the signal comes
-// (80 MB of trace), and that loading kVeryLong takes seconds.
+// (80 MB of trace), and that loading kVeryLong takes seconds (it is the
+// longest script the 4 h bound allows; a longer one is refused at once).
 const std::string kLong = "duration 4000\n0 0.8\n100 3\n";
-const std::string kVeryLong = "duration 20000\n0 0.8\n100 3\n";
+const std::string kVeryLong = "duration 14400\n0 0.8\n100 3\n";
+
+// CPU seconds process `pid` has used, from /proc (0 if it cannot be read).
+double CpuSeconds(pid_t pid) {
+  const std::string stat = ReadAll("/proc/" + std::to_string(pid) + "/stat");
+  const size_t close = stat.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos) return 0;
+  std::istringstream fields(stat.substr(close + 2));
+  std::string field;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
 
 TEST(OutputSafety, AnExistingLinkIsReplacedNeverWrittenThrough) {
   TempDir dir;
@@ -83,7 +98,7 @@ TEST(OutputSafety, DevicesAndStandardOutputAreWrittenDirectly) {
   EXPECT_EQ(ReadAll(dir.path() / "from-fifo.csv"), trace);
 }
 
-// Starts dogwalk with `args` in `cwd`, waits until `ready` holds, sends
+// Starts dogwalk with `args` in `cwd`, waits until `ready(pid)` holds, sends
 // `sig`, and returns the exit code (128 + signal if killed) and stderr. With
 // `ignore_sigint` the child starts with SIGINT ignored, as a shell's
 // background job or nohup leaves it.
@@ -93,7 +108,7 @@ struct Signalled {
   bool ready = false;
 };
 Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd,
-                       const std::function<bool()>& ready, int sig, bool ignore_sigint = false) {
+                       const std::function<bool(pid_t)>& ready, int sig, bool ignore_sigint = false) {
   const std::string err_path = (cwd / "stderr.txt").string();
   std::vector<std::string> all = {DOGWALK_BINARY};
   all.insert(all.end(), args.begin(), args.end());
@@ -110,7 +125,7 @@ Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd
   }
   Signalled s;
   const auto deadline = Clock::now() + std::chrono::seconds(60);
-  while (!(s.ready = ready()) && Clock::now() < deadline) {
+  while (!(s.ready = ready(pid)) && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(pid, sig);
@@ -142,7 +157,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
   for (const char* command : {"trace", "export"}) {
     for (int sig : {SIGINT, SIGTERM}) {
       const Signalled s = RunAndSignal({command, "long.txt", "-o", "out.data"}, dir.path(),
-                                       [&] { return HasTemporary(dir.path()); }, sig);
+                                       [&](pid_t) { return HasTemporary(dir.path()); }, sig);
       EXPECT_TRUE(s.ready) << command << ": never started writing";
       EXPECT_EQ(s.exit_code, 128 + sig) << command << s.err;
       EXPECT_EQ(s.err, std::string("dogwalk: interrupted by ") +
@@ -151,13 +166,14 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
       EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"long.txt"}) << command;
     }
   }
-  // Before any output exists (a second into loading a script that takes
-  // several) the signal ends the run at once, saying so.
+  // Before any output exists (a CPU second into loading a script that takes
+  // several; start-up takes about 0.4 s, so the handler is in place, while a
+  // wall-clock second on a loaded machine may not even reach main) the
+  // signal ends the run at once, saying so.
   dir.Write("very-long.txt", kVeryLong);
-  const auto start = Clock::now();
-  const Signalled early = RunAndSignal(
-      {"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
-      [&] { return Clock::now() - start > std::chrono::seconds(1); }, SIGTERM);
+  const Signalled early = RunAndSignal({"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
+                                       [](pid_t pid) { return CpuSeconds(pid) > 1.0; }, SIGTERM);
+  EXPECT_TRUE(early.ready) << "never used a CPU second";
   EXPECT_EQ(early.exit_code, 143);
   EXPECT_EQ(early.err, "dogwalk: interrupted by SIGTERM\n");
   EXPECT_EQ(Names(dir.path()), (std::vector<std::string>{"long.txt", "very-long.txt"}));
@@ -167,7 +183,7 @@ TEST(OutputSafety, AnInheritedIgnoredSigintStaysIgnored) {
   TempDir dir;
   dir.Write("long.txt", kLong);
   const Signalled s = RunAndSignal({"trace", "long.txt", "-o", "out.csv"}, dir.path(),
-                                   [&] { return HasTemporary(dir.path()); }, SIGINT,
+                                   [&](pid_t) { return HasTemporary(dir.path()); }, SIGINT,
                                    /*ignore_sigint=*/true);
   EXPECT_TRUE(s.ready) << "stopped by an ignored SIGINT";
   EXPECT_EQ(s.exit_code, 143) << s.err;  // the SIGTERM after it
