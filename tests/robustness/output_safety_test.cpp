@@ -30,21 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Names in `folder`, hidden ones included, sorted.
-std::vector<std::string> Names(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 // Runs a shell command line with $D the dogwalk binary, in `cwd`.
 RunResult Sh(const std::string& command, const fs::path& cwd) {
   return RunProgram("/bin/sh", {"-c", command},
@@ -54,9 +39,10 @@ RunResult Sh(const std::string& command, const fs::path& cwd) {
 
 const std::string kShort = "duration 2\n0 0\n1 1.5\n";
 // Long enough that trace and export are still writing when the signal comes
-// (80 MB of trace), and that loading kVeryLong takes seconds.
+// (80 MB of trace), and that loading kVeryLong takes seconds (it is the
+// longest script the 4 h bound allows; a longer one is refused at once).
 const std::string kLong = "duration 4000\n0 0.8\n100 3\n";
-const std::string kVeryLong = "duration 14000\n0 0.8\n100 3\n";  // just under the 4 h cap
+const std::string kVeryLong = "duration 14400\n0 0.8\n100 3\n";
 
 TEST(OutputSafety, AnExistingLinkIsReplacedNeverWrittenThrough) {
   TempDir dir;
@@ -100,7 +86,7 @@ TEST(OutputSafety, DevicesAndStandardOutputAreWrittenDirectly) {
   EXPECT_EQ(ReadAll(dir.path() / "from-fifo.csv"), trace);
 }
 
-// Starts dogwalk with `args` in `cwd`, waits until `ready` holds, sends
+// Starts dogwalk with `args` in `cwd`, waits until `ready(pid)` holds, sends
 // `sig`, and returns the exit code (128 + signal if killed) and stderr. With
 // `ignore_sigint` the child starts with SIGINT ignored, as a shell's
 // background job or nohup leaves it.
@@ -184,6 +170,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
   dir.Write("very-long.txt", kVeryLong);
   const Signalled early = RunAndSignal({"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
                                        [](pid_t pid) { return Catches(pid, SIGTERM); }, SIGTERM);
+  EXPECT_TRUE(early.ready) << "never installed its handlers";
   EXPECT_EQ(early.exit_code, 143);
   EXPECT_EQ(early.err, "dogwalk: interrupted by SIGTERM\n");
   EXPECT_EQ(Names(dir.path()), (std::vector<std::string>{"long.txt", "very-long.txt"}));
