@@ -153,8 +153,8 @@ TEST(AtomicFile, RefusesAnExistingFileUnlessTheRulesSayOverwrite) {
 }
 
 TEST(AtomicFile, AFileThatAppearsWhileWritingIsKeptUnlessOverwriting) {
-  TempFolder dir;
-  const std::string path = (dir.path / "t.csv").string();
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "t.csv").string();
   EXPECT_EQ(MessageOf([&] {
               AtomicFile file(path, OutputRules{});
               file.Append(std::vector<uint8_t>(3, 'x'));
@@ -163,7 +163,7 @@ TEST(AtomicFile, AFileThatAppearsWhileWritingIsKeptUnlessOverwriting) {
             }),
             path + " already exists; pass --overwrite to replace it");
   EXPECT_EQ(Read(path).size(), 16u);
-  EXPECT_EQ(dir.Entries(), 1);  // and no temporary
+  EXPECT_EQ(Entries(dir), 1);  // and no temporary
 }
 
 TEST(AtomicFile, ReplacesALinkInsteadOfWritingThroughIt) {
