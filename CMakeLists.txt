@@ -173,6 +173,10 @@ if(DOGWALK_BUILD_TESTS)
     DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
   add_dependencies(dogwalk_tests dogwalk)
   gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # No stage includes a header of a later one (README.md, "Layout").
+  add_test(NAME layering
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                   ${PROJECT_SOURCE_DIR}/tests/layering_test.cmake)
   # The installed binary, relocated, with the source and build trees hidden
   # (tests/install/). Exit 77: the .deb tools are missing.
   add_test(NAME install.prefix

@@ -14,6 +14,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/render/raster.h"
+#include "dogwalk/script/script.h"  // kMinFps, kMaxFps
 
 namespace dogwalk {
 namespace {

@@ -1,25 +1,14 @@
 // Gait engine output types: which gait the dog is in and where each leg is in
 // its cycle, at any time. The engine itself (GaitTimeline) lives in
-// gait/gait_timeline.h; these types are what later stages consume.
+// gait/gait_timeline.h; these types are what later stages consume. Gait and
+// Leg themselves are vocabulary (common/vocabulary.h).
 #pragma once
 
 #include <array>
-#include <string_view>
+
+#include "dogwalk/common/vocabulary.h"
 
 namespace dogwalk {
-
-enum class Gait { kStand, kWalk, kTrot, kGallop };
-inline constexpr int kGaitCount = 4;
-
-// Legs in the order used everywhere (trace columns, arrays): left fore, right
-// fore, left hind, right hind.
-enum class Leg { kLF, kRF, kLH, kRH };
-inline constexpr int kLegCount = 4;
-
-std::string_view GaitName(Gait gait);  // "stand", "walk", "trot", "gallop"
-std::string_view LegName(Leg leg);     // "LF", "RF", "LH", "RH"
-inline bool IsFore(Leg leg) { return leg == Leg::kLF || leg == Leg::kRF; }
-inline bool IsLeft(Leg leg) { return leg == Leg::kLF || leg == Leg::kLH; }
 
 struct LegState {
   double phase = 0;       // 0..1 in the leg's current cycle; 0 at lift-off (swing start)

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "dogwalk/script/script.h"  // ImageFormat
+#include "dogwalk/common/vocabulary.h"  // ImageFormat
 
 namespace dogwalk {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/vocabulary.h"
 #include "dogwalk/render/image.h"
-#include "dogwalk/script/script.h"
 
 namespace dogwalk {
 

@@ -7,8 +7,8 @@
 #pragma once
 
 #include "dogwalk/common/vec3.h"
+#include "dogwalk/common/vocabulary.h"
 #include "dogwalk/render/raster.h"
-#include "dogwalk/script/script.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/vocabulary.h"  // CameraKind, ImageFormat
 
 namespace dogwalk {
 
@@ -32,9 +33,6 @@ struct SpeedKey {
   TextPos at;            // where the key was written (its time)
   TextPos speed_at{};    // where its speed was written
 };
-
-enum class CameraKind { kFollow, kFixed, kThreeQuarter };
-enum class ImageFormat { kPng, kExr };
 
 // A setting that was written in the script, with where it was written.
 template <typename T>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dogwalk/common/diagnostic.h"
-#include "dogwalk/gait/gait.h"
+#include "dogwalk/common/vocabulary.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {

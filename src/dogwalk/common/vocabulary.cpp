@@ -1,4 +1,4 @@
-#include "dogwalk/gait/gait.h"
+#include "dogwalk/common/vocabulary.h"
 
 namespace dogwalk {
 

@@ -1,0 +1,30 @@
+// Vocabulary shared by several stages of the pipeline: legs, gaits, camera
+// kinds and image formats. Depends on nothing, so any stage may use it without
+// including a later one (the layering test, tests/layering_test.cmake).
+#pragma once
+
+#include <string_view>
+
+namespace dogwalk {
+
+// The gaits the dog moves in, slowest first (the gait choice steps through
+// them in this order).
+enum class Gait { kStand, kWalk, kTrot, kGallop };
+inline constexpr int kGaitCount = 4;
+
+// Legs in the order used everywhere (trace columns, arrays): left fore, right
+// fore, left hind, right hind.
+enum class Leg { kLF, kRF, kLH, kRH };
+inline constexpr int kLegCount = 4;
+
+std::string_view GaitName(Gait gait);  // "stand", "walk", "trot", "gallop"
+std::string_view LegName(Leg leg);     // "LF", "RF", "LH", "RH"
+inline bool IsFore(Leg leg) { return leg == Leg::kLF || leg == Leg::kRF; }
+inline bool IsLeft(Leg leg) { return leg == Leg::kLF || leg == Leg::kLH; }
+
+// How the camera frames the dog (docs/render.md, "Cameras").
+enum class CameraKind { kFollow, kFixed, kThreeQuarter };
+// The format frames are written in.
+enum class ImageFormat { kPng, kExr };
+
+}  // namespace dogwalk
