@@ -149,7 +149,7 @@ int Run(int argc, char** argv) {
     script.height = {h, {}, true};
   }
   const Animation animation = Animation::Load(std::move(script));
-  const AnimationSource source(animation);
+  const FrameSource& source = animation;
   const int width_px = animation.script().width.value, height_px = animation.script().height.value;
   std::vector<long long> frames;
   const std::string selection = flags.GetOr("frames", "");

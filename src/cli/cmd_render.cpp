@@ -115,7 +115,6 @@ int RunRender(const RenderArgs& args) {
   if (args.fps) script.fps = {settings.fps, {}, true};
 
   const Animation animation = Animation::Load(std::move(script));
-  const AnimationSource source(animation);
   RenderJobOptions job;
   if (args.frames) {
     job.frames = ParseFrameSelection(*args.frames, animation.FrameCount());
@@ -151,7 +150,7 @@ int RunRender(const RenderArgs& args) {
   if (!args.quiet) {
     on_progress = [&progress](long long done, long long total) { progress.Update(done, total); };
   }
-  const RenderJobResult result = RunRenderJob(source, job, on_progress);
+  const RenderJobResult result = RunRenderJob(animation, job, on_progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.cancelled) {

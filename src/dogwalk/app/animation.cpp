@@ -4,12 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "dogwalk/app/animation_impl.h"
 #include "dogwalk/app/data_dir.h"
 #include "dogwalk/dog/dog_file.h"
-#include "dogwalk/gait/gait_timeline.h"
-#include "dogwalk/motion/dog_model.h"
-#include "dogwalk/script/speed_curve.h"
+#include "dogwalk/gait/gait_params.h"
 
 namespace dogwalk {
 
@@ -80,23 +77,9 @@ Animation Animation::Load(Script script) {
     }
   }
   errors.ThrowIfAny();
-  auto impl = std::make_unique<Impl>(std::move(script), gait, std::move(body));
-  impl->dog_path = dog_path;
-  impl->inputs = {impl->script.path, dog_path, LegCyclesPath(dog)};
-  return Animation(std::move(impl));
+  GaitTimeline timeline(gait, SpeedCurve(script.keys), script.DurationS());
+  std::vector<std::string> inputs = {script.path, dog_path, LegCyclesPath(dog)};
+  return Animation(std::move(script), std::move(inputs), std::move(timeline), std::move(body));
 }
-
-Animation::Animation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Animation::~Animation() = default;
-Animation::Animation(Animation&&) noexcept = default;
-Animation& Animation::operator=(Animation&&) noexcept = default;
-
-const Script& Animation::script() const { return impl_->script; }
-const std::vector<std::string>& Animation::InputPaths() const { return impl_->inputs; }
-long long Animation::FrameCount() const { return impl_->script.FrameCount(); }
-double Animation::FrameTimeS(long long frame) const { return impl_->script.FrameTimeS(frame); }
-GaitSample Animation::GaitAt(long long frame) const { return impl_->timeline.At(FrameTimeS(frame)); }
-const GaitTimeline& Animation::timeline() const { return impl_->timeline; }
-const SpeedCurve& Animation::speed() const { return impl_->speed; }
 
 }  // namespace dogwalk

@@ -1,53 +1,61 @@
 // The whole evaluated animation of one script: the script, the dog (gait
-// parameters, skeleton, motion model) and the gait timeline, with per-frame
-// queries. Immutable once loaded, so frames can be evaluated on any thread in
-// any order and give the same result.
+// parameters and body model) and the gait timeline, with per-frame queries.
+// Immutable once loaded, so frames can be evaluated on any thread in any order
+// and give the same result. It is the renderer's FrameSource (render_job.h).
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "dogwalk/app/render_job.h"
 #include "dogwalk/gait/gait.h"
+#include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/script.h"
+#include "dogwalk/script/speed_curve.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {
 
-class GaitTimeline;
-class SpeedCurve;
-class DogModel;
-
-class Animation {
+class Animation final : public FrameSource {
  public:
-  // Loads the dog definition the script names (default: DefaultDogPath()), checks the script against the dog (top
-  // speed) and builds the gait timeline. Throws InputError.
+  // Loads the dog definition the script names (default: DefaultDogPath()),
+  // checks the script against the dog (top speed) and builds the gait
+  // timeline. Throws InputError.
   static Animation Load(Script script);
-  ~Animation();
-  Animation(Animation&&) noexcept;
-  Animation& operator=(Animation&&) noexcept;
 
-  const Script& script() const;
+  const Script& script() const { return script_; }
   // Every file the animation was read from (script, dog definition, leg
   // cycles): outputs never write over them (common/atomic_file.h).
-  const std::vector<std::string>& InputPaths() const;
-  long long FrameCount() const;          // script().FrameCount()
-  double FrameTimeS(long long frame) const;  // frame / fps
-
-  GaitSample GaitAt(long long frame) const;
-  const GaitTimeline& timeline() const;
-  const SpeedCurve& speed() const;
-
-  // Posed skeleton at a frame (world metres).
-  const Skeleton& skeleton() const;
-  Pose PoseAt(long long frame) const;
+  const std::vector<std::string>& InputPaths() const { return inputs_; }
+  double FrameTimeS(long long frame) const { return script_.FrameTimeS(frame); }  // frame / fps
+  const GaitTimeline& timeline() const { return timeline_; }
+  const SpeedCurve& speed() const { return timeline_.speed(); }
   // The body model (skeleton, curves, body motion) for channel-level output (BVH).
-  const DogModel& body() const;
+  const DogModel& body() const { return body_; }
+
+  // FrameSource: what the renderer (and the trace) read per frame.
+  long long FrameCount() const override { return script_.FrameCount(); }
+  double Fps() const override { return script_.fps.value; }
+  const Skeleton& skeleton() const override { return body_.skeleton(); }
+  // Posed skeleton at a frame (world metres).
+  Pose PoseAt(long long frame) const override {
+    return body_.PoseAt(timeline_, speed(), FrameTimeS(frame));
+  }
+  GaitSample GaitAt(long long frame) const override { return timeline_.At(FrameTimeS(frame)); }
+  double TravelM(long long frame) const override { return speed().DistanceAt(FrameTimeS(frame)); }
 
  private:
-  struct Impl;
-  explicit Animation(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  Animation(Script script, std::vector<std::string> inputs, GaitTimeline timeline, DogModel body)
+      : script_(std::move(script)),
+        inputs_(std::move(inputs)),
+        timeline_(std::move(timeline)),
+        body_(std::move(body)) {}
+
+  Script script_;
+  std::vector<std::string> inputs_;  // script, dog definition, leg cycles
+  GaitTimeline timeline_;            // holds the dog's GaitParams and the speed curve
+  DogModel body_;
 };
 
 // Path of the default dog definition, scenes/dogs/default.dog in the data

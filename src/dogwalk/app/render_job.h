@@ -18,9 +18,8 @@
 
 namespace dogwalk {
 
-class Animation;
-
-// What the renderer needs per frame. Implementations are immutable and safe to
+// What the renderer needs per frame: an Animation (app/animation.h), or a
+// stick figure in the tests. Implementations are immutable and safe to
 // call from several threads at once.
 class FrameSource {
  public:
@@ -33,21 +32,6 @@ class FrameSource {
   // Distance travelled along x at a frame, metres; the cameras track it (it is
   // smoother than any joint, which surges and bobs within a stride).
   virtual double TravelM(long long frame) const = 0;
-};
-
-// Adapts an Animation (which must outlive it).
-class AnimationSource final : public FrameSource {
- public:
-  explicit AnimationSource(const Animation& animation) : animation_(animation) {}
-  long long FrameCount() const override;
-  double Fps() const override;
-  const Skeleton& skeleton() const override;
-  Pose PoseAt(long long frame) const override;
-  GaitSample GaitAt(long long frame) const override;
-  double TravelM(long long frame) const override;
-
- private:
-  const Animation& animation_;
 };
 
 // What to do with a file already at a selected frame's path. Whatever the
