@@ -10,13 +10,14 @@
 #include "dogwalk/app/animation.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
 namespace {
 
 const GaitParams& Params() {
-  static const GaitParams params = LoadGaitParams(DefaultDogPath());
+  static const GaitParams params = LoadDog(DefaultDogPath()).gait;
   return params;
 }
 

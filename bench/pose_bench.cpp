@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "dogwalk/app/animation.h"
-#include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog.h"
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/speed_curve.h"
 
@@ -30,11 +30,9 @@ struct Setup {
                     {15, 0, Segment::kLinear, {}}}};
   GaitTimeline* timeline = nullptr;
   Setup() {
-    const DogFile file = DogFile::Load(DefaultDogPath());
-    DiagnosticList errors;
-    gait = LoadGaitParams(file, errors);
-    model = DogModel::Load(file, errors);
-    errors.ThrowIfAny();
+    const Dog dog = LoadDog(DefaultDogPath());
+    gait = dog.gait;
+    model = dog.body;
     timeline = new GaitTimeline(gait, speed, 16.0);
   }
 };

@@ -6,6 +6,11 @@
 # The stages in order. A file in src/dogwalk/<stage>/ may include headers of
 # its own stage and of earlier ones only; src/cli/ comes after every stage.
 set(STAGES common script dog gait skeleton motion render output app cli)
+# Headers only their own stage (and the app, which reports a dog that cannot
+# be read at the script's `dog` line) may include: the dog file's tokens are
+# read by the loader alone; later stages see its plain RawDog.
+set(PRIVATE_HEADERS "dog/dog_file.h:dog app")
+
 if(NOT SOURCE_DIR)
   get_filename_component(SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 endif()
@@ -45,6 +50,18 @@ foreach(rel IN LISTS files)
     elseif(dep_rank GREATER rank)
       string(APPEND problems "src/${rel}:${line_no}: stage '${stage}' includes dogwalk/${header} of the later stage '${dep}'\n")
     endif()
+    foreach(rule IN LISTS PRIVATE_HEADERS)
+      string(REPLACE ":" ";" parts "${rule}")
+      list(GET parts 0 private_header)
+      list(GET parts 1 allowed)
+      string(REPLACE " " ";" allowed "${allowed}")
+      if(header STREQUAL private_header)
+        list(FIND allowed "${stage}" ok)
+        if(ok EQUAL -1)
+          string(APPEND problems "src/${rel}:${line_no}: stage '${stage}' includes dogwalk/${header}, which only the stages ${allowed} may include\n")
+        endif()
+      endif()
+    endforeach()
   endforeach()
 endforeach()
 

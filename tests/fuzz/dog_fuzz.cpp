@@ -1,5 +1,5 @@
-// libFuzzer target: the whole dog-definition loader (the tokenizer, the gait
-// stage's LoadGaitParams, the body's DogModel::Load, CheckAllRead) must reject
+// libFuzzer target: the whole dog-definition loader (the tokenizer, the one
+// loader ReadRawDog, Validate, BuildDog) must reject
 // or accept any bytes without crashing. A definition it accepts must then drive
 // a short animation (gait timeline from standing to its top speed and back,
 // posed at a few frames) without tripping a check or a sanitizer: accepting a
@@ -13,9 +13,10 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/dog/dog_loader.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
-#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/motion/dog.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace {
@@ -47,11 +48,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     dogwalk::CheckIsText(text, kPath);
     const dogwalk::DogFile file = dogwalk::DogFile::Parse(text, kPath);
     dogwalk::DiagnosticList errors;
-    const dogwalk::GaitParams gait = dogwalk::LoadGaitParams(file, errors);
-    const dogwalk::DogModel body = dogwalk::DogModel::Load(file, errors);
-    file.CheckAllRead(errors);
+    const dogwalk::RawDog raw = dogwalk::ReadRawDog(file, errors);
     errors.ThrowIfAny();
-    Animate(gait, body);
+    dogwalk::Validate(raw, errors);
+    errors.ThrowIfAny();
+    const dogwalk::Dog dog = dogwalk::BuildDog(raw);
+    Animate(dog.gait, dog.body);
   } catch (const dogwalk::InputError& e) {
     if (e.diagnostics().empty()) __builtin_trap();
   }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/dog/dog_loader.h"
 #include "gait/gait_test_util.h"
 
 namespace dogwalk {
@@ -119,7 +120,7 @@ const char* const kGoodDog =
     "speed_band_mps 2.6 9.0\n"               // 20
     "lift_off_phase 0 0.21 0.82 0.68\n"      // 21
     "[gait choice]\n"                        // 22
-    "hip_height_m 0.36\n"                    // 23
+    "steady_travel_fraction 0.9\n"          // 23
     "walk_to_trot_froude 0.55\n"             // 24
     "trot_to_walk_froude 0.40\n"             // 25
     "trot_to_gallop_froude 2.5\n"            // 26
@@ -128,7 +129,7 @@ const char* const kGoodDog =
     "stop_speed_mps 0.05\n"                  // 29
     "top_speed_mps 9.0\n"                    // 30
     "min_stance_s 0.04\n"                    // 31
-    "max_stance_travel_m 0.52 0.59\n";       // 32
+    "travel_height_fraction 0.9\n";         // 32
 
 // Loads kGoodDog with line `line` (1-based) replaced; returns every message.
 std::string LoadErrors(int line, const std::string& replacement) {
@@ -143,8 +144,8 @@ std::string LoadErrors(int line, const std::string& replacement) {
   }
   const DogFile dog = DogFile::Parse(text, "t.dog");
   DiagnosticList errors;
-  LoadGaitParams(dog, errors);
-  dog.CheckAllRead(errors);
+  const RawDog raw = ReadRawDog(dog, errors, kGaitSections);
+  if (errors.empty()) ValidateGait(raw, errors);
   std::string out;
   for (const Diagnostic& d : errors.items()) out += d.Format() + "\n";
   return out;

@@ -9,6 +9,7 @@
 #include "dogwalk/app/animation.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk::testing {
@@ -16,7 +17,7 @@ namespace dogwalk::testing {
 inline constexpr Leg kLegs[] = {Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
 inline const GaitParams& DefaultParams() {
-  static const GaitParams params = LoadGaitParams(DefaultDogPath());
+  static const GaitParams params = LoadDog(DefaultDogPath()).gait;
   return params;
 }
 

@@ -2,7 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "dogwalk/dog/dog_file.h"
-#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/dog/dog_loader.h"
+#include "dogwalk/skeleton/dog_skeleton.h"
 
 namespace dogwalk {
 namespace {
@@ -10,8 +11,8 @@ namespace {
 std::vector<std::string> LoadErrors(const std::string& text) {
   const DogFile file = DogFile::Parse(text, "scenes/dogs/x.dog");
   DiagnosticList errors;
-  (void)DogModel::Load(file, errors);
-  file.CheckAllRead(errors);
+  const RawDog raw = ReadRawDog(file, errors, kSkeletonSection | kBodySections | kCurvesSection);
+  ValidateSkeleton(raw.skeleton, raw.source, errors);  // adds nothing after errors
   std::vector<std::string> out;
   for (const Diagnostic& d : errors.items()) out.push_back(d.Format());
   return out;

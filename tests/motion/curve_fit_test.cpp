@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "dogwalk/dog/dog_file.h"
+#include "dogwalk/dog/dog_loader.h"
 #include "dogwalk/motion/leg_curves.h"
 
 namespace dogwalk {
@@ -73,8 +74,7 @@ TEST(CurveFitTest, PinnedQuinticHitsItsEndsAndReproducesAQuintic) {
 TEST(LegCurvesTest, FittedCurvesPassTheSamplesAndJoinSwingToStanceSmoothly) {
   DiagnosticList errors;
   const DogFile file = DogFile::Load("scenes/dogs/leg-cycles.txt");
-  const RawLegCycles raw = ReadLegCycles(file, errors);
-  file.CheckAllRead(errors);
+  const RawLegCycles raw = ReadLegCycles(file, errors);  // and reports unknown keys
   ASSERT_TRUE(errors.empty()) << errors.items().front().Format();
   const LegCurves curves = LegCurves::Fit(raw, {});
   constexpr double kDeg = std::numbers::pi / 180;

@@ -9,23 +9,21 @@
 #include <vector>
 
 #include "dogwalk/app/animation.h"
-#include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/gait/gait_timeline.h"
+#include "dogwalk/motion/dog.h"
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk::testing {
 
 struct DefaultDog {
-  DogFile file = DogFile::Load(DefaultDogPath());
   GaitParams gait;
   DogModel model;
   DefaultDog() {
-    DiagnosticList errors;
-    gait = LoadGaitParams(file, errors);
-    model = DogModel::Load(file, errors);
-    errors.ThrowIfAny();
+    const Dog dog = LoadDog(DefaultDogPath());
+    gait = dog.gait;
+    model = dog.body;
   }
 };
 

@@ -118,10 +118,7 @@ const DogEntry* DogFile::Find(const std::string& section, const std::string& key
   const Section* s = FindSection(section);
   if (s == nullptr) return nullptr;
   for (const DogEntry& e : s->entries) {
-    if (e.key == key) {
-      e.read = true;
-      return &e;
-    }
+    if (e.key == key) return &e;
   }
   return nullptr;
 }
@@ -162,12 +159,8 @@ double DogFile::Number(const std::string& section, const std::string& key, doubl
 
 double DogFile::NumberOr(const std::string& section, const std::string& key, double fallback,
                          double min, double max, DiagnosticList& errors) const {
-  const Section* s = FindSection(section);
-  if (s == nullptr) return fallback;
-  for (const DogEntry& e : s->entries) {
-    if (e.key == key) return Number(section, key, min, max, errors);
-  }
-  return fallback;
+  if (Find(section, key) == nullptr) return fallback;
+  return Number(section, key, min, max, errors);
 }
 
 std::string DogFile::Word(const std::string& section, const std::string& key,
@@ -201,17 +194,6 @@ const std::vector<DogEntry>& DogFile::Entries(const std::string& section) const 
 FileLoc DogFile::SectionLoc(const std::string& section) const {
   const Section* s = FindSection(section);
   return s == nullptr ? FileLoc{path_, 0, 0} : s->loc;
-}
-
-void DogFile::CheckAllRead(DiagnosticList& errors) const {
-  for (const Section& s : sections_) {
-    for (const DogEntry& e : s.entries) {
-      if (!e.read) {
-        errors.Add(e.loc, fmt::format("unknown key '{}' in section '[{}]'", Quoted(e.key),
-                                          Quoted(s.name)));
-      }
-    }
-  }
 }
 
 }  // namespace dogwalk

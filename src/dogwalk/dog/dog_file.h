@@ -1,8 +1,8 @@
 // The dog definition file (scenes/dogs/*.dog, documented in docs/dog-format.md):
 // `[section]` headers and `key value value ...` lines, '#' comments.
-// This module only tokenizes and gives typed, position-aware access; each
-// stage (gait, skeleton, motion) reads its own sections. Keys nobody read are
-// reported by CheckAllRead(), so a typo in a key is an error, not ignored.
+// This module only tokenizes and gives typed, position-aware access; the one
+// loader (dog/dog_loader.h) reads every section into a plain RawDog, and no
+// later stage sees this file's tokens.
 #pragma once
 
 #include <map>
@@ -24,7 +24,6 @@ struct DogEntry {
   std::string key;
   FileLoc loc;                  // of the key
   std::vector<DogToken> values;
-  mutable bool read = false;
 };
 
 class DogFile {
@@ -39,7 +38,7 @@ class DogFile {
   std::string Folder() const;
 
   bool HasSection(const std::string& section) const;
-  // nullptr when absent. Marks the entry as read.
+  // nullptr when absent.
   const DogEntry* Find(const std::string& section, const std::string& key) const;
 
   // Typed getters: on a problem they add a diagnostic to `errors` and return
@@ -55,14 +54,11 @@ class DogFile {
   double NumberOr(const std::string& section, const std::string& key, double fallback,
                   double min, double max, DiagnosticList& errors) const;
 
-  // Sections whose name starts with `prefix` (e.g. "curve "), in file order.
+  // Sections whose name starts with `prefix` (e.g. "curve "; "" for all), in file order.
   std::vector<std::string> SectionsWithPrefix(const std::string& prefix) const;
-  // Entries of a section in file order (marks nothing as read).
+  // Entries of a section in file order.
   const std::vector<DogEntry>& Entries(const std::string& section) const;
   FileLoc SectionLoc(const std::string& section) const;
-
-  // Adds "unknown key" for every entry no getter asked for.
-  void CheckAllRead(DiagnosticList& errors) const;
 
  private:
   struct Section {

@@ -3,65 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "dogwalk/dog/dog_file.h"
-
 namespace dogwalk {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr Gait kMovingGaits[] = {Gait::kWalk, Gait::kTrot, Gait::kGallop};
+constexpr Gait kMovingGaitList[] = {Gait::kWalk, Gait::kTrot, Gait::kGallop};
 // Step of the scan for when a stopping dog's body comes to rest, s.
 constexpr double kRestScanS = 0.01;
-// Fraction of the stance-travel cap a steady stance may use.
-constexpr double kSteadyTravelFraction = 0.9;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 std::string SectionOf(Gait gait) { return fmt::format("gait {}", GaitName(gait)); }
-
-// Where a key was written, or the section header when it is missing.
-FileLoc LocOf(const DogFile& dog, const std::string& section, const std::string& key) {
-  const DogEntry* e = dog.Find(section, key);
-  return e != nullptr ? e->loc : dog.SectionLoc(section);
-}
-
-GaitTiming LoadTiming(const DogFile& dog, Gait gait, DiagnosticList& errors) {
-  const std::string s = SectionOf(gait);
-  GaitTiming t;
-  t.swing_s = dog.Number(s, "swing_s", 0.01, 5.0, errors);
-  t.stance_ref_s = dog.Number(s, "stance_s", 0.01, 20.0, errors);
-  t.reference_speed_mps = dog.Number(s, "reference_speed_mps", 0.01, 100.0, errors);
-  t.stance_speed_exponent = dog.Number(s, "stance_speed_exponent", 0.0, 2.0, errors);
-  const std::vector<double> band = dog.Numbers(s, "speed_band_mps", 2, 0.0, 100.0, errors);
-  t.band_min_mps = band[0];
-  t.band_max_mps = band[1];
-  const std::vector<double> phases =
-      dog.Numbers(s, "lift_off_phase", kLegCount, 0.0, 0.999999, errors);
-  std::copy(phases.begin(), phases.end(), t.lift_off_phase.begin());
-
-  const DogEntry* band_entry = dog.Find(s, "speed_band_mps");
-  if (band_entry != nullptr && band_entry->values.size() == 2 && t.band_min_mps > 0 &&
-      t.band_max_mps <= t.band_min_mps) {
-    errors.Add(band_entry->values[1].loc,
-               fmt::format("the {} speed band must end above where it starts ({} m/s), got {}",
-                           GaitName(gait), t.band_min_mps, t.band_max_mps));
-  }
-  if (band_entry != nullptr && t.band_min_mps <= 0 && band_entry->values.size() == 2) {
-    errors.Add(band_entry->values[0].loc,
-               fmt::format("the {} speed band must start above 0 m/s (the stand covers 0)",
-                           GaitName(gait)));
-  }
-  const DogEntry* phase_entry = dog.Find(s, "lift_off_phase");
-  if (phase_entry != nullptr && phase_entry->values.size() == kLegCount &&
-      t.lift_off_phase[0] != 0.0) {
-    errors.Add(phase_entry->values[0].loc,
-               "lift_off_phase is relative to LF, so its first value (LF) must be 0");
-  }
-  return t;
-}
 
 }  // namespace
 
@@ -104,7 +61,7 @@ Gait GaitParams::Choose(Gait current, double speed_mps) const {
 
 double GaitParams::TransitionBoundS(Gait to) const {
   double longest_swing_s = 0;
-  for (Gait g : kMovingGaits) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
+  for (Gait g : kMovingGaitList) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
   if (to == Gait::kStand) return kInf;  // see StopBoundS
   // Every leg's entry lift-off is its first new-gait crossing at most 1.5
   // cycles ahead, pushed by at most one cycle when that crossing comes before
@@ -127,7 +84,7 @@ double GaitParams::RestS(const SpeedCurve& speed, double t0_s) const {
 
 double GaitParams::StopBoundS(const SpeedCurve& speed, double t0_s) const {
   double longest_swing_s = 0;
-  for (Gait g : kMovingGaits) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
+  for (Gait g : kMovingGaitList) longest_swing_s = std::max(longest_swing_s, (*this)[g].swing_s);
   const double cap_m = std::min(max_stance_travel_m[0], max_stance_travel_m[1]);
   const double rest_s = RestS(speed, t0_s);
   const double rest_m = speed.DistanceAt(rest_s);
@@ -166,54 +123,90 @@ int MinPawsDown(const std::array<double, kLegCount>& lift_off_phase, double duty
   return fewest;
 }
 
-GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
+std::array<double, 2> StanceTravelCapM(const RawDog& raw) {
+  std::array<double, 2> cap_m{};
+  for (int side = 0; side < 2; ++side) {
+    const std::array<double, 3>& bones = raw.skeleton.leg_m[side];
+    double length_m = 0, height_m = 0;
+    for (int k = 0; k < 3; ++k) {
+      length_m += bones[k];
+      height_m += bones[k] * std::cos(raw.body.stand_deg[side][k] * kDegToRad);
+    }
+    const double reach_m = kLegReachFraction * length_m;
+    const double low_m = raw.gait.travel_height_fraction * height_m;
+    const double travel_m = 2 * std::sqrt(std::max(0.0, reach_m * reach_m - low_m * low_m));
+    cap_m[side] = std::floor(travel_m * 100) / 100;
+  }
+  return cap_m;
+}
+
+GaitParams BuildGaitParams(const RawDog& raw) {
+  const RawGait& r = raw.gait;
   GaitParams p;
-  for (Gait g : kMovingGaits) {
-    const std::string s = SectionOf(g);
-    if (!dog.HasSection(s)) {
-      errors.Add({dog.path(), 0, 0}, fmt::format("the dog definition needs a '[{}]' section", s));
-      continue;
-    }
-    p.timing[static_cast<int>(g)] = LoadTiming(dog, g, errors);
+  for (Gait g : kMovingGaitList) {
+    static_cast<RawGaitTiming&>(p.timing[static_cast<int>(g)]) = r.timing[static_cast<int>(g)];
   }
-  for (const std::string& s : dog.SectionsWithPrefix("gait ")) {
-    if (s != "gait walk" && s != "gait trot" && s != "gait gallop" && s != "gait choice") {
-      errors.Add(dog.SectionLoc(s),
-                 fmt::format("unknown section '[{}]', expected '[gait walk]', '[gait trot]', "
-                             "'[gait gallop]' or '[gait choice]'", s));
-    }
-  }
-  const std::string c = "gait choice";
-  if (!dog.HasSection(c)) {
-    errors.Add({dog.path(), 0, 0}, "the dog definition needs a '[gait choice]' section");
-    return p;
-  }
-  p.hip_height_m = dog.Number(c, "hip_height_m", 0.05, 5.0, errors);
-  p.walk_to_trot_froude = dog.Number(c, "walk_to_trot_froude", 0.01, 100.0, errors);
-  p.trot_to_walk_froude = dog.Number(c, "trot_to_walk_froude", 0.01, 100.0, errors);
-  p.trot_to_gallop_froude = dog.Number(c, "trot_to_gallop_froude", 0.01, 100.0, errors);
-  p.gallop_to_trot_froude = dog.Number(c, "gallop_to_trot_froude", 0.01, 100.0, errors);
-  p.start_speed_mps = dog.Number(c, "start_speed_mps", 0.001, 10.0, errors);
-  p.stop_speed_mps = dog.Number(c, "stop_speed_mps", 0.0, 10.0, errors);
-  p.top_speed_mps = dog.Number(c, "top_speed_mps", 0.1, 100.0, errors);
-  p.top_speed_loc = LocOf(dog, c, "top_speed_mps");
-  p.min_stance_s = dog.Number(c, "min_stance_s", 0.001, 1.0, errors);
-  const std::vector<double> travel = dog.Numbers(c, "max_stance_travel_m", 2, 0.01, 5.0, errors);
-  p.max_stance_travel_m = {travel[0], travel[1]};
-  if (!errors.empty()) return p;  // the checks below need every value
+  static_cast<RawGaitChoice&>(p) = r.choice;
+  p.hip_height_m = raw.skeleton.hip_height_m;
+  p.top_speed_loc = raw.source.KeyLoc("gait choice", "top_speed_mps");
+  p.max_stance_travel_m = StanceTravelCapM(raw);
   // Every leg shares a gait's stance, so the shorter travel (fore or hind)
   // caps it, less a margin that leaves a leg room to catch up with its gait
   // after an extra step (docs/gait.md, "Stance travel").
-  for (Gait g : kMovingGaits) {
+  for (Gait g : kMovingGaitList) {
     p.timing[static_cast<int>(g)].max_stance_travel_m =
-        kSteadyTravelFraction * std::min(p.max_stance_travel_m[0], p.max_stance_travel_m[1]);
+        r.steady_travel_fraction * std::min(p.max_stance_travel_m[0], p.max_stance_travel_m[1]);
   }
+  return p;
+}
+
+void ValidateGaitSections(const RawDog& raw, DiagnosticList& errors) {
+  const DogSourceMap& src = raw.source;
+  for (Gait gait : kMovingGaitList) {
+    const std::string s = SectionOf(gait);
+    const RawGaitTiming& t = raw.gait.timing[static_cast<int>(gait)];
+    const DogSourceMap::Key* band_entry = src.Find(s, "speed_band_mps");
+    if (band_entry != nullptr && band_entry->values.size() == 2 && t.band_min_mps > 0 &&
+        t.band_max_mps <= t.band_min_mps) {
+      errors.Add(band_entry->values[1],
+                 fmt::format("the {} speed band must end above where it starts ({} m/s), got {}",
+                             GaitName(gait), t.band_min_mps, t.band_max_mps));
+    }
+    if (band_entry != nullptr && t.band_min_mps <= 0 && band_entry->values.size() == 2) {
+      errors.Add(band_entry->values[0],
+                 fmt::format("the {} speed band must start above 0 m/s (the stand covers 0)",
+                             GaitName(gait)));
+    }
+    const DogSourceMap::Key* phase_entry = src.Find(s, "lift_off_phase");
+    if (phase_entry != nullptr && phase_entry->values.size() == kLegCount &&
+        t.lift_off_phase[0] != 0.0) {
+      errors.Add(phase_entry->values[0],
+                 "lift_off_phase is relative to LF, so its first value (LF) must be 0");
+    }
+  }
+}
+
+void ValidateGaitChoice(const RawDog& raw, DiagnosticList& errors) {
+  const DogSourceMap& src = raw.source;
+  const std::string c = "gait choice";
+  const GaitParams p = BuildGaitParams(raw);
+  for (int side = 0; side < 2; ++side) {
+    if (p.max_stance_travel_m[side] < 0.01) {
+      errors.Add(src.KeyLoc(c, "travel_height_fraction"),
+                 fmt::format("a planted {} leg can sweep only {:.3f} m with its joint at "
+                             "travel_height_fraction ({}) of its standing height, expected at "
+                             "least 0.01 m (a lower fraction, or longer legs)",
+                             side == 0 ? "fore" : "hind", p.max_stance_travel_m[side],
+                             raw.gait.travel_height_fraction));
+    }
+  }
+  if (!errors.empty()) return;  // the checks below need every value
 
   // Thresholds: ordered, with hysteresis (down strictly below up).
   auto order = [&](const std::string& low_key, double low, const std::string& high_key,
                    double high) {
     if (low >= high) {
-      errors.Add(LocOf(dog, c, low_key),
+      errors.Add(src.KeyLoc(c, low_key),
                  fmt::format("'{}' ({}) must be below '{}' ({}), so the gait choice has "
                              "hysteresis and cannot chatter", low_key, low, high_key, high));
     }
@@ -224,7 +217,7 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
         p.trot_to_gallop_froude);
   order("walk_to_trot_froude", p.walk_to_trot_froude, "gallop_to_trot_froude",
         p.gallop_to_trot_froude);
-  if (!errors.empty()) return p;
+  if (!errors.empty()) return;
 
   // Each gait is used from its down threshold to its up threshold; its band
   // must cover that, and a band may overlap only its neighbours.
@@ -235,7 +228,7 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
     const std::string s = SectionOf(g);
     const double used_min = std::max(p.DownSpeedMps(g), 0.0);
     const double used_max = g == Gait::kGallop ? p.top_speed_mps : p.UpSpeedMps(g);
-    const FileLoc band_loc = LocOf(dog, s, "speed_band_mps");
+    const FileLoc band_loc = src.KeyLoc(s, "speed_band_mps");
     if (t.band_min_mps > used_min || t.band_max_mps < used_max) {
       errors.Add(band_loc,
                  fmt::format("the {} speed band {}..{} m/s must cover {:.3f}..{:.3f} m/s, where "
@@ -255,30 +248,30 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
                                        GaitName(g), GaitName(gaits[i + 1])));
     }
     if (t.reference_speed_mps < t.band_min_mps || t.reference_speed_mps > t.band_max_mps) {
-      errors.Add(LocOf(dog, s, "reference_speed_mps"),
+      errors.Add(src.KeyLoc(s, "reference_speed_mps"),
                  fmt::format("reference_speed_mps {} is outside the {} speed band {}..{} m/s",
                              t.reference_speed_mps, GaitName(g), t.band_min_mps, t.band_max_mps));
     }
   }
-  if (!errors.empty()) return p;
+  if (!errors.empty()) return;
 
   // Cycle checks: the shortest period must hold any swing plus min_stance_s,
   // so a connecting state pushes a lift-off by at most one cycle.
   double longest_swing_s = 0;
-  for (Gait g : kMovingGaits) longest_swing_s = std::max(longest_swing_s, p[g].swing_s);
-  for (Gait g : kMovingGaits) {
+  for (Gait g : kMovingGaitList) longest_swing_s = std::max(longest_swing_s, p[g].swing_s);
+  for (Gait g : kMovingGaitList) {
     const GaitTiming& t = p[g];
     const std::string s = SectionOf(g);
     const double shortest_period_s = t.PeriodS(t.band_max_mps);
     if (shortest_period_s <= longest_swing_s + p.min_stance_s) {
-      errors.Add(LocOf(dog, s, "stance_s"),
+      errors.Add(src.KeyLoc(s, "stance_s"),
                  fmt::format("at {} m/s the {} period is {:.3f} s, which must be longer than the "
                              "longest swing ({:.3f} s) plus min_stance_s ({:.3f} s)",
                              t.band_max_mps, GaitName(g), shortest_period_s, longest_swing_s,
                              p.min_stance_s));
     }
     if (t.StanceS(t.band_max_mps) < p.min_stance_s) {
-      errors.Add(LocOf(dog, s, "stance_s"),
+      errors.Add(src.KeyLoc(s, "stance_s"),
                  fmt::format("at {} m/s the {} stance is {:.3f} s, shorter than min_stance_s "
                              "({:.3f} s)", t.band_max_mps, GaitName(g),
                              t.StanceS(t.band_max_mps), p.min_stance_s));
@@ -290,21 +283,17 @@ GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors) {
   for (double v : {walk.band_min_mps, walk.band_max_mps}) {
     const int down = MinPawsDown(walk.lift_off_phase, walk.DutyFactor(v));
     if (down < 2) {
-      errors.Add(LocOf(dog, "gait walk", "stance_s"),
+      errors.Add(src.KeyLoc("gait walk", "stance_s"),
                  fmt::format("at {} m/s the walk (duty factor {:.3f}) has only {} paw(s) down "
                              "at times; a walk needs at least 2", v, walk.DutyFactor(v), down));
       break;
     }
   }
-  return p;
 }
 
-GaitParams LoadGaitParams(const std::string& dog_path) {
-  const DogFile dog = DogFile::Load(dog_path);
-  DiagnosticList errors;
-  GaitParams params = LoadGaitParams(dog, errors);
-  errors.ThrowIfAny();
-  return params;
+void ValidateGait(const RawDog& raw, DiagnosticList& errors) {
+  ValidateGaitSections(raw, errors);
+  if (errors.empty()) ValidateGaitChoice(raw, errors);
 }
 
 }  // namespace dogwalk

@@ -1,5 +1,6 @@
-// Gait timing and gait choice, loaded from the dog definition's `[gait walk]`,
-// `[gait trot]`, `[gait gallop]` and `[gait choice]` sections
+// Gait timing and gait choice, built from the dog definition's `[gait walk]`,
+// `[gait trot]`, `[gait gallop]` and `[gait choice]` sections as the loader
+// read them (RawGait, dog/raw_dog.h) and from the legs they move
 // (docs/dog-format.md, "## Gait"; the model is explained in docs/gait.md).
 #pragma once
 
@@ -8,12 +9,11 @@
 #include <string>
 
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
-
-class DogFile;
 
 // Standard gravity used for Froude numbers, m/s^2.
 inline constexpr double kGravityMps2 = 9.81;
@@ -26,44 +26,29 @@ inline constexpr double kGravityMps2 = 9.81;
 //   stance_s(v) = min(stance_s(v), max_stance_travel_m / v).
 // Exponent 1 keeps the distance the body travels over a planted paw constant
 // (stance = length / v).
-struct GaitTiming {
-  double swing_s = 0;                // paw in the air, s; the same at every speed
-  double stance_ref_s = 0;           // paw on the ground at reference_speed_mps, s
-  double reference_speed_mps = 0;    // where Table 1's timing is measured
-  double stance_speed_exponent = 1;  // 0 = stance independent of speed, 1 = stance ∝ 1/v
-  double band_min_mps = 0;           // slowest speed the gait is used at
-  double band_max_mps = 0;           // fastest speed the gait is used at
-  // Longest distance the body may travel over one planted paw, m (the smaller
-  // of GaitParams::max_stance_travel_m; set by LoadGaitParams). Caps the
+struct GaitTiming : RawGaitTiming {  // the timing as written, and:
+  // Longest distance the body may travel over one planted paw in a steady
+  // stance, m: steady_travel_fraction of the smaller of
+  // GaitParams::max_stance_travel_m (set by BuildGaitParams). Caps the
   // stance: stance_s(v) <= max_stance_travel_m / v.
   double max_stance_travel_m = std::numeric_limits<double>::infinity();
-  // Lift-off phase of each leg (LF, RF, LH, RH) as a fraction of the cycle,
-  // LF = 0. All legs share swing and stance, so these equal the touch-down
-  // offsets of dog-locomotion.md's footfall table.
-  std::array<double, kLegCount> lift_off_phase{};
 
   double StanceS(double speed_mps) const;
   double PeriodS(double speed_mps) const { return swing_s + StanceS(speed_mps); }
   double DutyFactor(double speed_mps) const { return StanceS(speed_mps) / PeriodS(speed_mps); }
 };
 
-struct GaitParams {
+// The gait choice's thresholds as written (RawGaitChoice), and:
+struct GaitParams : RawGaitChoice {
   std::array<GaitTiming, kGaitCount> timing{};  // indexed by Gait; kStand's is unused
 
-  // Gait choice (docs/gait.md): Froude number Fr = v^2 / (g * hip_height_m).
+  // Froude number Fr = v^2 / (g * hip_height_m) (docs/gait.md), the skeleton's hip height.
   double hip_height_m = 0;
-  double walk_to_trot_froude = 0;    // accelerating walk -> trot above this
-  double trot_to_walk_froude = 0;    // slowing trot -> walk below this (< walk_to_trot)
-  double trot_to_gallop_froude = 0;  // accelerating trot -> gallop above this
-  double gallop_to_trot_froude = 0;  // slowing gallop -> trot below this (< trot_to_gallop)
-  double start_speed_mps = 0;        // a standing dog starts moving above this speed
-  double stop_speed_mps = 0;         // a moving dog stops below this (< start_speed_mps)
-  double top_speed_mps = 0;          // fastest speed a script may ask for
   FileLoc top_speed_loc;             // where top_speed_mps was written
-  double min_stance_s = 0;           // shortest stance in a connecting state, s
   // Longest distance the body may travel while a paw is planted, m, fore and
-  // hind (docs/gait.md, "Stance travel"): the leg's sweep at its reach. Any
-  // stance that would travel further ends early with an extra step.
+  // hind (docs/gait.md, "Stance travel"): derived from the legs by
+  // StanceTravelCapM. Any stance that would travel further ends early with an
+  // extra step.
   std::array<double, 2> max_stance_travel_m{};
 
   double MaxStanceTravelM(Leg leg) const { return max_stance_travel_m[IsFore(leg) ? 0 : 1]; }
@@ -92,18 +77,34 @@ struct GaitParams {
   double StopBoundS(const SpeedCurve& speed, double t0_s) const;
 };
 
-// Reads the gait sections and validates them; every problem is added to
-// `errors` with the position of the offending key (nothing is thrown here).
-// Checks: value ranges; lift-off phases in [0, 1) with LF = 0; walk duty
-// factor keeping two paws down across its band; bands ordered and covering
-// the speeds where the thresholds use them; thresholds ordered with
-// hysteresis; every gait's shortest period longer than any swing plus
-// min_stance_s (so a connecting state needs at most one extra cycle).
-GaitParams LoadGaitParams(const DogFile& dog, DiagnosticList& errors);
-// The gait part of the dog file at dog_path on its own (benchmarks, tests):
-// throws InputError for the file or its gait sections; other sections are
-// not checked.
-GaitParams LoadGaitParams(const std::string& dog_path);
+// The farthest the body may travel over a planted paw, m, fore and hind
+// (docs/gait.md, "Stance travel"): the horizontal sweep of a leg of length L
+// held at kLegReachFraction of its length, with the joint it hangs from at
+// travel_height_fraction of its standing height h (the stand pose's height,
+// sum of L_k cos(stand angle_k)),
+//   travel = 2 * sqrt((kLegReachFraction * L)^2 - (travel_height_fraction * h)^2),
+// rounded down to the centimetre (inside the reach). 0 when the leg cannot
+// sweep at that height.
+std::array<double, 2> StanceTravelCapM(const RawDog& raw);
+
+// Gait parameters from a validated dog: the timing and thresholds as written,
+// the hip height of the skeleton, the stance-travel caps (StanceTravelCapM).
+GaitParams BuildGaitParams(const RawDog& raw);
+
+// Checks the gait across keys; every problem is added to `errors` with the
+// position of the offending key. Run only on a dog read without errors.
+// Each gait section on its own: lift-off phases with LF = 0; a band that
+// starts above 0 and ends above its start.
+void ValidateGaitSections(const RawDog& raw, DiagnosticList& errors);
+// Across sections, with what BuildGaitParams derives from the skeleton (so
+// run it on a valid skeleton): a stance-travel cap of at least 1 cm;
+// thresholds ordered with hysteresis; bands ordered and covering the speeds
+// where the thresholds use them; every gait's shortest period longer than
+// any swing plus min_stance_s (so a connecting state needs at most one extra
+// cycle); a walk duty factor keeping two paws down across its band.
+void ValidateGaitChoice(const RawDog& raw, DiagnosticList& errors);
+// Both, the second only when the first passes.
+void ValidateGait(const RawDog& raw, DiagnosticList& errors);
 
 // Fewest paws on the ground at any instant of a steady cycle with these
 // lift-off phases and duty factor (exact, from the stance intervals).

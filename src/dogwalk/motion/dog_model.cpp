@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <numbers>
 
-#include <fmt/format.h>
 
 #include "dogwalk/common/check.h"
-#include "dogwalk/dog/dog_file.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/motion/leg_ik.h"
 #include "dogwalk/script/speed_curve.h"
@@ -65,68 +62,6 @@ struct DogModel::LegCurvePose {
 struct DogModel::Trunk {
   double hip_y = 0, shoulder_y = 0, arch_rad = 0;
 };
-
-BodyParams BodyParams::Read(const DogFile& file, DiagnosticList& errors) {
-  BodyParams b;
-  if (file.HasSection("stand")) {
-    const std::vector<double> f = file.Numbers("stand", "fore_deg", 3, -170, 170, errors);
-    const std::vector<double> h = file.Numbers("stand", "hind_deg", 3, -170, 170, errors);
-    for (int k = 0; k < 3; ++k) {
-      b.stand_deg[0][k] = f[k];
-      b.stand_deg[1][k] = h[k];
-    }
-    b.stand_blend_s = file.NumberOr("stand", "blend_s", b.stand_blend_s, 0.01, 5, errors);
-  }
-  const std::string s = "body";
-  b.rest_weight = file.NumberOr(s, "rest_weight", b.rest_weight, 0.001, 100, errors);
-  b.min_height_fraction = file.NumberOr(s, "min_height_fraction", b.min_height_fraction, 0.3, 1, errors);
-  b.bob_gain = file.NumberOr(s, "bob_gain", b.bob_gain, 0, 3, errors);
-  b.arch_per_gather_deg_per_m =
-      file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
-  b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);
-  b.neck_deg = file.NumberOr(s, "neck_deg", b.neck_deg, -30, 89, errors);
-  b.skull_deg = file.NumberOr(s, "skull_deg", b.skull_deg, -89, 60, errors);
-  b.head_steadiness = file.NumberOr(s, "head_steadiness", b.head_steadiness, 0, 1, errors);
-  if (file.Find(s, "tail_deg") != nullptr) {
-    const std::vector<double> t = file.Numbers(s, "tail_deg", 3, -120, 120, errors);
-    for (int k = 0; k < 3; ++k) b.tail_deg[k] = t[k];
-  }
-  b.tail_lag_s = file.NumberOr(s, "tail_lag_s", b.tail_lag_s, 0, 1, errors);
-  b.tail_pitch_gain = file.NumberOr(s, "tail_pitch_gain", b.tail_pitch_gain, -10, 10, errors);
-  b.tail_bob_deg_per_m = file.NumberOr(s, "tail_bob_deg_per_m", b.tail_bob_deg_per_m, -5000, 5000, errors);
-  return b;
-}
-
-std::string LegCyclesPath(const DogFile& file) {
-  const DogEntry* data = file.Find("curves", "file");
-  if (data == nullptr || data->values.size() != 1) return "";
-  std::filesystem::path path = data->values[0].text;
-  if (path.is_relative()) path = std::filesystem::path(file.Folder()) / path;
-  return path.string();
-}
-
-DogModel DogModel::Load(const DogFile& file, DiagnosticList& errors) {
-  const SkeletonProportions proportions = SkeletonProportions::Read(file, errors);
-  const BodyParams body = BodyParams::Read(file, errors);
-  RawLegCycles cycles;
-  const DogEntry* data = file.Find("curves", "file");
-  if (data == nullptr) {
-    errors.Add(file.SectionLoc("curves").line ? file.SectionLoc("curves") : FileLoc{file.path(), 0, 0},
-               "section '[curves]' needs 'file', the digitized leg cycles (e.g. leg-cycles.txt)");
-  } else if (data->values.size() != 1) {
-    errors.Add(data->loc, fmt::format("'file' takes 1 path, got {}", data->values.size()));
-  } else {
-    try {
-      const DogFile cycle_file = DogFile::Load(LegCyclesPath(file));
-      cycles = ReadLegCycles(cycle_file, errors);
-      cycle_file.CheckAllRead(errors);
-    } catch (const InputError& e) {
-      for (const Diagnostic& d : e.diagnostics()) errors.Add(d.loc, d.message);
-    }
-  }
-  if (!errors.empty()) return DogModel{};
-  return Build(proportions, cycles, body);
-}
 
 DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCycles& cycles,
                          const BodyParams& body) {
@@ -232,7 +167,8 @@ double DogModel::PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
           std::max(stance_sweep_m_[leg][g], std::fabs(travel));
   }
   // The gait engine caps every stance's travel within the leg's reach
-  // ([gait choice] max_stance_travel_m), so the paw stays where it landed.
+  // (GaitParams::max_stance_travel_m, derived from the legs), so the paw
+  // stays where it landed.
   return d0 + j0_rest_m_[leg].x + mid + 0.5 * travel;
 }
 

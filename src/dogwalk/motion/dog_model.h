@@ -15,8 +15,8 @@
 #include <array>
 #include <string>
 
-#include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/vec3.h"
+#include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/motion/leg_curves.h"
 #include "dogwalk/skeleton/dog_skeleton.h"
@@ -24,7 +24,6 @@
 
 namespace dogwalk {
 
-class DogFile;
 class SpeedCurve;
 class GaitTimeline;
 
@@ -50,27 +49,6 @@ class TimelineSampler final : public GaitSampler {
   const GaitTimeline& timeline_;
 };
 
-// Body-motion parameters: [stand] and [body] sections (docs/dog-format.md).
-struct BodyParams {
-  // Stand pose segment angles, degrees: [fore/hind][upper, middle, lower].
-  std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-50, 15, 35}, {45, -40, 5}}};
-  double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
-  double rest_weight = 0.15;       // pull of the rest height against the stance legs
-  double min_height_fraction = 0.75;  // lowest the trunk crouches to keep paws planted
-  double bob_gain = 1.0;           // scale of the trunk's rise and fall from the legs
-  double arch_per_gather_deg_per_m = 60;  // spine arch per metre of leg gathering
-  double max_arch_deg = 18;
-  double neck_deg = 40;            // neck above horizontal at rest
-  double skull_deg = -25;          // poll-to-nose line, world, below horizontal
-  double head_steadiness = 0.7;    // 0: head bobs with the withers, 1: head height fixed
-  std::array<double, 3> tail_deg{{35, 15, 10}};  // rest droop of each tail segment
-  double tail_lag_s = 0.08;        // each tail segment lags the one before by this
-  double tail_pitch_gain = 1.5;    // tail droop per unit of pelvis pitch (deg/deg)
-  double tail_bob_deg_per_m = 300; // tail droop per metre the pelvis rises
-
-  static BodyParams Read(const DogFile& file, DiagnosticList& errors);
-};
-
 inline constexpr int kMaxDogJoints = 32;
 
 // One evaluated frame: root position and every joint's local angle (the BVH
@@ -86,11 +64,8 @@ struct MotionFrame {
 
 class DogModel {
  public:
-  // Reads [skeleton], [curves] (file = the leg-cycle data, relative to the
-  // dog file), [stand] and [body] from a parsed dog definition. Problems go to
-  // `errors`; the result is only meaningful when none were added.
-  static DogModel Load(const DogFile& file, DiagnosticList& errors);
-  // From parts already read (tests).
+  // From the dog definition's raw parts (dog/raw_dog.h), validated
+  // (motion/dog.h): builds the skeleton and fits the curves.
   static DogModel Build(const SkeletonProportions& proportions, const RawLegCycles& cycles,
                         const BodyParams& body);
 
@@ -147,9 +122,5 @@ class DogModel {
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
   std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
 };
-
-// The leg-cycle file a dog definition names in [curves] file, resolved
-// against the dog file's folder; "" when it names none (DogModel::Load reports that).
-std::string LegCyclesPath(const DogFile& file);
 
 }  // namespace dogwalk

@@ -3,18 +3,13 @@
 #include <cmath>
 #include <numbers>
 
-#include <fmt/format.h>
 
 #include "dogwalk/common/check.h"
-#include "dogwalk/dog/dog_file.h"
 
 namespace dogwalk {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr const char* kGaitWords[kMovingGaits] = {"walk", "trot", "gallop"};
-constexpr const char* kLegWords[2] = {"fore", "hind"};
-constexpr const char* kSegmentWords[kLegSegments] = {"upper", "middle", "lower"};
 
 int GaitIndex(Gait gait) {
   DOGWALK_CHECK(gait != Gait::kStand);
@@ -32,34 +27,6 @@ const char* SegmentName(bool fore, int segment) {
   static constexpr const char* kFore[] = {"humerus", "radius", "metacarpus"};
   static constexpr const char* kHind[] = {"femur", "tibia", "metatarsus"};
   return fore ? kFore[segment] : kHind[segment];
-}
-
-RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors) {
-  RawLegCycles raw;
-  raw.path = file.path();
-  for (int g = 0; g < kMovingGaits; ++g) {
-    for (int l = 0; l < 2; ++l) {
-      const std::string section = fmt::format("cycle {} {}", kGaitWords[g], kLegWords[l]);
-      if (!file.HasSection(section)) {
-        errors.Add({file.path(), 0, 0},
-                   fmt::format("needs a '[{}]' section with that gait's digitized leg cycle", section));
-        continue;
-      }
-      RawLegCycle& c = raw.cycles[g][l];
-      c.swing_s = file.Number(section, "swing_s", 0.01, 10, errors);
-      c.stance_s = file.Number(section, "stance_s", 0.01, 10, errors);
-      for (int s = 0; s < kLegSegments; ++s) {
-        for (int phase = 0; phase < 2; ++phase) {
-          const std::string key =
-              fmt::format("{}_{}_deg", phase == 0 ? "swing" : "stance", kSegmentWords[s]);
-          const std::vector<double> v = file.Numbers(section, key, kCycleSamples, -180, 180, errors);
-          auto& dst = phase == 0 ? c.swing_deg[s] : c.stance_deg[s];
-          for (int i = 0; i < kCycleSamples; ++i) dst[i] = v[i];
-        }
-      }
-    }
-  }
-  return raw;
 }
 
 void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,

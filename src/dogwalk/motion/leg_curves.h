@@ -1,42 +1,18 @@
 // Joint-angle curves of the legs (paper 5.1): digitized samples of one swing
 // and one stance per gait and leg type (scenes/dogs/leg-cycles.txt), fitted
-// into periodic functions of the leg's phase. raw (file data) -> fitted curves.
+// into periodic functions of the leg's phase. raw (RawLegCycles, read by
+// dog/dog_loader.h) -> fitted curves.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/motion/curve_fit.h"
 
 namespace dogwalk {
-
-class DogFile;
-
-inline constexpr int kCycleSamples = 11;  // u = 0, 0.1, ..., 1
-inline constexpr int kLegSegments = 3;    // upper (humerus/femur), middle, lower (to the paw)
-inline constexpr int kMovingGaits = 3;    // walk, trot, gallop
-
-// One gait's digitized cycle for one leg type. Angles are sagittal segment
-// angles in degrees from the downward vertical, + = distal end forward.
-struct RawLegCycle {
-  double swing_s = 0;   // filmed swing duration, places the samples in time
-  double stance_s = 0;  // filmed stance duration
-  std::array<std::array<double, kCycleSamples>, kLegSegments> swing_deg{};
-  std::array<std::array<double, kCycleSamples>, kLegSegments> stance_deg{};
-};
-
-struct RawLegCycles {
-  std::string path;  // where they were read from
-  // [gait: walk, trot, gallop][0 = fore, 1 = hind]
-  std::array<std::array<RawLegCycle, 2>, kMovingGaits> cycles{};
-};
-
-// Reads `[cycle GAIT LEG]` sections (GAIT walk|trot|gallop, LEG fore|hind),
-// all six required, from a parsed file; problems go to `errors`.
-RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors);
 
 // The fitted curves. Phase parameter of a cycle: swing occupies [0, f) and
 // stance [f, 1), f = swing_s / (swing_s + stance_s) of the filmed cycle, so the

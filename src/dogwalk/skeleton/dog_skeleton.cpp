@@ -8,46 +8,25 @@
 #include <fmt/format.h>
 
 #include "dogwalk/common/check.h"
-#include "dogwalk/dog/dog_file.h"
 
 namespace dogwalk {
 
-SkeletonProportions SkeletonProportions::Read(const DogFile& file, DiagnosticList& errors) {
-  SkeletonProportions p;
+void ValidateSkeleton(const SkeletonProportions& p, const DogSourceMap& source,
+                      DiagnosticList& errors) {
   const std::string s = "skeleton";
-  auto len = [&](const char* key, double& v) { v = file.NumberOr(s, key, v, 0.001, 5.0, errors); };
-  len("humerus_m", p.leg_m[0][0]);
-  len("radius_m", p.leg_m[0][1]);
-  len("metacarpus_m", p.leg_m[0][2]);
-  len("femur_m", p.leg_m[1][0]);
-  len("tibia_m", p.leg_m[1][1]);
-  len("metatarsus_m", p.leg_m[1][2]);
-  len("scapula_m", p.scapula_m);
-  len("pelvis_to_spine_m", p.pelvis_to_spine_m);
-  len("spine_to_withers_m", p.spine_to_withers_m);
-  len("neck_m", p.neck_m);
-  len("muzzle_m", p.muzzle_m);
-  len("withers_height_m", p.withers_height_m);
-  len("shoulder_height_m", p.shoulder_height_m);
-  len("hip_height_m", p.hip_height_m);
-  len("shoulder_half_width_m", p.shoulder_half_width_m);
-  len("hip_half_width_m", p.hip_half_width_m);
-  p.tail_base_back_m = file.NumberOr(s, "tail_base_back_m", p.tail_base_back_m, -1, 1, errors);
-  p.tail_base_up_m = file.NumberOr(s, "tail_base_up_m", p.tail_base_up_m, -1, 1, errors);
-  len("tail_segment_m", p.tail_segment_m);
   const double drop = p.withers_height_m - p.shoulder_height_m;
   if (errors.empty() && !(drop > 0 && drop < p.scapula_m)) {
     // Point at whichever of the three keys the file sets.
-    const DogEntry* e = file.Find(s, "shoulder_height_m");
-    if (e == nullptr) e = file.Find(s, "scapula_m");
-    if (e == nullptr) e = file.Find(s, "withers_height_m");
-    errors.Add(e ? e->loc : FileLoc{file.path(), 0, 0},
+    const DogSourceMap::Key* e = source.Find(s, "shoulder_height_m");
+    if (e == nullptr) e = source.Find(s, "scapula_m");
+    if (e == nullptr) e = source.Find(s, "withers_height_m");
+    errors.Add(e ? e->loc : FileLoc{source.path, 0, 0},
                fmt::format("the shoulder joints must lie below the withers by less than the "
                            "scapula ({:.3f} m), got {:.3f} m below",
                            p.scapula_m, drop));
   }
   // A leg must reach the ground from the joint it hangs from, with the slack
-  // the motion keeps (planted paws stay within 98 % of the leg: dog_model.cpp).
+  // the motion keeps (planted paws stay within kLegReachFraction of the leg: dog_model.cpp).
   const struct {
     const char* height_key;
     double height_m;
@@ -63,14 +42,12 @@ SkeletonProportions SkeletonProportions::Read(const DogFile& file, DiagnosticLis
     if (!read_ok) break;
     const double reach_m = kLegReachFraction * (leg.leg[0] + leg.leg[1] + leg.leg[2]);
     if (leg.height_m > reach_m) {
-      const DogEntry* e = file.Find(s, leg.height_key);
-      errors.Add(e ? e->loc : file.SectionLoc(s),
+      errors.Add(source.KeyLoc(s, leg.height_key),
                  fmt::format("'{}' {:.3g} m is out of the {} legs' reach, expected at most 98 % "
                              "of {} ({:.3g} m)",
                              leg.height_key, leg.height_m, leg.name, leg.bones, reach_m));
     }
   }
-  return p;
 }
 
 Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {

@@ -1,6 +1,6 @@
 // The dog's skeleton built from the proportions in the dog definition's
-// [skeleton] section (docs/dog-format.md, "## Skeleton"). Defaults: the
-// mocap dog of dog-locomotion.md. raw proportions -> built Skeleton.
+// [skeleton] section (docs/dog-format.md, "## Skeleton"; read into
+// SkeletonProportions by dog/dog_loader.h). raw proportions -> built Skeleton.
 #pragma once
 
 #include <array>
@@ -8,39 +8,18 @@
 
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/vocabulary.h"
+#include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {
 
-class DogFile;
-
-// Planted paws are kept within this fraction of the leg's length (motion).
-inline constexpr double kLegReachFraction = 0.98;
-
-// Every length in metres; heights above the ground in the rest pose.
-struct SkeletonProportions {
-  // Legs, body outward: [0] = fore (humerus, radius/ulna, metacarpus+paw),
-  // [1] = hind (femur, tibia, metatarsus+paw).
-  std::array<std::array<double, 3>, 2> leg_m{{{0.152, 0.178, 0.072}, {0.160, 0.180, 0.108}}};
-  double scapula_m = 0.080;           // withers (top of scapula) to shoulder joint
-  double pelvis_to_spine_m = 0.19;    // hip joints to mid-back
-  double spine_to_withers_m = 0.225;  // mid-back to withers (base of the neck)
-  double neck_m = 0.14;               // base of the neck to the poll (`head`)
-  double muzzle_m = 0.17;             // poll to the nose tip (`muzzle`)
-  double withers_height_m = 0.37;
-  double shoulder_height_m = 0.32;    // shoulder joints (LF_j0, RF_j0)
-  double hip_height_m = 0.36;         // hip joints (LH_j0, RH_j0) and `pelvis`
-  double shoulder_half_width_m = 0.06;  // z of the fore legs' plane from the midline
-  double hip_half_width_m = 0.055;
-  double tail_base_back_m = 0.05;     // tail root behind the hip joints
-  double tail_base_up_m = 0.03;       // and above them
-  double tail_segment_m = 0.09;       // three tail segments to tail_tip
-
-  // Reads [skeleton]; missing keys keep the defaults above. Bones are 0.001
-  // to 5 m; the shoulder and hip heights must be within kLegReachFraction of
-  // their legs' length (the paws reach the ground), errors at the height key.
-  static SkeletonProportions Read(const DogFile& file, DiagnosticList& errors);
-};
+// Checks proportions across keys, each problem at the key to fix: the
+// shoulder joints below the withers by less than the scapula; the shoulder
+// and hip heights within kLegReachFraction of their legs' length (the paws
+// reach the ground), only when the first passes. Adds nothing when `errors`
+// already holds problems (the values may then be stand-ins).
+void ValidateSkeleton(const SkeletonProportions& p, const DogSourceMap& source,
+                      DiagnosticList& errors);
 
 // Joint indices of the built skeleton, for the motion model.
 struct DogJoints {

@@ -1,0 +1,268 @@
+#include "dogwalk/dog/dog_loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dogwalk/common/number.h"
+#include "dogwalk/dog/dog_file.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr Gait kMovingGaitList[] = {Gait::kWalk, Gait::kTrot, Gait::kGallop};
+constexpr const char* kGaitWords[kMovingGaits] = {"walk", "trot", "gallop"};
+constexpr const char* kLegWords[2] = {"fore", "hind"};
+constexpr const char* kSegmentWords[kLegSegments] = {"upper", "middle", "lower"};
+
+using Schema = std::map<std::string, std::vector<std::string>>;  // section -> its keys
+
+// Every key of a dog file, by section (docs/dog-format.md).
+const Schema& DogSchema() {
+  static const Schema schema = [] {
+    Schema s;
+    for (const char* g : kGaitWords) {
+      s[fmt::format("gait {}", g)] = {"swing_s", "stance_s", "reference_speed_mps",
+                                      "stance_speed_exponent", "speed_band_mps", "lift_off_phase"};
+    }
+    s["gait choice"] = {"walk_to_trot_froude", "trot_to_walk_froude", "trot_to_gallop_froude",
+                        "gallop_to_trot_froude", "start_speed_mps", "stop_speed_mps",
+                        "top_speed_mps", "min_stance_s", "steady_travel_fraction",
+                        "travel_height_fraction"};
+    s["skeleton"] = {"humerus_m", "radius_m", "metacarpus_m", "femur_m", "tibia_m",
+                     "metatarsus_m", "scapula_m", "pelvis_to_spine_m", "spine_to_withers_m",
+                     "neck_m", "muzzle_m", "withers_height_m", "shoulder_height_m",
+                     "hip_height_m", "shoulder_half_width_m", "hip_half_width_m",
+                     "tail_base_back_m", "tail_base_up_m", "tail_segment_m"};
+    s["curves"] = {"file"};
+    s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
+    s["body"] = {"rest_weight", "min_height_fraction", "bob_gain", "arch_per_gather_deg_per_m",
+                 "max_arch_deg", "neck_deg", "skull_deg", "head_steadiness", "tail_deg",
+                 "tail_lag_s", "tail_pitch_gain", "tail_bob_deg_per_m"};
+    return s;
+  }();
+  return schema;
+}
+
+// Every key of a leg-cycle file, by section.
+const Schema& CycleSchema() {
+  static const Schema schema = [] {
+    Schema s;
+    std::vector<std::string> keys = {"swing_s", "stance_s"};
+    for (const char* segment : kSegmentWords) {
+      keys.push_back(fmt::format("swing_{}_deg", segment));
+      keys.push_back(fmt::format("stance_{}_deg", segment));
+    }
+    for (const char* g : kGaitWords) {
+      for (const char* l : kLegWords) s[fmt::format("cycle {} {}", g, l)] = keys;
+    }
+    return s;
+  }();
+  return schema;
+}
+
+// "unknown key" for every entry its section's list lacks, in file order.
+void CheckKnownKeys(const DogFile& file, const Schema& schema, DiagnosticList& errors) {
+  for (const std::string& section : file.SectionsWithPrefix("")) {
+    const auto known = schema.find(section);
+    for (const DogEntry& e : file.Entries(section)) {
+      if (known != schema.end() &&
+          std::find(known->second.begin(), known->second.end(), e.key) != known->second.end()) {
+        continue;
+      }
+      errors.Add(e.loc, fmt::format("unknown key '{}' in section '[{}]'", ShortenedWord(e.key),
+                                    ShortenedWord(section)));
+    }
+  }
+}
+
+DogSourceMap SourceMapOf(const DogFile& file) {
+  DogSourceMap map;
+  map.path = file.path();
+  for (const std::string& section : file.SectionsWithPrefix("")) {
+    map.sections[section] = file.SectionLoc(section);
+    for (const DogEntry& e : file.Entries(section)) {
+      DogSourceMap::Key& key = map.keys[{section, e.key}];
+      key.loc = e.loc;
+      for (const DogToken& t : e.values) key.values.push_back(t.loc);
+    }
+  }
+  return map;
+}
+
+RawGaitTiming ReadTiming(const DogFile& dog, const std::string& s, DiagnosticList& errors) {
+  RawGaitTiming t;
+  t.swing_s = dog.Number(s, "swing_s", 0.01, 5.0, errors);
+  t.stance_ref_s = dog.Number(s, "stance_s", 0.01, 20.0, errors);
+  t.reference_speed_mps = dog.Number(s, "reference_speed_mps", 0.01, 100.0, errors);
+  t.stance_speed_exponent = dog.Number(s, "stance_speed_exponent", 0.0, 2.0, errors);
+  const std::vector<double> band = dog.Numbers(s, "speed_band_mps", 2, 0.0, 100.0, errors);
+  t.band_min_mps = band[0];
+  t.band_max_mps = band[1];
+  const std::vector<double> phases =
+      dog.Numbers(s, "lift_off_phase", kLegCount, 0.0, 0.999999, errors);
+  std::copy(phases.begin(), phases.end(), t.lift_off_phase.begin());
+  return t;
+}
+
+void ReadGait(const DogFile& dog, RawGait& p, DiagnosticList& errors) {
+  for (Gait g : kMovingGaitList) {
+    const std::string s = fmt::format("gait {}", GaitName(g));
+    if (!dog.HasSection(s)) {
+      errors.Add({dog.path(), 0, 0}, fmt::format("the dog definition needs a '[{}]' section", s));
+      continue;
+    }
+    p.timing[static_cast<int>(g)] = ReadTiming(dog, s, errors);
+  }
+  for (const std::string& s : dog.SectionsWithPrefix("gait ")) {
+    if (s != "gait walk" && s != "gait trot" && s != "gait gallop" && s != "gait choice") {
+      errors.Add(dog.SectionLoc(s),
+                 fmt::format("unknown section '[{}]', expected '[gait walk]', '[gait trot]', "
+                             "'[gait gallop]' or '[gait choice]'", s));
+    }
+  }
+  const std::string c = "gait choice";
+  if (!dog.HasSection(c)) {
+    errors.Add({dog.path(), 0, 0}, "the dog definition needs a '[gait choice]' section");
+    return;
+  }
+  p.choice.walk_to_trot_froude = dog.Number(c, "walk_to_trot_froude", 0.01, 100.0, errors);
+  p.choice.trot_to_walk_froude = dog.Number(c, "trot_to_walk_froude", 0.01, 100.0, errors);
+  p.choice.trot_to_gallop_froude = dog.Number(c, "trot_to_gallop_froude", 0.01, 100.0, errors);
+  p.choice.gallop_to_trot_froude = dog.Number(c, "gallop_to_trot_froude", 0.01, 100.0, errors);
+  p.choice.start_speed_mps = dog.Number(c, "start_speed_mps", 0.001, 10.0, errors);
+  p.choice.stop_speed_mps = dog.Number(c, "stop_speed_mps", 0.0, 10.0, errors);
+  p.choice.top_speed_mps = dog.Number(c, "top_speed_mps", 0.1, 100.0, errors);
+  p.choice.min_stance_s = dog.Number(c, "min_stance_s", 0.001, 1.0, errors);
+  p.steady_travel_fraction = dog.Number(c, "steady_travel_fraction", 0.1, 1.0, errors);
+  p.travel_height_fraction = dog.Number(c, "travel_height_fraction", 0.5, 1.0, errors);
+}
+
+void ReadSkeleton(const DogFile& file, SkeletonProportions& p, DiagnosticList& errors) {
+  const std::string s = "skeleton";
+  auto len = [&](const char* key, double& v) { v = file.NumberOr(s, key, v, 0.001, 5.0, errors); };
+  len("humerus_m", p.leg_m[0][0]);
+  len("radius_m", p.leg_m[0][1]);
+  len("metacarpus_m", p.leg_m[0][2]);
+  len("femur_m", p.leg_m[1][0]);
+  len("tibia_m", p.leg_m[1][1]);
+  len("metatarsus_m", p.leg_m[1][2]);
+  len("scapula_m", p.scapula_m);
+  len("pelvis_to_spine_m", p.pelvis_to_spine_m);
+  len("spine_to_withers_m", p.spine_to_withers_m);
+  len("neck_m", p.neck_m);
+  len("muzzle_m", p.muzzle_m);
+  len("withers_height_m", p.withers_height_m);
+  len("shoulder_height_m", p.shoulder_height_m);
+  len("hip_height_m", p.hip_height_m);
+  len("shoulder_half_width_m", p.shoulder_half_width_m);
+  len("hip_half_width_m", p.hip_half_width_m);
+  p.tail_base_back_m = file.NumberOr(s, "tail_base_back_m", p.tail_base_back_m, -1, 1, errors);
+  p.tail_base_up_m = file.NumberOr(s, "tail_base_up_m", p.tail_base_up_m, -1, 1, errors);
+  len("tail_segment_m", p.tail_segment_m);
+}
+
+void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
+  if (file.HasSection("stand")) {
+    const std::vector<double> f = file.Numbers("stand", "fore_deg", 3, -170, 170, errors);
+    const std::vector<double> h = file.Numbers("stand", "hind_deg", 3, -170, 170, errors);
+    for (int k = 0; k < 3; ++k) {
+      b.stand_deg[0][k] = f[k];
+      b.stand_deg[1][k] = h[k];
+    }
+    b.stand_blend_s = file.NumberOr("stand", "blend_s", b.stand_blend_s, 0.01, 5, errors);
+  }
+  const std::string s = "body";
+  b.rest_weight = file.NumberOr(s, "rest_weight", b.rest_weight, 0.001, 100, errors);
+  b.min_height_fraction = file.NumberOr(s, "min_height_fraction", b.min_height_fraction, 0.3, 1, errors);
+  b.bob_gain = file.NumberOr(s, "bob_gain", b.bob_gain, 0, 3, errors);
+  b.arch_per_gather_deg_per_m =
+      file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
+  b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);
+  b.neck_deg = file.NumberOr(s, "neck_deg", b.neck_deg, -30, 89, errors);
+  b.skull_deg = file.NumberOr(s, "skull_deg", b.skull_deg, -89, 60, errors);
+  b.head_steadiness = file.NumberOr(s, "head_steadiness", b.head_steadiness, 0, 1, errors);
+  if (file.Find(s, "tail_deg") != nullptr) {
+    const std::vector<double> t = file.Numbers(s, "tail_deg", 3, -120, 120, errors);
+    for (int k = 0; k < 3; ++k) b.tail_deg[k] = t[k];
+  }
+  b.tail_lag_s = file.NumberOr(s, "tail_lag_s", b.tail_lag_s, 0, 1, errors);
+  b.tail_pitch_gain = file.NumberOr(s, "tail_pitch_gain", b.tail_pitch_gain, -10, 10, errors);
+  b.tail_bob_deg_per_m = file.NumberOr(s, "tail_bob_deg_per_m", b.tail_bob_deg_per_m, -5000, 5000, errors);
+}
+
+void ReadCurves(const DogFile& file, RawLegCycles& cycles, DiagnosticList& errors) {
+  const DogEntry* data = file.Find("curves", "file");
+  if (data == nullptr) {
+    errors.Add(file.SectionLoc("curves"),
+               "section '[curves]' needs 'file', the digitized leg cycles (e.g. leg-cycles.txt)");
+    return;
+  }
+  if (data->values.size() != 1) {
+    errors.Add(data->loc, fmt::format("'file' takes 1 path, got {}", data->values.size()));
+    return;
+  }
+  // Relative to the dog file's folder.
+  std::filesystem::path path = data->values[0].text;
+  if (path.is_relative()) path = std::filesystem::path(file.Folder()) / path;
+  try {
+    cycles = ReadLegCycles(DogFile::Load(path.string()), errors);
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics()) errors.Add(d.loc, d.message);
+  }
+}
+
+}  // namespace
+
+RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors) {
+  RawLegCycles raw;
+  raw.path = file.path();
+  for (int g = 0; g < kMovingGaits; ++g) {
+    for (int l = 0; l < 2; ++l) {
+      const std::string section = fmt::format("cycle {} {}", kGaitWords[g], kLegWords[l]);
+      if (!file.HasSection(section)) {
+        errors.Add({file.path(), 0, 0},
+                   fmt::format("needs a '[{}]' section with that gait's digitized leg cycle", section));
+        continue;
+      }
+      RawLegCycle& c = raw.cycles[g][l];
+      c.swing_s = file.Number(section, "swing_s", 0.01, 10, errors);
+      c.stance_s = file.Number(section, "stance_s", 0.01, 10, errors);
+      for (int s = 0; s < kLegSegments; ++s) {
+        for (int phase = 0; phase < 2; ++phase) {
+          const std::string key =
+              fmt::format("{}_{}_deg", phase == 0 ? "swing" : "stance", kSegmentWords[s]);
+          const std::vector<double> v = file.Numbers(section, key, kCycleSamples, -180, 180, errors);
+          auto& dst = phase == 0 ? c.swing_deg[s] : c.stance_deg[s];
+          for (int i = 0; i < kCycleSamples; ++i) dst[i] = v[i];
+        }
+      }
+    }
+  }
+  CheckKnownKeys(file, CycleSchema(), errors);
+  return raw;
+}
+
+RawDog ReadRawDog(const DogFile& file, DiagnosticList& errors, unsigned which) {
+  RawDog raw;
+  raw.source = SourceMapOf(file);
+  if (which & kGaitSections) ReadGait(file, raw.gait, errors);
+  if (which & kSkeletonSection) ReadSkeleton(file, raw.skeleton, errors);
+  if (which & kBodySections) ReadBody(file, raw.body, errors);
+  if (which & kCurvesSection) ReadCurves(file, raw.cycles, errors);
+  CheckKnownKeys(file, DogSchema(), errors);
+  return raw;
+}
+
+RawDog LoadRawDog(const std::string& path) {
+  const DogFile file = DogFile::Load(path);
+  DiagnosticList errors;
+  RawDog raw = ReadRawDog(file, errors);
+  errors.ThrowIfAny();
+  return raw;
+}
+
+}  // namespace dogwalk

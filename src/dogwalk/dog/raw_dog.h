@@ -1,0 +1,152 @@
+// The dog definition as plain data: what the loader (dog/dog_loader.h) reads
+// from a dog file and its leg cycles, before anything is checked across keys
+// or derived. raw (this) -> validated (Validate, motion/dog.h) -> built (Dog).
+// Every field's unit is in its name; defaults are the mocap dog's
+// (dog-locomotion.md) for the keys a dog file may leave out
+// (docs/dog-format.md). Depends on common/ only, so each stage reads its part
+// without knowing the file format.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/vocabulary.h"
+
+namespace dogwalk {
+
+// Where each section and key of a dog file was written, so validation reports
+// a problem at the value to fix (pbrt's FileLoc).
+struct DogSourceMap {
+  struct Key {
+    FileLoc loc;                  // of the key
+    std::vector<FileLoc> values;  // of each value after it
+  };
+  std::string path;                                          // the dog file
+  std::map<std::string, FileLoc> sections;                   // name -> its header
+  std::map<std::pair<std::string, std::string>, Key> keys;   // (section, key)
+
+  const Key* Find(const std::string& section, const std::string& key) const;
+  // The section's header, or the file without a line when it is absent.
+  FileLoc SectionLoc(const std::string& section) const;
+  // Where the key was written, or its section's header when it is absent.
+  FileLoc KeyLoc(const std::string& section, const std::string& key) const;
+};
+
+// Planted paws are kept within this fraction of the leg's length: the slack
+// the motion's leg IK keeps (motion/dog_model.cpp), the height check of the
+// skeleton and the derived stance-travel cap (docs/gait.md, "Stance travel").
+inline constexpr double kLegReachFraction = 0.98;
+
+// One steady gait's timing as written in `[gait walk|trot|gallop]`; the
+// model is in gait/gait_params.h (GaitTiming) and docs/gait.md.
+struct RawGaitTiming {
+  double swing_s = 0;                // paw in the air, s; the same at every speed
+  double stance_ref_s = 0;           // key stance_s: paw on the ground at reference_speed_mps, s
+  double reference_speed_mps = 0;    // where Table 1's timing is measured
+  double stance_speed_exponent = 1;  // 0 = stance independent of speed, 1 = stance ∝ 1/v
+  double band_min_mps = 0;           // speed_band_mps: slowest speed the gait is used at
+  double band_max_mps = 0;           // and fastest
+  // Lift-off phase of each leg (LF, RF, LH, RH) as a fraction of the cycle,
+  // LF = 0. All legs share swing and stance, so these equal the touch-down
+  // offsets of dog-locomotion.md's footfall table.
+  std::array<double, kLegCount> lift_off_phase{};
+};
+
+// `[gait choice]` as written: thresholds and limits (docs/gait.md).
+struct RawGaitChoice {
+  double walk_to_trot_froude = 0;    // accelerating walk -> trot above this
+  double trot_to_walk_froude = 0;    // slowing trot -> walk below this (< walk_to_trot)
+  double trot_to_gallop_froude = 0;  // accelerating trot -> gallop above this
+  double gallop_to_trot_froude = 0;  // slowing gallop -> trot below this (< trot_to_gallop)
+  double start_speed_mps = 0;        // a standing dog starts moving above this speed
+  double stop_speed_mps = 0;         // a moving dog stops below this (< start_speed_mps)
+  double top_speed_mps = 0;          // fastest speed a script may ask for
+  double min_stance_s = 0;           // shortest stance in a connecting state, s
+};
+
+// The gait sections: timing per gait and `[gait choice]`.
+struct RawGait {
+  std::array<RawGaitTiming, kGaitCount> timing{};  // indexed by Gait; kStand's unused
+  RawGaitChoice choice;
+  // Fraction of the stance-travel cap a steady stance may use (0..1].
+  double steady_travel_fraction = 0;
+  // Lowest the joint a planted leg hangs from may be, as a fraction of its
+  // standing height, when the stance-travel cap is derived (docs/gait.md).
+  double travel_height_fraction = 0;
+};
+
+// Skeleton proportions (`[skeleton]`). Every length in metres; heights above
+// the ground in the rest pose. Keys left out keep these defaults.
+struct SkeletonProportions {
+  // Legs, body outward: [0] = fore (humerus, radius/ulna, metacarpus+paw),
+  // [1] = hind (femur, tibia, metatarsus+paw).
+  std::array<std::array<double, 3>, 2> leg_m{{{0.152, 0.178, 0.072}, {0.160, 0.180, 0.108}}};
+  double scapula_m = 0.080;           // withers (top of scapula) to shoulder joint
+  double pelvis_to_spine_m = 0.19;    // hip joints to mid-back
+  double spine_to_withers_m = 0.225;  // mid-back to withers (base of the neck)
+  double neck_m = 0.14;               // base of the neck to the poll (`head`)
+  double muzzle_m = 0.17;             // poll to the nose tip (`muzzle`)
+  double withers_height_m = 0.37;
+  double shoulder_height_m = 0.32;    // shoulder joints (LF_j0, RF_j0)
+  double hip_height_m = 0.36;         // hip joints (LH_j0, RH_j0) and `pelvis`; also the
+                                      // Froude numbers' leg length (docs/gait.md)
+  double shoulder_half_width_m = 0.06;  // z of the fore legs' plane from the midline
+  double hip_half_width_m = 0.055;
+  double tail_base_back_m = 0.05;     // tail root behind the hip joints
+  double tail_base_up_m = 0.03;       // and above them
+  double tail_segment_m = 0.09;       // three tail segments to tail_tip
+};
+
+inline constexpr int kLegSegments = 3;    // upper (humerus/femur), middle, lower (to the paw)
+
+// Body-motion parameters: [stand] and [body] sections (docs/dog-format.md).
+struct BodyParams {
+  // Stand pose segment angles, degrees: [fore/hind][upper, middle, lower].
+  std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-50, 15, 35}, {45, -40, 5}}};
+  double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
+  double rest_weight = 0.15;       // pull of the rest height against the stance legs
+  double min_height_fraction = 0.75;  // lowest the trunk crouches to keep paws planted
+  double bob_gain = 1.0;           // scale of the trunk's rise and fall from the legs
+  double arch_per_gather_deg_per_m = 60;  // spine arch per metre of leg gathering
+  double max_arch_deg = 18;
+  double neck_deg = 40;            // neck above horizontal at rest
+  double skull_deg = -25;          // poll-to-nose line, world, below horizontal
+  double head_steadiness = 0.7;    // 0: head bobs with the withers, 1: head height fixed
+  std::array<double, 3> tail_deg{{35, 15, 10}};  // rest droop of each tail segment
+  double tail_lag_s = 0.08;        // each tail segment lags the one before by this
+  double tail_pitch_gain = 1.5;    // tail droop per unit of pelvis pitch (deg/deg)
+  double tail_bob_deg_per_m = 300; // tail droop per metre the pelvis rises
+};
+
+inline constexpr int kCycleSamples = 11;  // u = 0, 0.1, ..., 1
+inline constexpr int kMovingGaits = 3;    // walk, trot, gallop
+
+// One gait's digitized cycle for one leg type (paper 5.1). Angles are sagittal
+// segment angles in degrees from the downward vertical, + = distal end forward.
+struct RawLegCycle {
+  double swing_s = 0;   // filmed swing duration, places the samples in time
+  double stance_s = 0;  // filmed stance duration
+  std::array<std::array<double, kCycleSamples>, kLegSegments> swing_deg{};
+  std::array<std::array<double, kCycleSamples>, kLegSegments> stance_deg{};
+};
+
+struct RawLegCycles {
+  std::string path;  // where they were read from
+  // [gait: walk, trot, gallop][0 = fore, 1 = hind]
+  std::array<std::array<RawLegCycle, 2>, kMovingGaits> cycles{};
+};
+
+// A whole dog definition.
+struct RawDog {
+  RawGait gait;
+  SkeletonProportions skeleton;
+  BodyParams body;
+  RawLegCycles cycles;  // from the file `[curves] file` names
+  DogSourceMap source;  // of the dog file (the cycles' problems are reported while reading)
+};
+
+}  // namespace dogwalk
