@@ -114,7 +114,6 @@ int RunRender(const RenderArgs& args) {
   if (args.fps) script.fps = {settings.fps, {}, true};
 
   const Animation animation = Animation::Load(std::move(script));
-  const AnimationSource source(animation);
   RenderJobOptions job;
   if (args.frames) {
     job.frames = ParseFrameSelection(*args.frames, animation.FrameCount());
@@ -145,7 +144,7 @@ int RunRender(const RenderArgs& args) {
   if (!args.quiet) {
     on_progress = [&progress](long long done, long long total) { progress.Update(done, total); };
   }
-  const RenderJobResult result = RunRenderJob(source, job, on_progress);
+  const RenderJobResult result = RunRenderJob(animation, job, on_progress);
   if (result.threads_capped && !args.quiet) {
     Say("dogwalk: rendered with {} threads: each {}x{} {} frame can take up to {:.0f} MiB and "
         "more would not fit in the memory available\n",

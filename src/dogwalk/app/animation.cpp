@@ -4,12 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "dogwalk/app/animation_impl.h"
 #include "dogwalk/app/data_dir.h"
 #include "dogwalk/dog/dog_file.h"
-#include "dogwalk/gait/gait_timeline.h"
-#include "dogwalk/motion/dog_model.h"
-#include "dogwalk/script/speed_curve.h"
+#include "dogwalk/dog/dog_loader.h"
+#include "dogwalk/motion/dog.h"
 
 namespace dogwalk {
 
@@ -33,44 +31,18 @@ DogFile LoadDogFile(const Script& script, const std::string& dog_path) {
   }
 }
 
-// Nothing of the standing dog may be below the ground: proportions that pass
-// each key's range can still put the tail or the head under the paws.
-void CheckStandingPose(const DogFile& dog, const GaitParams& gait, const DogModel& body,
-                       DiagnosticList& errors) {
-  const SpeedCurve still(std::vector<SpeedKey>{});
-  const GaitTimeline standing(gait, still, 1.0);
-  const Pose pose = body.PoseAt(standing, still, 0.5);
-  // Paws stand at 0; a little float noise is not "below".
-  constexpr double kToleranceM = 1e-4;
-  int lowest = -1;
-  for (size_t i = 0; i < pose.world_m.size(); ++i) {
-    if (lowest < 0 || pose.world_m[i].y < pose.world_m[static_cast<size_t>(lowest)].y) {
-      lowest = static_cast<int>(i);
-    }
-  }
-  if (lowest < 0 || !(pose.world_m[static_cast<size_t>(lowest)].y < -kToleranceM)) return;
-  errors.Add(dog.SectionLoc("skeleton"),
-             fmt::format("the standing dog's '{}' is {:.3g} m below the ground, expected "
-                         "proportions (bone lengths, heights, tail) that keep every joint "
-                         "above the paws",
-                         body.skeleton().joints[static_cast<size_t>(lowest)].name,
-                         -pose.world_m[static_cast<size_t>(lowest)].y));
-}
-
 }  // namespace
 
 Animation Animation::Load(Script script) {
   // The parser stores `dog FILE` already joined with the script's folder.
   const std::string dog_path = script.dog_path.set ? script.dog_path.value : DefaultDogPath();
-  const DogFile dog = LoadDogFile(script, dog_path);
   DiagnosticList errors;
-  const GaitParams gait = LoadGaitParams(dog, errors);
-  DogModel body = DogModel::Load(dog, errors);
-  // Every stage's loader must have run before this, or its keys look unknown.
-  dog.CheckAllRead(errors);
+  const RawDog raw = ReadRawDog(LoadDogFile(script, dog_path), errors);
   errors.ThrowIfAny();
-  CheckStandingPose(dog, gait, body, errors);
+  Validate(raw, errors);
   errors.ThrowIfAny();
+  Dog dog = BuildDog(raw);
+  const GaitParams& gait = dog.gait;
   for (const SpeedKey& key : script.keys) {
     if (key.speed_mps > gait.top_speed_mps) {
       errors.Add(script.Loc(key.speed_at),
@@ -80,23 +52,9 @@ Animation Animation::Load(Script script) {
     }
   }
   errors.ThrowIfAny();
-  auto impl = std::make_unique<Impl>(std::move(script), gait, std::move(body));
-  impl->dog_path = dog_path;
-  impl->inputs = {impl->script.path, dog_path, LegCyclesPath(dog)};
-  return Animation(std::move(impl));
+  GaitTimeline timeline(gait, SpeedCurve(script.keys), script.DurationS());
+  std::vector<std::string> inputs = {script.path, dog_path, raw.cycles.path};
+  return Animation(std::move(script), std::move(inputs), std::move(timeline), std::move(dog.body));
 }
-
-Animation::Animation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Animation::~Animation() = default;
-Animation::Animation(Animation&&) noexcept = default;
-Animation& Animation::operator=(Animation&&) noexcept = default;
-
-const Script& Animation::script() const { return impl_->script; }
-const std::vector<std::string>& Animation::InputPaths() const { return impl_->inputs; }
-long long Animation::FrameCount() const { return impl_->script.FrameCount(); }
-double Animation::FrameTimeS(long long frame) const { return impl_->script.FrameTimeS(frame); }
-GaitSample Animation::GaitAt(long long frame) const { return impl_->timeline.At(FrameTimeS(frame)); }
-const GaitTimeline& Animation::timeline() const { return impl_->timeline; }
-const SpeedCurve& Animation::speed() const { return impl_->speed; }
 
 }  // namespace dogwalk
