@@ -17,6 +17,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/atomic_file_proxy.h"
 #include "dogwalk/output/srgb.h"
+#include "dogwalk/script/script.h"  // kMinFps, kMaxFps
 
 namespace dogwalk {
 namespace fs = std::filesystem;
