@@ -21,13 +21,16 @@ extern char** environ;
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "test_util.h"
@@ -136,6 +139,57 @@ inline RunResult RunProgram(const std::string& program, const std::vector<std::s
     result.exit_code = 128 + WTERMSIG(status);
   }
   return result;
+}
+
+// Starts dogwalk with `args` in `cwd`, stderr into the file `err_path` (read
+// back, then removed), waits (at most 60 s) until `ready(pid)` holds, sends
+// `sig` and waits for the exit. With `ignore_sigint` the child starts with
+// SIGINT ignored, as nohup or a shell's background job leaves it; it is then
+// expected to keep running, checked 300 ms later, and is sent SIGTERM.
+struct Signalled {
+  int exit_code = -1;  // 128 + signal if killed
+  std::string err;
+  bool ready = false;  // `ready` held in time (and, ignoring SIGINT, it kept running)
+  double stop_s = 0;   // from the signal to the exit
+};
+inline Signalled RunAndSignal(const std::vector<std::string>& args, const std::string& cwd,
+                              const std::string& err_path, const std::function<bool(pid_t)>& ready,
+                              int sig, bool ignore_sigint = false) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<std::string> all = {DOGWALK_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0 || std::freopen(err_path.c_str(), "w", stderr) == nullptr) _exit(126);
+    signal(SIGINT, ignore_sigint ? SIG_IGN : SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Signalled s;
+  if (pid < 0) return s;
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (!(s.ready = ready(pid)) && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto sent = Clock::now();
+  kill(pid, sig);
+  int status = 0;
+  if (ignore_sigint) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    s.ready = s.ready && waitpid(pid, &status, WNOHANG) == 0;
+    kill(pid, SIGTERM);
+  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  s.stop_s = std::chrono::duration<double>(Clock::now() - sent).count();
+  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  s.err = ReadAll(err_path);
+  std::filesystem::remove(err_path);
+  return s;
 }
 
 // Runs the dogwalk binary under test (DOGWALK_BINARY, set by CMake).

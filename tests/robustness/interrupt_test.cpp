@@ -69,35 +69,12 @@ class InterruptTest : public ::testing::Test {
     std::string err;
   };
   static Stopped RenderAndSignal(const std::string& folder, int sig) {
-    const std::string err_path = (dir_->path() / (folder + ".err")).string();
-    std::vector<std::string> args = {DOGWALK_BINARY, "render", script_, "--output",
-                                     Pattern(folder), "--threads", "1"};
+    std::vector<std::string> args = {"render", script_, "--output", Pattern(folder), "--threads", "1"};
     args.insert(args.end(), kRenderArgs.begin(), kRenderArgs.end());
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
-      FILE* err = std::freopen(err_path.c_str(), "w", stderr);
-      if (err == nullptr) _exit(126);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    Stopped s;
-    if (pid < 0) return s;
-    const auto deadline = Clock::now() + std::chrono::seconds(60);
-    while (CountFrames(dir_->path() / folder) < 2 && Clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    const auto sent = Clock::now();
-    kill(pid, sig);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    s.stop_s = std::chrono::duration<double>(Clock::now() - sent).count();
-    s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    s.err = ReadAll(err_path);
-    return s;
+    const Signalled s = RunAndSignal(
+        args, fs::current_path().string(), (dir_->path() / (folder + ".err")).string(),
+        [&](pid_t) { return CountFrames(dir_->path() / folder) >= 2; }, sig);
+    return {s.exit_code, s.stop_s, s.err};
   }
 
   // Every file in `folder` is a finished frame, byte-identical to the

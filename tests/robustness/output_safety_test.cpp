@@ -86,51 +86,9 @@ TEST(OutputSafety, DevicesAndStandardOutputAreWrittenDirectly) {
   EXPECT_EQ(ReadAll(dir.path() / "from-fifo.csv"), trace);
 }
 
-// Starts dogwalk with `args` in `cwd`, waits until `ready(pid)` holds, sends
-// `sig`, and returns the exit code (128 + signal if killed) and stderr. With
-// `ignore_sigint` the child starts with SIGINT ignored, as a shell's
-// background job or nohup leaves it.
-struct Signalled {
-  int exit_code = -1;
-  std::string err;
-  bool ready = false;
-};
-Signalled RunAndSignal(const std::vector<std::string>& args, const fs::path& cwd,
-                       const std::function<bool(pid_t)>& ready, int sig, bool ignore_sigint = false) {
-  const std::string err_path = (cwd / "stderr.txt").string();
-  std::vector<std::string> all = {DOGWALK_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(cwd.c_str()) != 0 || std::freopen(err_path.c_str(), "w", stderr) == nullptr) _exit(126);
-    signal(SIGINT, ignore_sigint ? SIG_IGN : SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Signalled s;
-  const auto deadline = Clock::now() + std::chrono::seconds(60);
-  while (!(s.ready = ready(pid)) && Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  kill(pid, sig);
-  if (ignore_sigint) {  // still running: the ignored SIGINT stayed ignored
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    int status = 0;
-    s.ready = s.ready && waitpid(pid, &status, WNOHANG) == 0;
-    kill(pid, SIGTERM);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  s.err = ReadAll(err_path);
-  fs::remove(err_path);
-  return s;
-}
+// Where a signalled run's stderr goes: beside the test folder, so the
+// folder holds only what dogwalk wrote.
+std::string Err(const TempDir& dir) { return dir.path().string() + ".stderr"; }
 
 // True once process `pid` handles `sig` (its SigCgt mask in /proc): it has
 // started and installed its handlers.
@@ -155,7 +113,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
   dir.Write("long.txt", kLong);
   for (const char* command : {"trace", "export"}) {
     for (int sig : {SIGINT, SIGTERM}) {
-      const Signalled s = RunAndSignal({command, "long.txt", "-o", "out.data"}, dir.path(),
+      const Signalled s = RunAndSignal({command, "long.txt", "-o", "out.data"}, dir.path(), Err(dir),
                                        [&](pid_t) { return HasTemporary(dir.path()); }, sig);
       EXPECT_TRUE(s.ready) << command << ": never started writing";
       EXPECT_EQ(s.exit_code, 128 + sig) << command << s.err;
@@ -168,7 +126,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
   // Before any output exists (loading a script that takes seconds, once the
   // handler is in place) the signal ends the run at once, saying so.
   dir.Write("very-long.txt", kVeryLong);
-  const Signalled early = RunAndSignal({"trace", "very-long.txt", "-o", "out.data"}, dir.path(),
+  const Signalled early = RunAndSignal({"trace", "very-long.txt", "-o", "out.data"}, dir.path(), Err(dir),
                                        [](pid_t pid) { return Catches(pid, SIGTERM); }, SIGTERM);
   EXPECT_TRUE(early.ready) << "never installed its handlers";
   EXPECT_EQ(early.exit_code, 143);
@@ -179,7 +137,7 @@ TEST(OutputSafety, SigintAndSigtermStopTraceAndExportLeavingNothing) {
 TEST(OutputSafety, AnInheritedIgnoredSigintStaysIgnored) {
   TempDir dir;
   dir.Write("long.txt", kLong);
-  const Signalled s = RunAndSignal({"trace", "long.txt", "-o", "out.csv"}, dir.path(),
+  const Signalled s = RunAndSignal({"trace", "long.txt", "-o", "out.csv"}, dir.path(), Err(dir),
                                    [&](pid_t) { return HasTemporary(dir.path()); }, SIGINT,
                                    /*ignore_sigint=*/true);
   EXPECT_TRUE(s.ready) << "stopped by an ignored SIGINT";
