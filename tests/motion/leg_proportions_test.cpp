@@ -16,16 +16,10 @@
 #include "dogwalk/gait/gait_params.h"
 #include "dogwalk/motion/dog.h"
 #include "motion/motion_fixture.h"
+#include "test_util.h"
 
 namespace dogwalk::testing {
 namespace {
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The default dog with its legs and standing heights `k` times as long, and,
 // so it stays dynamically similar (the same Froude numbers, duty factors and
