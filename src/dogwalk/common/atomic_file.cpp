@@ -78,6 +78,10 @@ size_t TempSuffixBytes() {
   return 5 + MachineTag().size() + 1 + 10 + 1 + 16;  // pids have at most 10 digits
 }
 
+[[noreturn]] void RefuseExisting(const std::string& path) {
+  throw OutputError(fmt::format("{} already exists; pass --overwrite to replace it", path));
+}
+
 [[noreturn]] void Refuse(const std::string& name, const std::string& why) {
   throw OutputError(fmt::format("cannot write {}: {}", name, why));
 }
@@ -200,7 +204,7 @@ bool CheckOutputPath(const std::string& path, const OutputRules& rules) {
     CheckNotAnInput(path, st, rules);
   }
   if (!rules.overwrite) {
-    throw OutputError(fmt::format("{} already exists; pass --overwrite to replace it", path));
+    RefuseExisting(path);
   }
   return false;
 }
@@ -335,7 +339,7 @@ void AtomicFile::Commit() {
     const int error = errno;
     ::unlink(temp_path_.c_str());
     if (error == EEXIST) {
-      throw OutputError(fmt::format("{} already exists; pass --overwrite to replace it", path_));
+      RefuseExisting(path_);
     }
     Refuse(name_, std::strerror(error));
   }
