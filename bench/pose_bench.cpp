@@ -28,7 +28,7 @@ void BM_PoseEvaluate(benchmark::State& state) {
   MotionFrame frame;
   long long k = 0;
   for (auto _ : state) {
-    a.body().Evaluate(a.timeline(), a.speed(), a.FrameTimeS(k++ % a.FrameCount()), frame);
+    a.Evaluate(a.FrameTimeS(k++ % a.FrameCount()), frame);
     benchmark::DoNotOptimize(frame.world_m[0]);
   }
   state.SetItemsProcessed(state.iterations());

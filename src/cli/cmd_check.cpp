@@ -13,6 +13,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/app/animation.h"
+#include "dogwalk/app/motion_report.h"
 #include "dogwalk/app/render_job.h"
 #include "dogwalk/app/render_settings.h"
 #include "dogwalk/gait/gait_timeline.h"
@@ -22,7 +23,7 @@
 namespace dogwalk {
 namespace {
 
-int RunCheck(const std::string& path) {
+int RunCheck(const std::string& path, bool motion) {
   Script script = ParseScript(ReadTextFile(path), path);
   // The settings as `render` would use them, with no options: a script that
   // passes check is one that render accepts (output pattern, frame area, ...).
@@ -39,7 +40,8 @@ int RunCheck(const std::string& path) {
                                           settings.width_px, settings.height_px,
                                           settings.format == ImageFormat::kExr ? "EXR" : "PNG"));
   rows.emplace_back("gaits", timeline);
-  const std::string summary = FormatSummary(rows);
+  std::string summary = FormatSummary(rows);
+  if (motion) summary += "\nmotion\n" + FormatMotionReport(MeasureMotion(animation));
   // Nothing is printed until the whole script is known to be good.
   if (std::fwrite(summary.data(), 1, summary.size(), stdout) != summary.size() ||
       std::fflush(stdout) != 0) {
@@ -56,8 +58,12 @@ void AddCheckCommand(CLI::App& app, CommandRunner& run) {
       "check",
       "Validate a speed script against its dog and print its summary and gait timeline");
   auto path = std::make_shared<std::string>();
+  auto motion = std::make_shared<bool>(false);
   cmd->add_option("SCRIPT", *path, "Speed script to check (format: docs/script-format.md)")
       ->required();
+  cmd->add_flag("--motion", *motion,
+                "Also measure each steady gait's body motion against the real dog's "
+                "ranges (docs/motion.md, \"Motion report\")");
   cmd->footer(
       "Every problem is reported on stderr as FILE:LINE:COLUMN: message (up to 20).\n"
       "The summary goes to stdout only when the script is valid.\n"
@@ -66,8 +72,9 @@ void AddCheckCommand(CLI::App& app, CommandRunner& run) {
       "Examples:\n"
       "  dogwalk check scenes/demo.txt\n"
       "  dogwalk check scenes/walk.txt > walk-summary.txt\n"
+      "  dogwalk check --motion scenes/trot.txt\n"
       "  for f in scenes/*.txt; do dogwalk check \"$f\" > /dev/null || echo \"bad: $f\"; done");
-  cmd->callback([&run, path] { run = [path] { return RunCheck(*path); }; });
+  cmd->callback([&run, path, motion] { run = [path, motion] { return RunCheck(*path, *motion); }; });
 }
 
 }  // namespace dogwalk

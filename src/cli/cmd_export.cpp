@@ -25,7 +25,7 @@ int RunExport(const ExportOptions& o) {
   const Animation a = Animation::Load(ParseScript(ReadTextFile(o.script_path), o.script_path));
   const BvhFrameSource source = [&a](long long k, MotionFrame& frame) {
     ThrowIfInterrupted();  // SIGINT between frames: nothing is left behind
-    a.body().Evaluate(a.timeline(), a.speed(), a.FrameTimeS(k), frame);
+    a.Evaluate(a.FrameTimeS(k), frame);
   };
   const double frame_time_s = 1.0 / a.script().fps.value;
   const InterruptScope interruptible;

@@ -154,7 +154,7 @@ TEST(Animation, PoseIsTheBodyModelsPoseAtTheFramesTime) {
   EXPECT_EQ(a.skeleton().joints.size(), a.body().skeleton().joints.size());
   for (long long frame : {0LL, 100LL, 333LL}) {
     const Pose p = a.PoseAt(frame);
-    const Pose q = a.body().PoseAt(a.timeline(), a.speed(), a.FrameTimeS(frame));
+    const Pose q = a.body().PoseAt(a.timeline(), a.speed(), a.track(), a.FrameTimeS(frame));
     ASSERT_EQ(p.world_m.size(), a.skeleton().joints.size());
     EXPECT_EQ(p.world_m, q.world_m);
   }

@@ -74,9 +74,9 @@ TEST(CheckCliTest, AllFormsSummary) {
             "keyframes  9\n"
             "memory     at most 8.9 MiB a render thread (960x540 PNG frames)\n",
             r.out.substr(0, r.out.find("gaits")));
-  // The script ends on its last key at 0 m/s, while the dog is still stopping.
-  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk");
-  EXPECT_NE(r.out.find("15.000 s  walk -> stand (connecting)\n"), std::string::npos);
+  // The script ends on its last key at 0 m/s; the dog has stopped just before.
+  EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk stand");
+  EXPECT_NE(r.out.find("s  walk -> stand (connecting)\n"), std::string::npos);
 }
 
 TEST(CheckCliTest, SeveralErrorsAllOnStderrNothingOnStdout) {

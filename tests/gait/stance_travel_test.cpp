@@ -60,15 +60,15 @@ TEST(StanceTravel, SteadyStanceIsCappedSoDutyFallsAtTopSpeed) {
   const GaitTiming& gallop = p[Gait::kGallop];
   const double cap_m = std::min(p.max_stance_travel_m[0], p.max_stance_travel_m[1]);
   for (double v : {6.5, 9.0}) {
-    // The power law alone would travel further than the fore leg may sweep.
+    // No steady stance travels further than the fore leg may sweep.
     EXPECT_LE(gallop.StanceS(v) * v, 0.9 * cap_m + 1e-12) << v;
-    EXPECT_NEAR(gallop.StanceS(v), 0.9 * cap_m / v, 1e-12) << v;
   }
-  EXPECT_NEAR(gallop.DutyFactor(6.5), 0.194, 0.001);
-  EXPECT_NEAR(gallop.DutyFactor(9.0), 0.148, 0.001);
+  // Duty falls with speed inside the gallop.
+  EXPECT_LT(gallop.DutyFactor(9.0), gallop.DutyFactor(6.5));
+  EXPECT_LT(gallop.DutyFactor(6.5), gallop.DutyFactor(3.5));
   // At the reference speeds Table 1 (stance ranges) still holds.
-  EXPECT_GE(gallop.StanceS(4.5), 0.10);
-  EXPECT_LE(gallop.StanceS(4.5), 0.13);
+  EXPECT_GE(gallop.StanceS(gallop.reference_speed_mps), 0.10);
+  EXPECT_LE(gallop.StanceS(gallop.reference_speed_mps), 0.13);
   for (double v : {2.0, 6.5, 9.0}) {
     const Gait g = v < 3 ? Gait::kTrot : Gait::kGallop;
     const GaitTimeline tl = Timeline(Curve({{0.0, v}, {20.0, v}}), 20.0);

@@ -60,6 +60,7 @@ struct PawMeasures {
 inline void MeasurePaws(const DogModel& model, const GaitTimeline& timeline, const SpeedCurve& speed,
                         double duration_s, int samples, PawMeasures& m) {
   MotionFrame f;
+  const BodyTrack track = model.Simulate(timeline, speed, duration_s + 1);
   for (int leg = 0; leg < kLegCount; ++leg) {
     const int paw = model.joints().leg[leg][3];
     for (const LegSegment& seg : timeline.segments(static_cast<Leg>(leg))) {
@@ -68,7 +69,7 @@ inline void MeasurePaws(const DogModel& model, const GaitTimeline& timeline, con
       for (int i = 0; i <= samples; ++i) {
         // Inset from the ends so each sample falls inside the segment.
         const double t = seg.start_s + (seg.end_s - seg.start_s) * (1e-6 + (1 - 2e-6) * i / samples);
-        model.Evaluate(timeline, speed, t, f);
+        model.Evaluate(timeline, speed, track, t, f);
         const Vec3 p = f.world_m[paw];
         m.min_paw_y_m = std::min(m.min_paw_y_m, p.y);
         if (i == 0) {

@@ -40,7 +40,7 @@ std::vector<BadInput> Bounds() {
   const std::string dog = DefaultDog();
   const std::string cycles = LegCycles();
   const std::string short_legs = ShortLegs("0.003");
-  const std::string long_tail = Replace(dog, "\ntail_segment_m 0.09", "\ntail_segment_m 0.5");
+  const std::string long_tail = Replace(dog, "\ntail_segment_m 0.055", "\ntail_segment_m 0.3");
   const std::string digits300 = "1" + std::string(299, '0');
   const std::string huge_bone = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m " + digits300);
   const std::string hex_number = Replace(dog, "swing_s 0.295", "swing_s 0x1");
@@ -155,7 +155,7 @@ std::vector<BadInput> Bounds() {
        {{"s.txt", DogScript("d.dog")}, {"d.dog", long_tail}, {"leg-cycles.txt", cycles}},
        {"check", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(long_tail, "\n[skeleton]", 1) +
-           ": the standing dog's 'tail_tip' is 0.185 m below the ground, expected proportions "
+           ": the standing dog's 'tail_tip' is 0.742 m below the ground, expected proportions "
            "(bone lengths, heights, tail) that keep every joint above the paws\n"},
   };
 }

@@ -44,7 +44,7 @@ TEST(ForwardKinematicsTest, DogRestPoseHasTheDefinedHeightsAndLengths) {
   const SkeletonProportions p;
   DogJoints j;
   const Skeleton sk = BuildDogSkeleton(p, &j);
-  ASSERT_EQ(sk.joints.size(), 26u);
+  ASSERT_EQ(sk.joints.size(), 31u);
   for (size_t i = 0; i < sk.joints.size(); ++i) EXPECT_LT(sk.joints[i].parent, static_cast<int>(i));
   std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
   std::vector<Vec3> world(sk.joints.size());
@@ -56,7 +56,7 @@ TEST(ForwardKinematicsTest, DogRestPoseHasTheDefinedHeightsAndLengths) {
   EXPECT_NEAR(world[j.leg[2][0]].y, p.hip_height_m, 1e-12);
   EXPECT_NEAR(world[j.leg[1][0]].z, -p.shoulder_half_width_m, 1e-12);
   // Random leg angles keep bone lengths.
-  for (int k = 0; k < 26; ++k) local[k] += 0.37 * std::sin(3.1 * k);
+  for (size_t k = 0; k < sk.joints.size(); ++k) local[k] += 0.37 * std::sin(3.1 * static_cast<double>(k));
   ForwardKinematics(sk, {5, 0.3, 0}, local, world, angle);
   const auto& fore = j.leg[0];
   EXPECT_NEAR(Length(world[fore[1]] - world[fore[0]]), p.leg_m[0][0], 1e-12);
@@ -77,7 +77,8 @@ TEST(DogSkeletonTest, TraceOrderListsLegsThenNamedTrunkJointsThenTheRest) {
                                           "head", "tail_tip"};
   EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 20), first);
   EXPECT_EQ(std::vector<std::string>(names.begin() + 20, names.end()),
-            (std::vector<std::string>{"tail_base", "tail_1", "tail_2", "spine", "neck", "muzzle"}));
+            (std::vector<std::string>{"tail_base", "tail_1", "tail_2", "tail_3", "tail_4", "lumbar",
+                                      "spine", "thorax", "neck", "neck_mid", "muzzle"}));
 }
 
 }  // namespace

@@ -54,7 +54,10 @@ Animation Animation::Load(Script script) {
   errors.ThrowIfAny();
   GaitTimeline timeline(gait, SpeedCurve(script.keys), script.DurationS());
   std::vector<std::string> inputs = {script.path, dog_path, raw.cycles.path};
-  return Animation(std::move(script), std::move(inputs), std::move(timeline), std::move(dog.body));
+  // A second past the script's end covers every frame's time.
+  BodyTrack track = dog.body.Simulate(timeline, timeline.speed(), script.DurationS() + 1.0);
+  return Animation(std::move(script), std::move(inputs), std::move(timeline), std::move(dog.body),
+                   std::move(track));
 }
 
 }  // namespace dogwalk

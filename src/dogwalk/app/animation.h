@@ -38,24 +38,33 @@ class Animation final : public FrameSource {
   long long FrameCount() const override { return script_.FrameCount(); }
   double Fps() const override { return script_.fps.value; }
   const Skeleton& skeleton() const override { return body_.skeleton(); }
+  // The trunk, head and tail integrated over the script (motion/dog_model.h).
+  const BodyTrack& track() const { return track_; }
   // Posed skeleton at a frame (world metres).
   Pose PoseAt(long long frame) const override {
-    return body_.PoseAt(timeline_, speed(), FrameTimeS(frame));
+    return body_.PoseAt(timeline_, speed(), track_, FrameTimeS(frame));
+  }
+  // The frame with its channels (BVH, motion report). Allocates nothing.
+  void Evaluate(double time_s, MotionFrame& out) const {
+    body_.Evaluate(timeline_, speed(), track_, time_s, out);
   }
   GaitSample GaitAt(long long frame) const override { return timeline_.At(FrameTimeS(frame)); }
   double TravelM(long long frame) const override { return speed().DistanceAt(FrameTimeS(frame)); }
 
  private:
-  Animation(Script script, std::vector<std::string> inputs, GaitTimeline timeline, DogModel body)
+  Animation(Script script, std::vector<std::string> inputs, GaitTimeline timeline, DogModel body,
+            BodyTrack track)
       : script_(std::move(script)),
         inputs_(std::move(inputs)),
         timeline_(std::move(timeline)),
-        body_(std::move(body)) {}
+        body_(std::move(body)),
+        track_(std::move(track)) {}
 
   Script script_;
   std::vector<std::string> inputs_;  // script, dog definition, leg cycles
   GaitTimeline timeline_;            // holds the dog's GaitParams and the speed curve
   DogModel body_;
+  BodyTrack track_;  // integrated from t = 0 over the whole script
 };
 
 // Path of the default dog definition, scenes/dogs/default.dog in the data

@@ -39,9 +39,12 @@ const Schema& DogSchema() {
                      "tail_base_back_m", "tail_base_up_m", "tail_segment_m"};
     s["curves"] = {"file"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
-    s["body"] = {"rest_weight", "min_height_fraction", "bob_gain", "arch_per_gather_deg_per_m",
-                 "max_arch_deg", "neck_deg", "skull_deg", "head_steadiness", "tail_deg",
-                 "tail_lag_s", "tail_pitch_gain", "tail_bob_deg_per_m"};
+    s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
+                 "max_elbow_deg", "max_stifle_deg", "arch_per_gather_deg_per_m",
+                 "max_arch_deg", "spine_bend_share", "neck_deg", "skull_deg",
+                 "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
+                 "tail_carriage_deg", "tail_curl_deg", "tail_hz", "tail_damping",
+                 "carriage_s"};
     return s;
   }();
   return schema;
@@ -176,22 +179,35 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
     b.stand_blend_s = file.NumberOr("stand", "blend_s", b.stand_blend_s, 0.01, 5, errors);
   }
   const std::string s = "body";
-  b.rest_weight = file.NumberOr(s, "rest_weight", b.rest_weight, 0.001, 100, errors);
-  b.min_height_fraction = file.NumberOr(s, "min_height_fraction", b.min_height_fraction, 0.3, 1, errors);
-  b.bob_gain = file.NumberOr(s, "bob_gain", b.bob_gain, 0, 3, errors);
+  auto three = [&](const char* key, std::array<double, 3>& v, double lo, double hi) {
+    if (file.Find(s, key) == nullptr) return;
+    const std::vector<double> t = file.Numbers(s, key, 3, lo, hi, errors);
+    for (int k = 0; k < 3 && k < static_cast<int>(t.size()); ++k) v[k] = t[k];
+  };
+  b.weight_on_fore = file.NumberOr(s, "weight_on_fore", b.weight_on_fore, 0.2, 0.8, errors);
+  b.leg_stiffness = file.NumberOr(s, "leg_stiffness", b.leg_stiffness, 2, 50, errors);
+  b.leg_damping = file.NumberOr(s, "leg_damping", b.leg_damping, 0, 2, errors);
+  b.pitch_gyration_m = file.NumberOr(s, "pitch_gyration_m", b.pitch_gyration_m, 0.01, 2, errors);
+  b.pivot_above_com_m = file.NumberOr(s, "pivot_above_com_m", b.pivot_above_com_m, -0.5, 1, errors);
+  b.pitch_hold_hz = file.NumberOr(s, "pitch_hold_hz", b.pitch_hold_hz, 0, 20, errors);
+  b.height_hold_hz = file.NumberOr(s, "height_hold_hz", b.height_hold_hz, 0, 20, errors);
+  b.max_elbow_deg = file.NumberOr(s, "max_elbow_deg", b.max_elbow_deg, 100, 179, errors);
+  b.max_stifle_deg = file.NumberOr(s, "max_stifle_deg", b.max_stifle_deg, 100, 179, errors);
   b.arch_per_gather_deg_per_m =
       file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
   b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);
-  b.neck_deg = file.NumberOr(s, "neck_deg", b.neck_deg, -30, 89, errors);
+  three("spine_bend_share", b.spine_bend_share, 0, 1);
+  three("neck_deg", b.neck_deg, -30, 89);
   b.skull_deg = file.NumberOr(s, "skull_deg", b.skull_deg, -89, 60, errors);
   b.head_steadiness = file.NumberOr(s, "head_steadiness", b.head_steadiness, 0, 1, errors);
-  if (file.Find(s, "tail_deg") != nullptr) {
-    const std::vector<double> t = file.Numbers(s, "tail_deg", 3, -120, 120, errors);
-    for (int k = 0; k < 3; ++k) b.tail_deg[k] = t[k];
-  }
-  b.tail_lag_s = file.NumberOr(s, "tail_lag_s", b.tail_lag_s, 0, 1, errors);
-  b.tail_pitch_gain = file.NumberOr(s, "tail_pitch_gain", b.tail_pitch_gain, -10, 10, errors);
-  b.tail_bob_deg_per_m = file.NumberOr(s, "tail_bob_deg_per_m", b.tail_bob_deg_per_m, -5000, 5000, errors);
+  b.nod_hz = file.NumberOr(s, "nod_hz", b.nod_hz, 0.2, 20, errors);
+  b.nod_damping = file.NumberOr(s, "nod_damping", b.nod_damping, 0.01, 5, errors);
+  b.nod_gain = file.NumberOr(s, "nod_gain", b.nod_gain, 0, 1, errors);
+  three("tail_carriage_deg", b.tail_carriage_deg, -120, 120);
+  b.tail_curl_deg = file.NumberOr(s, "tail_curl_deg", b.tail_curl_deg, -45, 45, errors);
+  b.tail_hz = file.NumberOr(s, "tail_hz", b.tail_hz, 0.2, 20, errors);
+  b.tail_damping = file.NumberOr(s, "tail_damping", b.tail_damping, 0.01, 5, errors);
+  b.carriage_s = file.NumberOr(s, "carriage_s", b.carriage_s, 0.01, 5, errors);
 }
 
 void ReadCurves(const DogFile& file, RawLegCycles& cycles, DiagnosticList& errors) {

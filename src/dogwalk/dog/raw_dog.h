@@ -94,32 +94,59 @@ struct SkeletonProportions {
   double shoulder_height_m = 0.32;    // shoulder joints (LF_j0, RF_j0)
   double hip_height_m = 0.36;         // hip joints (LH_j0, RH_j0) and `pelvis`; also the
                                       // Froude numbers' leg length (docs/gait.md)
-  double shoulder_half_width_m = 0.06;  // z of the fore legs' plane from the midline
-  double hip_half_width_m = 0.055;
+  double shoulder_half_width_m = 0.05;  // z of the fore legs' plane from the midline
+  double hip_half_width_m = 0.075;      // hind track outside the fore track
   double tail_base_back_m = 0.05;     // tail root behind the hip joints
   double tail_base_up_m = 0.03;       // and above them
-  double tail_segment_m = 0.09;       // three tail segments to tail_tip
+  double tail_segment_m = 0.055;      // each of the kTailSegments tail segments
 };
 
-inline constexpr int kLegSegments = 3;    // upper (humerus/femur), middle, lower (to the paw)
+inline constexpr int kLegSegments = 3;
+    // upper (humerus/femur), middle, lower (to the paw)
+inline constexpr int kTailSegments = 5;  // tail_base -> tail_1 .. tail_4 -> tail_tip
 
-// Body-motion parameters: [stand] and [body] sections (docs/dog-format.md).
+// Body-motion parameters: [stand] and [body] sections (docs/dog-format.md,
+// the models in docs/motion.md).
 struct BodyParams {
   // Stand pose segment angles, degrees: [fore/hind][upper, middle, lower].
   std::array<std::array<double, kLegSegments>, 2> stand_deg{{{-50, 15, 35}, {45, -40, 5}}};
   double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
-  double rest_weight = 0.15;       // pull of the rest height against the stance legs
-  double min_height_fraction = 0.75;  // lowest the trunk crouches to keep paws planted
-  double bob_gain = 1.0;           // scale of the trunk's rise and fall from the legs
-  double arch_per_gather_deg_per_m = 60;  // spine arch per metre of leg gathering
+  // Trunk: a rigid body carried by four compliant, actuated legs.
+  double weight_on_fore = 0.6;     // share of the weight the fore legs carry standing
+  double leg_stiffness = 9;        // k L / (m g) of a fore + hind pair of legs
+  double leg_damping = 0.2;        // damping ratio of the trunk on its legs
+  double pitch_gyration_m = 0.14;  // trunk's radius of gyration about its centre of mass
+  double pivot_above_com_m = 0.1;  // ground forces point at this point above the centre of mass
+  double pitch_hold_hz = 2.5;      // the legs' posture servo on the pitch, critically damped
+  double height_hold_hz = 1.0;     // and on the height
+  // Legs: largest included elbow / stifle angle, degrees (never fully straight).
+  double max_elbow_deg = 150;
+  double max_stifle_deg = 140;
+  // Spine: arch per metre the paws gather under the body, its limit, and how
+  // the bend is shared by the lumbar, mid-back and thoracic joints.
+  double arch_per_gather_deg_per_m = 60;
   double max_arch_deg = 18;
-  double neck_deg = 40;            // neck above horizontal at rest
+  std::array<double, 3> spine_bend_share{{0.45, 0.35, 0.2}};
+  // Head and neck: neck carriage above horizontal per gait (stand and walk,
+  // trot, gallop), skull's world angle, how much of the withers' rise the
+  // head follows, and the skull's nod (a damped pendulum on the neck driven
+  // by the withers' vertical acceleration).
+  std::array<double, 3> neck_deg{{40, 34, 22}};
   double skull_deg = -25;          // poll-to-nose line, world, below horizontal
   double head_steadiness = 0.7;    // 0: head bobs with the withers, 1: head height fixed
-  std::array<double, 3> tail_deg{{35, 15, 10}};  // rest droop of each tail segment
-  double tail_lag_s = 0.08;        // each tail segment lags the one before by this
-  double tail_pitch_gain = 1.5;    // tail droop per unit of pelvis pitch (deg/deg)
-  double tail_bob_deg_per_m = 300; // tail droop per metre the pelvis rises
+  double nod_hz = 3.0;             // natural frequency of the skull's nod
+  double nod_damping = 0.35;       // its damping ratio
+  double nod_gain = 0.25;          // share of a free head's inertial nod kept (0..1)
+  // Tail: a chain of damped segments driven by the pelvis; carriage of the
+  // root segment below the trunk line per gait (stand and walk, trot, gallop)
+  // and the droop each further segment adds, degrees.
+  std::array<double, 3> tail_carriage_deg{{35, 20, 5}};
+  double tail_curl_deg = 6;
+  double tail_hz = 2.2;            // natural frequency of each segment
+  double tail_damping = 0.25;      // damping ratio of each segment
+  // Time constant of the critically damped followers that move the neck and
+  // tail carriage between gaits, s.
+  double carriage_s = 0.25;
 };
 
 inline constexpr int kCycleSamples = 11;  // u = 0, 0.1, ..., 1

@@ -17,7 +17,8 @@ namespace {
 void CheckStandingPose(const RawDog& raw, const Dog& dog, DiagnosticList& errors) {
   const SpeedCurve still(std::vector<SpeedKey>{});
   const GaitTimeline standing(dog.gait, still, 1.0);
-  const Pose pose = dog.body.PoseAt(standing, still, 0.5);
+  const BodyTrack track = dog.body.Simulate(standing, still, 1.0);
+  const Pose pose = dog.body.PoseAt(standing, still, track, 0.5);
   // Paws stand at 0; a little float noise is not "below".
   constexpr double kToleranceM = 1e-4;
   int lowest = -1;

@@ -26,6 +26,27 @@ constexpr double kLimitEaseM = 0.3;
 constexpr double kMinBulge = 0.3;
 // Width of the smooth minimum between the legs' height and the reach limit.
 constexpr double kSoftMinM = 0.01;
+constexpr double kGravity = 9.81;  // m/s^2
+// Share of a moving stance over which a leg's spring loads and unloads.
+constexpr double kLoadShare = 0.1;
+// A planted leg shorter than this share of its length stops hard (x10 stiffness).
+constexpr double kMinLegShare = 0.6;
+// Fraction of a limited leg's reach (elbow/stifle at its limit, lower
+// segment in line) the trunk keeps its planted legs within.
+constexpr double kReachSlack = 0.99;
+// Damping ratio of the height servo: light, so it corrects drift over strides
+// without damping the bounce within one.
+constexpr double kHeightHoldDamping = 0.3;
+// The band the trunk's centre of mass stays in (x its stand height) and the
+// most it pitches from its stand angle.
+constexpr double kLowest = 0.6, kHighest = 1.3;
+constexpr double kMostPitchRad = 35 * std::numbers::pi / 180.0;
+// How long the body settles on its legs as they stand at t = 0, s.
+constexpr double kSettleS = 6.0;
+// Each tail hinge follows this share of the bend of the hinge before it.
+constexpr double kTailFollow = 0.6;
+// The neck's crest: its first segment rises this much more than the second.
+constexpr double kNeckCrestRad = 10 * std::numbers::pi / 180.0;
 
 double SoftMin(double a, double b) {
   return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
@@ -55,13 +76,28 @@ LegState Previous(const GaitSampler& gait, int leg, const LegState& s) {
 struct DogModel::LegCurvePose {
   std::array<double, kLegSegments> angle{};  // curve angles after blending, rad
   double rx = 0, ry = 0;                     // paw relative to j0 from them, m
-  double weight = 0;                         // how much this leg carries the trunk
   LegState prev;                             // the previous segment
 };
 
 struct DogModel::Trunk {
-  double hip_y = 0, shoulder_y = 0, arch_rad = 0;
+  double hip_y = 0, shoulder_y = 0;
+  std::array<double, 3> bend_rad{};  // lumbar, spine, thorax
 };
+
+struct DogModel::LegTargets {
+  std::array<double, kLegCount> x{}, y{};
+  std::array<double, kLegCount> swing_start_x{}, swing_end_x{};
+};
+
+namespace {
+
+// Two segments l1, l2 whose included angle is at most max_rad: their ends'
+// largest distance.
+double LimitedSpan(double l1, double l2, double max_rad) {
+  return std::sqrt(l1 * l1 + l2 * l2 - 2 * l1 * l2 * std::cos(max_rad));
+}
+
+}  // namespace
 
 DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCycles& cycles,
                          const BodyParams& body) {
@@ -96,19 +132,35 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
     }
+    m.stand_leg_m_[leg] = std::hypot(m.stand_paw_x_m_[leg], fore ? m.rest_shoulder_y_m_ : m.rest_hip_y_m_);
   }
+  m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
+  // The trunk's chord: hip joints to shoulder joints at the stand heights.
+  const double dx = m.j0_rest_m_[0].x - m.j0_rest_m_[2].x;
+  m.chord_rest_rad_ = std::atan2(m.rest_shoulder_y_m_ - m.rest_hip_y_m_, dx);
+  m.chord_m_ = std::hypot(dx, m.rest_shoulder_y_m_ - m.rest_hip_y_m_);
+  m.com_from_hip_m_ = body.weight_on_fore * m.chord_m_;
   return m;
 }
 
-double DogModel::TrunkPitch(double rise_m, double arch_rad) const {
-  // Shoulder joint relative to the pelvis is Rz(pitch) v, v from the trunk's
-  // offsets with the spine arched (pelvis turned +arch/2, spine -arch/2).
-  const Vec3& sp = skeleton_.joints[joints_.spine].offset_m;
-  const Vec3& wi = skeleton_.joints[joints_.withers].offset_m;
-  const Vec3& sh = skeleton_.joints[joints_.leg[0][0]].offset_m;
-  const double ch = std::cos(0.5 * arch_rad), sh_ = std::sin(0.5 * arch_rad);
-  const double vx = ch * sp.x - sh_ * sp.y + ch * wi.x + sh_ * wi.y + sh.x;
-  const double vy = sh_ * sp.x + ch * sp.y - sh_ * wi.x + ch * wi.y + sh.y;
+std::array<double, 3> DogModel::SpineBends(double arch_rad) const {
+  const auto& w = body_.spine_bend_share;
+  const double sum = std::max(1e-9, w[0] + w[1] + w[2]);
+  return {-arch_rad * w[0] / sum, -arch_rad * w[1] / sum, -arch_rad * w[2] / sum};
+}
+
+double DogModel::PelvisAngle(double rise_m, const std::array<double, 3>& bend_rad) const {
+  // Shoulder joint relative to the hips with the pelvis level: the spine's
+  // four offsets, each turned by the bends before it, then the scapula's.
+  const DogJoints& J = joints_;
+  const int chain[] = {J.lumbar, J.spine, J.thorax, J.withers, J.leg[0][0]};
+  double angle = 0, vx = 0, vy = 0;
+  for (int k = 0; k < 5; ++k) {
+    const Vec3& o = skeleton_.joints[chain[k]].offset_m;
+    vx += std::cos(angle) * o.x - std::sin(angle) * o.y;
+    vy += std::sin(angle) * o.x + std::cos(angle) * o.y;
+    if (k < 3) angle += bend_rad[k];
+  }
   const double len = std::hypot(vx, vy);
   return std::asin(std::clamp(rise_m / len, -0.8, 0.8)) - std::atan2(vy, vx);
 }
@@ -135,17 +187,6 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
     for (int k = 0; k < kLegSegments; ++k) p.angle[k] += w * (from[k] - to0[k]);
   }
   LegEnd(proportions_.leg_m[fore ? 0 : 1], p.angle, p.rx, p.ry);
-  if (s.stance && s.curve_gait != Gait::kStand) {
-    const double sn = std::sin(std::numbers::pi * s.u);
-    p.weight = sn * sn;
-  } else if (s.stance) {
-    // A stand carries the trunk fully, easing in after the stance it follows
-    // and out before the lift-off that ends it.
-    const double in = has_prev ? std::clamp((time_s - s.segment_start_s) / body_.stand_blend_s, 0.0, 1.0) : 1.0;
-    const double out = finite ? std::clamp((s.segment_end_s - time_s) / body_.stand_blend_s, 0.0, 1.0) : 1.0;
-    const double sn = std::sin(0.5 * std::numbers::pi * std::min(in, out));
-    p.weight = sn * sn;
-  }
   return p;
 }
 
@@ -195,60 +236,21 @@ void DogModel::StanceChain(const GaitSampler& gait, int leg, const LegState& sta
   }
 }
 
-DogModel::Trunk DogModel::TrunkAt(const GaitSampler&, const GaitSample&, double,
-                                  const std::array<LegCurvePose, kLegCount>& legs) const {
-  Trunk t;
-  const double rest_fore = rest_shoulder_y_m_, rest_hind = rest_hip_y_m_;
-  double fn = body_.rest_weight * rest_fore, fd = body_.rest_weight;
-  double hn = body_.rest_weight * rest_hind, hd = body_.rest_weight;
-  double fore_x = 0, hind_x = 0;
-  for (int leg = 0; leg < kLegCount; ++leg) {
-    const LegCurvePose& p = legs[leg];
-    if (IsFore(static_cast<Leg>(leg))) {
-      fn += p.weight * -p.ry;
-      fd += p.weight;
-      fore_x += 0.5 * p.rx;
-    } else {
-      hn += p.weight * -p.ry;
-      hd += p.weight;
-      hind_x += 0.5 * p.rx;
-    }
-  }
-  t.shoulder_y = rest_fore + body_.bob_gain * (fn / fd - rest_fore);
-  t.hip_y = rest_hind + body_.bob_gain * (hn / hd - rest_hind);
-  const double stand_gather = 0.5 * (stand_paw_x_m_[2] + stand_paw_x_m_[3]) -
-                              0.5 * (stand_paw_x_m_[0] + stand_paw_x_m_[1]);
-  const double gather = hind_x - fore_x - stand_gather;
-  const double max_arch = body_.max_arch_deg * kDeg;
-  t.arch_rad = std::clamp(body_.arch_per_gather_deg_per_m * kDeg * gather, -max_arch, max_arch);
-  return t;
-}
-
-void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double time_s,
-                        MotionFrame& out) const {
-  GaitSample sample;
-  sample.time_s = time_s;
-  for (int leg = 0; leg < kLegCount; ++leg) sample.legs[leg] = gait.LegAt(leg, time_s);
-  const double dist = speed.DistanceAt(time_s);
-  std::array<LegCurvePose, kLegCount> legs;
-  for (int leg = 0; leg < kLegCount; ++leg) legs[leg] = CurvePose(gait, leg, sample.legs[leg], time_s);
-  Trunk trunk = TrunkAt(gait, sample, time_s, legs);
-
+void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
+                          const GaitSample& sample, double dist,
+                          const std::array<LegCurvePose, kLegCount>& legs,
+                          LegTargets& out) const {
   // Paw targets: planted for stance, carried from plant to plant in swing.
-  std::array<double, kLegCount> target_x{}, target_y{};
-  std::array<double, kLegCount> swing_start_x{}, swing_end_x{};
   for (int leg = 0; leg < kLegCount; ++leg) {
     const LegState& s = sample.legs[leg];
     const LegCurvePose& p = legs[leg];
     const bool fore = IsFore(static_cast<Leg>(leg));
     const double j0x = j0_rest_m_[leg].x;
     if (s.stance) {
-      target_x[leg] = PawX(gait, speed, leg, s);
-      target_y[leg] = 0;
-      out.paw_planted[leg] = true;
+      out.x[leg] = PawX(gait, speed, leg, s);
+      out.y[leg] = 0;
       continue;
     }
-    out.paw_planted[leg] = false;
     // Curve paw path at the swing's ends (blend done at u = 1, started at u = 0).
     const auto& len = proportions_.leg_m[fore ? 0 : 1];
     double r0x = 0, r0y = 0, r1x = 0, r1y = 0;
@@ -267,8 +269,8 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
     const double end_x = next.stance ? PawX(gait, speed, leg, next) : d_end + j0x + r1x;
-    swing_start_x[leg] = start_x;
-    swing_end_x[leg] = end_x;
+    out.swing_start_x[leg] = start_x;
+    out.swing_end_x[leg] = end_x;
     // The curve's paw path relative to j0 splits into its chord (lift-off to
     // touch-down) and its bulge about the chord. The chord is replaced by the
     // one between the plants (each relative to j0 at its time); the bulge is
@@ -280,9 +282,33 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     const double curve_chord = std::fabs(r1x - r0x), chord = std::fabs(end_rel - start_rel);
     const double bulge_scale = chord > curve_chord ? std::max(kMinBulge, curve_chord / chord) : 1.0;
     const double bulge = p.rx - (r0x + (r1x - r0x) * sg);
-    target_x[leg] = dist + j0x + start_rel + (end_rel - start_rel) * sg + bulge_scale * bulge;
-    target_y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
+    out.x[leg] = dist + j0x + start_rel + (end_rel - start_rel) * sg + bulge_scale * bulge;
+    out.y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
   }
+
+}
+
+DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
+                                    const GaitSample& sample, double dist,
+                                    const BodyState& state,
+                                    const std::array<LegCurvePose, kLegCount>& legs,
+                                    const LegTargets& targets) const {
+  Trunk trunk;
+  // Heights of the hip and shoulder joints from the integrated rigid body.
+  const double sp = std::sin(state.pitch_rad);
+  trunk.hip_y = state.com_y_m - com_from_hip_m_ * sp;
+  trunk.shoulder_y = state.com_y_m + (chord_m_ - com_from_hip_m_) * sp;
+  // Spine arch from how far the curves gather the paws under the body.
+  double fore_x = 0, hind_x = 0;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    (IsFore(static_cast<Leg>(leg)) ? fore_x : hind_x) += 0.5 * legs[leg].rx;
+  }
+  const double stand_gather = 0.5 * (stand_paw_x_m_[2] + stand_paw_x_m_[3]) -
+                              0.5 * (stand_paw_x_m_[0] + stand_paw_x_m_[1]);
+  const double max_arch = body_.max_arch_deg * kDeg;
+  const double arch = std::clamp(
+      body_.arch_per_gather_deg_per_m * kDeg * (hind_x - fore_x - stand_gather), -max_arch, max_arch);
+  trunk.bend_rad = SpineBends(arch);
 
   // Lower the trunk where a planted paw would be out of reach: each leg
   // limits the height of its j0 over the ground; a swing leg eases from the
@@ -291,17 +317,17 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& len = proportions_.leg_m[fore ? 0 : 1];
-    const double reach = kReachFraction * (len[0] + len[1] + len[2]);
+    const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
     auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
     const double j0x = j0_rest_m_[leg].x;
     double lim = 0;
     if (sample.legs[leg].stance) {
-      lim = limit(target_x[leg] - (dist + j0x));
+      lim = limit(targets.x[leg] - (dist + j0x));
     } else {
       const LegState& s = sample.legs[leg];
       const double sg = Smoother(s.u);
-      const double lim_lo = limit(swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
-      const double lim_td = limit(swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x));
+      const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
+      const double lim_td = limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x));
       lim = std::min(lim_lo + sg * kLimitEaseM, lim_td + (1 - sg) * kLimitEaseM);
     }
     double& l = fore ? shoulder_limit : hip_limit;
@@ -310,30 +336,25 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
   trunk.shoulder_y = SoftMin(trunk.shoulder_y, shoulder_limit);
   trunk.hip_y = SoftMin(trunk.hip_y, hip_limit);
 
-  // Trunk pose: pitch from the heights at the hip and shoulder joints.
-  const DogJoints& J = joints_;
-  const double pitch = TrunkPitch(trunk.shoulder_y - trunk.hip_y, trunk.arch_rad);
-  auto& local = out.local_angle_rad;
-  local.fill(0);
-  local[J.pelvis] = pitch + 0.5 * trunk.arch_rad;
-  local[J.spine] = -trunk.arch_rad;
-  local[J.withers] = 0.5 * trunk.arch_rad;
-  out.root_m = {dist, trunk.hip_y, 0};
-  ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+  return trunk;
+}
 
-  // Legs.
+void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
+                      MotionFrame& out) const {
+  auto& local = out.local_angle_rad;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
-    const auto& idx = J.leg[leg];
+    const auto& idx = joints_.leg[leg];
     const Vec3& j0 = out.world_m[idx[0]];
     LegIkInput in;
     in.j0_x = j0.x;
     in.j0_y = j0.y;
-    in.target_x = target_x[leg];
-    in.target_y = target_y[leg];
+    in.target_x = targets.x[leg];
+    in.target_y = targets.y[leg];
     in.length_m = proportions_.leg_m[fore ? 0 : 1];
     in.curve_rad = legs[leg].angle;
     in.bend = fore ? 1 : -1;
+    in.max_included_rad = max_middle_rad_[fore ? 0 : 1];
     const LegIkResult r = SolveLegIk(in);
     out.ik_reached[leg] = r.reached;
     const int parent = skeleton_.joints[idx[0]].parent;
@@ -341,46 +362,306 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double
     local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];
     local[idx[2]] = r.angle_rad[2] - r.angle_rad[1];
   }
+}
 
-  // Neck and head: the poll is held steadier than the withers.
-  {
-    const double neck_base_y = out.world_m[J.neck].y;
-    const double rest_y = rest_neck_y_m_;
-    const double want = rest_y + proportions_.neck_m * std::sin(body_.neck_deg * kDeg) +
-                        (1 - body_.head_steadiness) * (neck_base_y - rest_y);
-    const double sn = std::clamp((want - neck_base_y) / proportions_.neck_m, -0.95, 0.95);
-    const double neck_world = std::asin(sn);
-    local[J.neck] = neck_world - out.world_angle_rad[J.withers];
-    local[J.head] = body_.skull_deg * kDeg - neck_world;
+void DogModel::HeadAndTail(const BodyState& state, MotionFrame& out) const {
+  const DogJoints& J = joints_;
+  auto& local = out.local_angle_rad;
+  // Neck: two segments with a crest, turned so the poll rises only
+  // (1 - head_steadiness) of what the neck's base rises over its rest height,
+  // at the carriage the gait has eased to.
+  const double half = 0.5 * proportions_.neck_m;
+  const double neck_base_y = out.world_m[J.neck].y;
+  const double want = rest_neck_y_m_ + proportions_.neck_m * std::sin(state.neck_carriage_rad) +
+                      (1 - body_.head_steadiness) * (neck_base_y - rest_neck_y_m_);
+  const double sn = std::clamp((want - neck_base_y) / (2 * half * std::cos(kNeckCrestRad)), -0.95, 0.95);
+  const double neck_world = std::asin(sn);
+  local[J.neck] = neck_world + kNeckCrestRad - out.world_angle_rad[J.withers];
+  local[J.neck_mid] = -2 * kNeckCrestRad;
+  local[J.head] = body_.skull_deg * kDeg + state.nod_rad - (neck_world - kNeckCrestRad);
+  // Tail: carriage and curl plus each segment's integrated bend (+ = droop).
+  for (int k = 0; k < kTailSegments; ++k) {
+    const double rest = k == 0 ? state.tail_carriage_rad : body_.tail_curl_deg * kDeg;
+    local[J.tail[k]] = rest + state.tail_rad[k];
   }
+}
 
-  // Tail: each segment follows the pelvis as it was a little earlier.
+void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const BodyTrack& track,
+                        double time_s, MotionFrame& out) const {
+  // 1. Leg curves.
+  GaitSample sample;
+  sample.time_s = time_s;
+  for (int leg = 0; leg < kLegCount; ++leg) sample.legs[leg] = gait.LegAt(leg, time_s);
+  const double dist = speed.DistanceAt(time_s);
+  std::array<LegCurvePose, kLegCount> legs;
+  for (int leg = 0; leg < kLegCount; ++leg) legs[leg] = CurvePose(gait, leg, sample.legs[leg], time_s);
+  // 2. Paw targets.
+  LegTargets targets;
+  PawTargets(gait, speed, sample, dist, legs, targets);
+  for (int leg = 0; leg < kLegCount; ++leg) out.paw_planted[leg] = sample.legs[leg].stance;
+  // 3. Trunk.
+  const BodyState state = track.At(time_s);
+  const Trunk trunk = TrunkPose(gait, speed, sample, dist, state, legs, targets);
+  const DogJoints& J = joints_;
+  auto& local = out.local_angle_rad;
+  local.fill(0);
+  local[J.pelvis] = PelvisAngle(trunk.shoulder_y - trunk.hip_y, trunk.bend_rad);
+  const auto spine = J.spine_bend();
+  for (int k = 0; k < 3; ++k) local[spine[k]] = trunk.bend_rad[k];
+  out.root_m = {dist, trunk.hip_y, 0};
+  ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+  // The reach limit above places the joints at rest; pitch and spine bend move
+  // them. Lower each end of the trunk once more where a planted paw is still
+  // out of its leg's reach from where its joint now is.
   {
-    double prev_world = out.world_angle_rad[J.pelvis];
-    for (int k = 0; k < 3; ++k) {
-      const double t_k = time_s - k * body_.tail_lag_s;
-      double pelvis_angle = 0, hip_y = 0;
-      if (k == 0) {
-        pelvis_angle = local[J.pelvis];
-        hip_y = trunk.hip_y;
-      } else {
-        GaitSample ls;
-        for (int leg = 0; leg < kLegCount; ++leg) ls.legs[leg] = gait.LegAt(leg, t_k);
-        std::array<LegCurvePose, kLegCount> lp;
-        for (int leg = 0; leg < kLegCount; ++leg) lp[leg] = CurvePose(gait, leg, ls.legs[leg], t_k);
-        const Trunk lt = TrunkAt(gait, ls, t_k, lp);
-        pelvis_angle = TrunkPitch(lt.shoulder_y - lt.hip_y, lt.arch_rad) + 0.5 * lt.arch_rad;
-        hip_y = lt.hip_y;
-      }
-      // Droop = rotation of the backward-pointing segment toward -y (+ angle).
-      const double world = body_.tail_deg[k] * kDeg + rest_pitch_rad_ +
-                           body_.tail_pitch_gain * (pelvis_angle - rest_pitch_rad_) +
-                           body_.tail_bob_deg_per_m * kDeg * (trunk.hip_y - hip_y);
-      local[J.tail[k]] = world - prev_world;
-      prev_world = world;
+    double shoulder_drop = 0, hip_drop = 0;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      if (!sample.legs[leg].stance) continue;
+      const bool fore = IsFore(static_cast<Leg>(leg));
+      const auto& len = proportions_.leg_m[fore ? 0 : 1];
+      const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
+      const Vec3& j0 = out.world_m[joints_.leg[leg][0]];
+      const double dx = j0.x - targets.x[leg];
+      const double allowed = targets.y[leg] + std::sqrt(std::max(0.0, reach * reach - dx * dx));
+      double& drop = fore ? shoulder_drop : hip_drop;
+      drop = std::max(drop, j0.y - SoftMin(j0.y, allowed));
+    }
+    if (shoulder_drop > 0 || hip_drop > 0) {
+      const double hip_y = trunk.hip_y - hip_drop, shoulder_y = trunk.shoulder_y - shoulder_drop;
+      local[J.pelvis] = PelvisAngle(shoulder_y - hip_y, trunk.bend_rad);
+      out.root_m = {dist, hip_y, 0};
+      ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
     }
   }
+  // 4. Leg IK, 5. head and tail, 6. forward kinematics.
+  LegsIk(legs, targets, out);
+  HeadAndTail(state, out);
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
+}
+
+BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, double end_s) const {
+  // docs/motion.md, "Trunk": per unit mass, a rigid trunk (centre of mass on
+  // the hip -> shoulder chord, weight_on_fore of the way forward) on four legs,
+  // each a spring about its stand length with a feed-forward thrust that
+  // delivers its share of the weight over its stance.
+  const double dt = GaitTimeline::kStepS;
+  BodyTrack track;
+  track.sample_s_ = dt * BodyTrack::kStepsPerSample;
+  const long long samples = static_cast<long long>(std::ceil(std::max(0.0, end_s) / track.sample_s_)) + 2;
+  track.values_.reserve(static_cast<size_t>(samples) * 2 * BodyTrack::kChannels);
+
+  const double a = com_from_hip_m_, b = chord_m_ - a;
+  const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m;
+  std::array<double, kLegCount> weight{}, k{}, c{}, min_leg{};
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    const auto& len = proportions_.leg_m[fore ? 0 : 1];
+    weight[leg] = 0.5 * kGravity * (fore ? body_.weight_on_fore : 1 - body_.weight_on_fore);
+    k[leg] = body_.leg_stiffness * 2 * weight[leg] / (len[0] + len[1] + len[2]);
+    c[leg] = 2 * body_.leg_damping * std::sqrt(k[leg] * 2 * weight[leg] / kGravity);
+    min_leg[leg] = kMinLegShare * (len[0] + len[1] + len[2]);
+  }
+  const double wn_pitch = 2 * std::numbers::pi * body_.pitch_hold_hz;
+  const double wn_height = 2 * std::numbers::pi * body_.height_hold_hz;
+  const double wn_nod = 2 * std::numbers::pi * body_.nod_hz;
+  const double wn_tail = 2 * std::numbers::pi * body_.tail_hz;
+  const double wc = 1.0 / body_.carriage_s;
+  const double head_r = std::max(0.02, 0.5 * proportions_.muzzle_m);
+  const double tail_seg = std::max(0.01, proportions_.tail_segment_m);
+
+  struct Support {
+    LegState s;
+    bool valid = false, finite = false, stand = false, has_prev = false;
+    double paw_x = 0, duty = 1;
+  };
+  std::array<Support, kLegCount> sup;
+
+  // State: rigid trunk, nod, tail bends, carriage followers (value, rate).
+  double y = rest_hip_y_m_ + a * std::sin(chord_rest_rad_), vy = 0;
+  double th = chord_rest_rad_, w = 0;
+  const double y_rest = y;
+  double nod = 0, nod_v = 0;
+  std::array<double, kTailSegments> tail{}, tail_v{};
+  auto carriage_index = [](Gait g) { return g == Gait::kTrot ? 1 : g == Gait::kGallop ? 2 : 0; };
+  double neck_c = body_.neck_deg[0] * kDeg, neck_cv = 0;
+  double tail_c = body_.tail_carriage_deg[0] * kDeg, tail_cv = 0;
+
+  // The body settles on its legs as they are at t = 0 for kSettleS first, so
+  // a script that starts standing starts at rest.
+  const long long settle = static_cast<long long>(kSettleS / dt);
+  for (long long n = -settle;; ++n) {
+    const double t = static_cast<double>(std::max(0LL, n)) * dt;
+    if (n >= 0 && n % BodyTrack::kStepsPerSample == 0) {
+      const float v[BodyTrack::kChannels * 2] = {
+          static_cast<float>(y), static_cast<float>(th), static_cast<float>(nod),
+          static_cast<float>(tail[0]), static_cast<float>(tail[1]), static_cast<float>(tail[2]),
+          static_cast<float>(tail[3]), static_cast<float>(tail[4]), static_cast<float>(neck_c),
+          static_cast<float>(tail_c),
+          static_cast<float>(vy), static_cast<float>(w), static_cast<float>(nod_v),
+          static_cast<float>(tail_v[0]), static_cast<float>(tail_v[1]), static_cast<float>(tail_v[2]),
+          static_cast<float>(tail_v[3]), static_cast<float>(tail_v[4]), static_cast<float>(neck_cv),
+          static_cast<float>(tail_cv)};
+      static_assert(BodyTrack::kChannels == 10, "the sample layout above lists every channel");
+      track.values_.insert(track.values_.end(), v, v + BodyTrack::kChannels * 2);
+      if (static_cast<long long>(track.values_.size()) >= samples * 2 * BodyTrack::kChannels) break;
+    }
+    const double dist = speed.DistanceAt(t);
+    const double st = std::sin(th), ct = std::cos(th);
+    const double x_hip = dist + j0_rest_m_[2].x;
+    const double x_c = x_hip + a * ct;
+    const double y_hip = y - a * st, y_sh = y + b * st;
+    const double vy_hip = vy - a * ct * w, vy_sh = vy + b * ct * w;
+    const double x_pivot = x_c - body_.pivot_above_com_m * st, y_pivot = y + body_.pivot_above_com_m * ct;
+    double fy = 0, tau = 0, support = 0;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      Support& p = sup[leg];
+      if (!p.valid || (p.finite && t >= p.s.segment_end_s)) {
+        p.s = gait.LegAt(leg, t);
+        p.valid = true;
+        p.finite = Finite(p.s.segment_end_s) && Finite(p.s.segment_start_s);
+        p.stand = p.s.curve_gait == Gait::kStand;
+        const LegState prev = Previous(gait, leg, p.s);
+        p.has_prev = prev.segment_start_s < p.s.segment_start_s;
+        if (p.s.stance) {
+          p.paw_x = PawX(gait, speed, leg, p.s);
+          const double len = p.finite ? p.s.segment_end_s - p.s.segment_start_s : 0;
+          const double swing = p.has_prev && !prev.stance ? prev.segment_end_s - prev.segment_start_s : 0;
+          p.duty = p.finite && len > 0 ? len / (len + swing) : 1;
+        }
+      }
+      if (!p.s.stance) continue;
+      const bool fore = IsFore(static_cast<Leg>(leg));
+      const double yj = fore ? y_sh : y_hip, vyj = fore ? vy_sh : vy_hip;
+      // The leg servos its joint's height toward the filmed leg's (a stand:
+      // the stand pose's) through a spring and damper, on top of a
+      // feed-forward thrust that delivers its share of the weight.
+      double thrust = 0, load = 1, rest = fore ? rest_shoulder_y_m_ : rest_hip_y_m_;
+      if (n < 0) {
+        // Settling before t = 0: each paw down carries its share of the weight.
+        thrust = weight[leg];
+        if (!p.stand) {
+          double rx = 0, ry = 0;
+          LegEnd(proportions_.leg_m[fore ? 0 : 1], curves_.AnglesRad(p.s.curve_gait, fore, true, p.s.u), rx, ry);
+          rest = -ry;
+        }
+      } else if (p.stand) {
+        const double in = p.has_prev ? Smoother((t - p.s.segment_start_s) / body_.stand_blend_s) : 1.0;
+        const double out = p.finite ? Smoother((p.s.segment_end_s - t) / body_.stand_blend_s) : 1.0;
+        load = std::min(in, out);
+        thrust = weight[leg] * load;
+      } else {
+        const double u = p.finite ? std::clamp((t - p.s.segment_start_s) /
+                                               (p.s.segment_end_s - p.s.segment_start_s), 0.0, 1.0)
+                                  : 0.0;
+        load = Smoother(std::min(u, 1 - u) / kLoadShare);
+        const double sn = std::sin(std::numbers::pi * u);
+        thrust = weight[leg] / p.duty * 2 * sn * sn;  // mean 1 over the stance
+        // The filmed joint height is already loaded as the real dog's was.
+        double rx = 0, ry = 0;
+        LegEnd(proportions_.leg_m[fore ? 0 : 1], curves_.AnglesRad(p.s.curve_gait, fore, true, u), rx, ry);
+        rest = -ry;
+      }
+      double f = std::max(0.0, thrust + load * (k[leg] * (rest - yj) - c[leg] * vyj));
+      if (yj < min_leg[leg]) f += 10 * k[leg] * (min_leg[leg] - yj);
+      support += load;
+      // The ground force points from the paw at the virtual pivot above the
+      // centre of mass (docs/motion.md, "Trunk"), not along the leg.
+      // f is the force's vertical part; its horizontal part follows from the direction.
+      const double gx = x_pivot - p.paw_x, gy = std::max(0.05, y_pivot);
+      const double fx_leg = f * std::clamp(gx / gy, -1.0, 1.0), fy_leg = f;
+      fy += fy_leg;
+      tau += (x_pivot - x_c) * fy_leg - (y_pivot - y) * fx_leg;
+    }
+    // Posture: while paws are down the legs servo the trunk's pitch back to
+    // its stand angle (the hips' and shoulders' torques); in flight nothing does.
+    // The same servo holds the trunk's height and damps its vertical speed,
+    // so the open-loop thrusts cannot drift it away stride by stride.
+    const double hold = std::min(1.0, 0.5 * support);
+    tau -= hold * inertia * (wn_pitch * wn_pitch * (th - chord_rest_rad_) + 2 * wn_pitch * w);
+    fy += hold * (wn_height * wn_height * (y_rest - y) - 2 * kHeightHoldDamping * wn_height * vy);
+    // Settling with no paw down (a script that starts mid-flight) holds still.
+    if (n < 0 && support == 0) continue;
+    const double ay = fy - kGravity, alpha = tau / inertia;
+    // Head: the withers' vertical acceleration swings the skull about the poll.
+    const double a_withers = ay + b * (alpha * ct - w * w * st);
+    const double nod_a = -wn_nod * wn_nod * nod - 2 * body_.nod_damping * wn_nod * nod_v -
+                         body_.nod_gain * a_withers / head_r;
+    // Tail: the root hinge is driven by the pelvis's turning and the hips'
+    // vertical acceleration acting on the tail as a uniform rod; each further
+    // hinge follows the bend before it through its own damped response, so
+    // the motion travels down the tail, lagging and overshooting.
+    const double a_hip = ay - a * (alpha * ct - w * w * st);
+    const double tail_len = kTailSegments * tail_seg;
+    std::array<double, kTailSegments> tail_a{};
+    tail_a[0] = -wn_tail * wn_tail * tail[0] - 2 * body_.tail_damping * wn_tail * tail_v[0] - alpha +
+                1.5 * a_hip * std::cos(th + tail_c) / tail_len;
+    for (int j = 1; j < kTailSegments; ++j) {
+      tail_a[j] = wn_tail * wn_tail * (kTailFollow * tail[j - 1] - tail[j]) -
+                  2 * body_.tail_damping * wn_tail * tail_v[j];
+    }
+    // Carriage followers: critically damped toward the leading leg's gait.
+    const int gi = carriage_index(sup[0].s.curve_gait);
+    const double neck_a = wc * wc * (body_.neck_deg[gi] * kDeg - neck_c) - 2 * wc * neck_cv;
+    const double tail_ca = wc * wc * (body_.tail_carriage_deg[gi] * kDeg - tail_c) - 2 * wc * tail_cv;
+    // Semi-implicit Euler.
+    vy += ay * dt;
+    y += vy * dt;
+    w += alpha * dt;
+    th += w * dt;
+    // The trunk stays within the band its legs can carry it in: where a leg
+    // would fold or overstretch, the body stops against it.
+    if (y < kLowest * y_rest || y > kHighest * y_rest) {
+      y = std::clamp(y, kLowest * y_rest, kHighest * y_rest);
+      vy = 0;
+    }
+    if (std::fabs(th - chord_rest_rad_) > kMostPitchRad) {
+      th = std::clamp(th, chord_rest_rad_ - kMostPitchRad, chord_rest_rad_ + kMostPitchRad);
+      w = 0;
+    }
+    nod_v += nod_a * dt;
+    nod += nod_v * dt;
+    for (int j = 0; j < kTailSegments; ++j) {
+      tail_v[j] += tail_a[j] * dt;
+      tail[j] += tail_v[j] * dt;
+    }
+    neck_cv += neck_a * dt;
+    neck_c += neck_cv * dt;
+    tail_cv += tail_ca * dt;
+    tail_c += tail_cv * dt;
+  }
+  return track;
+}
+
+double BodyTrack::end_s() const {
+  const size_t n = values_.size() / (2 * kChannels);
+  return n < 2 ? 0.0 : static_cast<double>(n - 1) * sample_s_;
+}
+
+BodyState BodyTrack::At(double time_s) const {
+  BodyState s;
+  const size_t n = values_.size() / (2 * kChannels);
+  if (n < 2) return s;
+  const double t = std::clamp(Finite(time_s) ? time_s : 0.0, 0.0, end_s());
+  size_t i = static_cast<size_t>(t / sample_s_);
+  if (i > n - 2) i = n - 2;
+  const double u = std::clamp(t / sample_s_ - static_cast<double>(i), 0.0, 1.0);
+  const double u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+               h11 = u3 - u2;
+  const float* p0 = &values_[i * 2 * kChannels];
+  const float* p1 = p0 + 2 * kChannels;
+  std::array<double, kChannels> v{};
+  for (int c = 0; c < kChannels; ++c) {
+    v[c] = h00 * p0[c] + h10 * sample_s_ * p0[kChannels + c] + h01 * p1[c] +
+           h11 * sample_s_ * p1[kChannels + c];
+  }
+  s.com_y_m = v[0];
+  s.pitch_rad = v[1];
+  s.nod_rad = v[2];
+  for (int k = 0; k < kTailSegments; ++k) s.tail_rad[k] = v[3 + k];
+  s.neck_carriage_rad = v[3 + kTailSegments];
+  s.tail_carriage_rad = v[4 + kTailSegments];
+  return s;
 }
 
 GaitSample TimelineSampler::At(double time_s) const { return timeline_.At(time_s); }
@@ -402,18 +683,24 @@ LegState TimelineSampler::LegAt(int leg, double time_s) const {
   return l;
 }
 
-Pose DogModel::PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, double time_s) const {
-  return PoseAt(TimelineSampler(gait), speed, time_s);
+BodyTrack DogModel::Simulate(const GaitTimeline& gait, const SpeedCurve& speed, double end_s) const {
+  return Simulate(TimelineSampler(gait), speed, end_s);
 }
 
-void DogModel::Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
-                        MotionFrame& out) const {
-  Evaluate(TimelineSampler(gait), speed, time_s, out);
+Pose DogModel::PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, const BodyTrack& track,
+                      double time_s) const {
+  return PoseAt(TimelineSampler(gait), speed, track, time_s);
 }
 
-Pose DogModel::PoseAt(const GaitSampler& gait, const SpeedCurve& speed, double time_s) const {
+void DogModel::Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, const BodyTrack& track,
+                        double time_s, MotionFrame& out) const {
+  Evaluate(TimelineSampler(gait), speed, track, time_s, out);
+}
+
+Pose DogModel::PoseAt(const GaitSampler& gait, const SpeedCurve& speed, const BodyTrack& track,
+                      double time_s) const {
   MotionFrame frame;
-  Evaluate(gait, speed, time_s, frame);
+  Evaluate(gait, speed, track, time_s, frame);
   Pose pose;
   pose.world_m.assign(frame.world_m.begin(), frame.world_m.begin() + skeleton_.joints.size());
   return pose;

@@ -1,19 +1,26 @@
 // The dog's body in motion: from the gait engine's per-leg phases to a posed
-// skeleton (paper 5.2 plus what it leaves open; docs/motion.md).
+// skeleton (paper 5.2 plus what it leaves open; docs/motion.md). Per frame, in
+// stages: leg curves -> paw targets -> trunk -> leg IK -> head and tail ->
+// forward kinematics.
 //   legs:  fitted joint-angle curves of the leg's current gait, blended from
 //          the previous segment's end when the curves change; stance paws
 //          planted where they touched down and swing paws carried from lift-off
-//          to the next touch-down, both held by leg IK (motion/leg_ik.h);
-//   trunk: height and pitch from the stance legs' curve geometry, spine arch
-//          from how gathered the legs are, lowered when a planted paw would
-//          be out of reach;
-//   head:  held steadier than the withers; tail: follows the pelvis with a lag.
-// Every pose is a pure function of the time: no state, so frames can be
-// evaluated in any order on any thread and give identical results.
+//          to the next touch-down, both held by leg IK (motion/leg_ik.h) that
+//          never straightens an elbow or stifle past the dog's limit;
+//   trunk: a rigid body with mass on four compliant, actuated legs, ballistic
+//          when no paw is down; its height and pitch are integrated once from
+//          t = 0 on the gait engine's fixed step (Simulate -> BodyTrack);
+//          the spine bends over three joints with how gathered the legs are;
+//   head:  held steadier than the withers, the skull nodding as a damped
+//          pendulum; tail: a chain of damped segments driven by the pelvis.
+// Every pose is a pure function of the time and the BodyTrack, which depends
+// only on the script: frames can be evaluated in any order on any thread and
+// give identical results.
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "dogwalk/common/vec3.h"
 #include "dogwalk/dog/raw_dog.h"
@@ -49,7 +56,37 @@ class TimelineSampler final : public GaitSampler {
   const GaitTimeline& timeline_;
 };
 
-inline constexpr int kMaxDogJoints = 32;
+inline constexpr int kMaxDogJoints = 40;
+
+// The integrated part of the body at one time (docs/motion.md, "Trunk",
+// "Head", "Tail"): angles in radians, heights in metres.
+struct BodyState {
+  double com_y_m = 0;      // trunk's centre of mass above the ground
+  double pitch_rad = 0;    // world angle of the chord from the hip to the shoulder joints
+  double nod_rad = 0;      // skull's nod about skull_deg (+ = nose up)
+  std::array<double, kTailSegments> tail_rad{};  // each tail segment's bend from its carriage
+  double neck_carriage_rad = 0;  // neck above horizontal, following the gait's carriage
+  double tail_carriage_rad = 0;  // root tail segment below the trunk line, likewise
+};
+
+// The body's state over a whole script, integrated from t = 0 with the gait
+// engine's step (GaitTimeline::kStepS) and kept every kStepsPerSample steps
+// with its rates, so At() is a cubic Hermite lookup: O(1), no allocation.
+class BodyTrack {
+ public:
+  static constexpr int kStepsPerSample = 20;  // 1/100 s
+  static constexpr int kChannels = 5 + kTailSegments;
+  // State at time_s, clamped into the simulated span.
+  BodyState At(double time_s) const;
+  double end_s() const;
+  size_t MemoryBytes() const { return values_.capacity() * sizeof(float); }
+
+ private:
+  friend class DogModel;
+  double sample_s_ = 0;
+  // Per sample: kChannels values, then their kChannels rates.
+  std::vector<float> values_;
+};
 
 // One evaluated frame: root position and every joint's local angle (the BVH
 // channels) and the world positions FK gives from them.
@@ -75,15 +112,21 @@ class DogModel {
   const SkeletonProportions& proportions() const { return proportions_; }
   const BodyParams& body() const { return body_; }
 
+  // Integrates the trunk, head and tail from t = 0 to end_s (then holds).
+  BodyTrack Simulate(const GaitSampler& gait, const SpeedCurve& speed, double end_s) const;
+  BodyTrack Simulate(const GaitTimeline& gait, const SpeedCurve& speed, double end_s) const;
+
   // The posed skeleton at time_s. Pure and thread-safe; allocates only the
-  // returned Pose.
-  Pose PoseAt(const GaitSampler& gait, const SpeedCurve& speed, double time_s) const;
-  Pose PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, double time_s) const;
+  // returned Pose. `track` is Simulate()'s for the same gait and speed.
+  Pose PoseAt(const GaitSampler& gait, const SpeedCurve& speed, const BodyTrack& track,
+              double time_s) const;
+  Pose PoseAt(const GaitTimeline& gait, const SpeedCurve& speed, const BodyTrack& track,
+              double time_s) const;
   // The same frame with its channels. Allocates nothing.
-  void Evaluate(const GaitSampler& gait, const SpeedCurve& speed, double time_s,
-                MotionFrame& out) const;
-  void Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, double time_s,
-                MotionFrame& out) const;
+  void Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const BodyTrack& track,
+                double time_s, MotionFrame& out) const;
+  void Evaluate(const GaitTimeline& gait, const SpeedCurve& speed, const BodyTrack& track,
+                double time_s, MotionFrame& out) const;
 
   // World x (m) of a leg's paw during `stance`: where it was planted at
   // touch-down, half the stance's travel ahead of the curve's mid-stance
@@ -101,11 +144,24 @@ class DogModel {
   // without end the script's last key.
   static double ChainEndS(const SpeedCurve& speed, const LegState& first, const LegState& last);
   struct Trunk;
+  struct LegTargets;
   LegCurvePose CurvePose(const GaitSampler& gait, int leg, const LegState& s, double time_s) const;
-  // Pelvis-to-withers pitch that puts the shoulder joints rise_m above the hips.
-  double TrunkPitch(double rise_m, double arch_rad) const;
-  Trunk TrunkAt(const GaitSampler& gait, const GaitSample& sample, double time_s,
-                const std::array<LegCurvePose, kLegCount>& legs) const;
+  // Stages of Evaluate, each writing its part of the frame.
+  void PawTargets(const GaitSampler& gait, const SpeedCurve& speed, const GaitSample& sample,
+                  double dist, const std::array<LegCurvePose, kLegCount>& legs,
+                  LegTargets& out) const;
+  Trunk TrunkPose(const GaitSampler& gait, const SpeedCurve& speed, const GaitSample& sample,
+                  double dist, const BodyState& state,
+                  const std::array<LegCurvePose, kLegCount>& legs,
+                  const LegTargets& targets) const;
+  void LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
+              MotionFrame& out) const;
+  void HeadAndTail(const BodyState& state, MotionFrame& out) const;
+  // Chord pitch of the hip -> shoulder joints and the spine's bends ->
+  // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
+  double PelvisAngle(double rise_m, const std::array<double, 3>& bend_rad) const;
+  // Spine bend of each of its three joints for an arch.
+  std::array<double, 3> SpineBends(double arch_rad) const;
 
   SkeletonProportions proportions_;
   Skeleton skeleton_;
@@ -114,9 +170,13 @@ class DogModel {
   BodyParams body_;
   double rest_pitch_rad_ = 0;
   double rest_neck_y_m_ = 0;  // height of the neck joint at rest
-  // Heights of the shoulder and hip joints over the stand pose's paws: where
-  // the trunk rests when no leg carries it.
+  // Heights of the shoulder and hip joints over the stand pose's paws.
   double rest_shoulder_y_m_ = 0, rest_hip_y_m_ = 0;
+  // The trunk as a rigid body: the chord from the hip joints to the shoulder
+  // joints at rest (length, angle), and the centre of mass along it.
+  double chord_m_ = 0, chord_rest_rad_ = 0, com_from_hip_m_ = 0;
+  std::array<double, kLegCount> stand_leg_m_{};  // j0 to paw in the stand pose
+  std::array<double, 2> max_middle_rad_{};       // elbow, stifle limits
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};

@@ -11,7 +11,7 @@ namespace {
 double SegmentAngle(double dx, double dy) { return std::atan2(dx, -dy); }
 
 // Fraction of the upper two segments' length where the soft reach limit begins.
-constexpr double kSoftReach = 0.96;
+constexpr double kSoftReach = 0.985;
 
 double WrapPi(double a) {
   return a - 2 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2 * std::numbers::pi));
@@ -21,16 +21,19 @@ double WrapPi(double a) {
 
 LegIkResult SolveLegIk(const LegIkInput& in) {
   const double l1 = in.length_m[0], l2 = in.length_m[1], l3 = in.length_m[2];
-  const double d_max = (l1 + l2) * (1 - 1e-9);
+  // The farthest j2 may be from j0: the middle joint at its limit.
+  const double d_max =
+      std::sqrt(l1 * l1 + l2 * l2 - 2 * l1 * l2 * std::cos(in.max_included_rad)) * (1 - 1e-9);
   const double d_min = std::fabs(l1 - l2) + 0.05 * std::min(l1, l2);
   LegIkResult out;
   double a3 = in.curve_rad[2];
   double wx = in.target_x - l3 * std::sin(a3) - in.j0_x;  // j2 relative to j0
   double wy = in.target_y + l3 * std::cos(a3) - in.j0_y;
   double d = std::hypot(wx, wy);
-  // Near full stretch the elbow/stifle would whip (d alpha / d d is infinite
-  // there), so beyond d_soft the upper two segments approach d_max smoothly
-  // and the lower segment turns to make up the rest.
+  // Near the limit the elbow/stifle would stop hard (and near full stretch
+  // whip: d alpha / d d is infinite there), so beyond d_soft the upper two
+  // segments approach d_max smoothly and the lower segment turns to make up
+  // the rest.
   const double d_soft = kSoftReach * d_max;
   if (d > d_soft || d < d_min) {
     // Turn the lower segment about the paw so that j2 lands at distance r from

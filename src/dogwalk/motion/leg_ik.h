@@ -1,9 +1,9 @@
 // Sagittal inverse kinematics of one three-segment leg (upper, middle, lower
 // segment; j0 -> j1 -> j2 -> paw). Keeps the curves' angles where it can: the
 // lower segment keeps its curve angle and the upper two are solved exactly
-// (two-link, bending the way the curve bends); only when that cannot reach is
-// the lower segment turned, by the least angle that makes the target
-// reachable. Allocates nothing.
+// (two-link, bending the way the curve bends, the middle joint no straighter
+// than max_included_rad); only when that cannot reach is the lower segment
+// turned, by the least angle that makes the target reachable. Allocates nothing.
 #pragma once
 
 #include <array>
@@ -18,6 +18,9 @@ struct LegIkInput {
   // +1 when the middle segment's angle exceeds the upper's (fore leg: elbow
   // points back), -1 otherwise (hind leg: stifle points forward).
   double bend = 1;
+  // Largest included angle between the upper and middle segments (elbow,
+  // stifle): the IK never straightens the leg past it.
+  double max_included_rad = 3.14159265358979323846;
 };
 
 struct LegIkResult {

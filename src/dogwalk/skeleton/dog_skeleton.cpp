@@ -58,9 +58,6 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
     return static_cast<int>(sk.joints.size()) - 1;
   };
   // Trunk frame: x along the line from the hip joints to the withers.
-  const double trunk_rise = p.withers_height_m - p.hip_height_m;
-  const double trunk_len = p.pelvis_to_spine_m + p.spine_to_withers_m;
-  const double rest_pitch = std::asin(std::clamp(trunk_rise / trunk_len, -0.9, 0.9));
   j.pelvis = add("pelvis", -1, BodySide::kCenter, {0, p.hip_height_m, 0});
   auto add_leg = [&](Leg leg, int parent, Vec3 offset) {
     const BodySide side = IsLeft(leg) ? BodySide::kLeft : BodySide::kRight;
@@ -75,19 +72,22 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
   add_leg(Leg::kLH, j.pelvis, {0, 0, p.hip_half_width_m});
   add_leg(Leg::kRH, j.pelvis, {0, 0, -p.hip_half_width_m});
   j.tail[0] = add("tail_base", j.pelvis, BodySide::kCenter, {-p.tail_base_back_m, p.tail_base_up_m, 0});
-  j.tail[1] = add("tail_1", j.tail[0], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
-  j.tail[2] = add("tail_2", j.tail[1], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
-  j.tail[3] = add("tail_tip", j.tail[2], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
-  (void)rest_pitch;
-  j.spine = add("spine", j.pelvis, BodySide::kCenter, {p.pelvis_to_spine_m, 0, 0});
-  j.withers = add("withers", j.spine, BodySide::kCenter, {p.spine_to_withers_m, 0, 0});
+  for (int k = 1; k <= kTailSegments; ++k) {
+    j.tail[k] = add(k == kTailSegments ? std::string("tail_tip") : fmt::format("tail_{}", k),
+                    j.tail[k - 1], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
+  }
+  j.lumbar = add("lumbar", j.pelvis, BodySide::kCenter, {0.5 * p.pelvis_to_spine_m, 0, 0});
+  j.spine = add("spine", j.lumbar, BodySide::kCenter, {0.5 * p.pelvis_to_spine_m, 0, 0});
+  j.thorax = add("thorax", j.spine, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
+  j.withers = add("withers", j.thorax, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
   // The shoulder joint lies below and in front of the withers, a scapula away.
   const double drop = p.withers_height_m - p.shoulder_height_m;
   const double ahead = std::sqrt(std::max(0.0, p.scapula_m * p.scapula_m - drop * drop));
   add_leg(Leg::kLF, j.withers, {ahead, -drop, p.shoulder_half_width_m});
   add_leg(Leg::kRF, j.withers, {ahead, -drop, -p.shoulder_half_width_m});
   j.neck = add("neck", j.withers, BodySide::kCenter, {0.02, 0, 0});
-  j.head = add("head", j.neck, BodySide::kCenter, {p.neck_m, 0, 0});
+  j.neck_mid = add("neck_mid", j.neck, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
+  j.head = add("head", j.neck_mid, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
   j.muzzle = add("muzzle", j.head, BodySide::kCenter, {p.muzzle_m, 0, 0});
   if (out) *out = j;
   return sk;

@@ -23,16 +23,22 @@ void ValidateSkeleton(const SkeletonProportions& p, const DogSourceMap& source,
 
 // Joint indices of the built skeleton, for the motion model.
 struct DogJoints {
-  int pelvis = -1, spine = -1, withers = -1, neck = -1, head = -1, muzzle = -1;
-  std::array<int, 4> tail{};  // tail_base, tail_1, tail_2, tail_tip
+  int pelvis = -1, lumbar = -1, spine = -1, thorax = -1, withers = -1;
+  int neck = -1, neck_mid = -1, head = -1, muzzle = -1;
+  // The spine's bending joints between pelvis and withers, tail to head.
+  std::array<int, 3> spine_bend() const { return {lumbar, spine, thorax}; }
+  // tail_base, tail_1 .. tail_4, tail_tip: kTailSegments segments.
+  std::array<int, kTailSegments + 1> tail{};
   // [leg in Leg order][0..3] = j0 shoulder/hip, j1 elbow/stifle, j2 carpus/hock, j3 paw
   std::array<std::array<int, 4>, kLegCount> leg{};
 };
 
-// The skeleton: pelvis (root) - hind legs - tail - spine - withers - fore legs -
-// neck - head - muzzle, depth-first. Rest pose: trunk on the line from the hip
-// joints to the withers, legs hanging straight down, neck level forward, tail
-// straight back. Joint names are the trace's and the BVH's.
+// The skeleton: pelvis (root) - hind legs - tail (5 segments) - lumbar - spine
+// - thorax - withers - fore legs - neck - neck_mid - head - muzzle,
+// depth-first. The spine bends at lumbar, spine (mid-back) and thorax, each
+// halfway along its half of the back. Rest pose: trunk on the line from the
+// hip joints to the withers, legs hanging straight down, neck level forward,
+// tail straight back. Joint names are the trace's and the BVH's.
 Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* joints = nullptr);
 
 // Trace/BVH reporting order: LF_j0..j3, RF, LH, RH, then pelvis, withers, head,
