@@ -86,6 +86,8 @@ struct DogModel::Trunk {
 
 struct DogModel::LegTargets {
   std::array<double, kLegCount> x{}, y{};
+  // When the paw planted now (stance) or next (swing) lifts off again.
+  std::array<double, kLegCount> end_s{};
   std::array<double, kLegCount> swing_start_x{}, swing_end_x{};
 };
 
@@ -237,7 +239,7 @@ void DogModel::StanceChain(const GaitSampler& gait, int leg, const LegState& sta
 }
 
 void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
-                          const GaitSample& sample, double dist,
+                          const GaitSample& sample, double dist, double time_s,
                           const std::array<LegCurvePose, kLegCount>& legs,
                           LegTargets& out) const {
   // Paw targets: planted for stance, carried from plant to plant in swing.
@@ -249,6 +251,7 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     if (s.stance) {
       out.x[leg] = PawX(gait, speed, leg, s);
       out.y[leg] = 0;
+      out.end_s[leg] = Finite(s.segment_end_s) ? s.segment_end_s : time_s;
       continue;
     }
     // Curve paw path at the swing's ends (blend done at u = 1, started at u = 0).
@@ -269,6 +272,7 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
     const double end_x = next.stance ? PawX(gait, speed, leg, next) : d_end + j0x + r1x;
+    out.end_s[leg] = next.stance && Finite(next.segment_end_s) ? next.segment_end_s : s.segment_end_s;
     out.swing_start_x[leg] = start_x;
     out.swing_end_x[leg] = end_x;
     // The curve's paw path relative to j0 splits into its chord (lift-off to
@@ -320,14 +324,21 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
     const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
     auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
     const double j0x = j0_rest_m_[leg].x;
+    // Each planted paw limits its joint's height now and at its lift-off
+    // (the paw furthest behind), through the whole stance; a swing leg eases
+    // from the limit of the plant it left to the tightest of the plant it is
+    // heading for, so the trunk settles over the swing, never within a stance.
+    const LegState& s = sample.legs[leg];
+    const double sg = Smoother(s.u);
     double lim = 0;
-    if (sample.legs[leg].stance) {
-      lim = limit(targets.x[leg] - (dist + j0x));
+    if (s.stance) {
+      lim = std::min(limit(targets.x[leg] - (dist + j0x)),
+                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
     } else {
-      const LegState& s = sample.legs[leg];
-      const double sg = Smoother(s.u);
       const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
-      const double lim_td = limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x));
+      const double lim_td = std::min(
+          limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x)),
+          limit(targets.swing_end_x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
       lim = std::min(lim_lo + sg * kLimitEaseM, lim_td + (1 - sg) * kLimitEaseM);
     }
     double& l = fore ? shoulder_limit : hip_limit;
@@ -397,7 +408,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   for (int leg = 0; leg < kLegCount; ++leg) legs[leg] = CurvePose(gait, leg, sample.legs[leg], time_s);
   // 2. Paw targets.
   LegTargets targets;
-  PawTargets(gait, speed, sample, dist, legs, targets);
+  PawTargets(gait, speed, sample, dist, time_s, legs, targets);
   for (int leg = 0; leg < kLegCount; ++leg) out.paw_planted[leg] = sample.legs[leg].stance;
   // 3. Trunk.
   const BodyState state = track.At(time_s);
@@ -416,13 +427,26 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   {
     double shoulder_drop = 0, hip_drop = 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
-      if (!sample.legs[leg].stance) continue;
+      const LegState& s = sample.legs[leg];
       const bool fore = IsFore(static_cast<Leg>(leg));
       const auto& len = proportions_.leg_m[fore ? 0 : 1];
       const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
       const Vec3& j0 = out.world_m[joints_.leg[leg][0]];
-      const double dx = j0.x - targets.x[leg];
-      const double allowed = targets.y[leg] + std::sqrt(std::max(0.0, reach * reach - dx * dx));
+      auto room = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
+      const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
+      double allowed = 0;
+      if (s.stance) {
+        allowed = std::min(room(j0.x - targets.x[leg]), room(j0.x + ahead_end - targets.x[leg]));
+      } else {
+        // A swing leg eases from the limit of the plant it left to that of
+        // the plant it is heading for, as in TrunkPose: no jump at either end.
+        const double sg = Smoother(s.u);
+        const double dx_lo = j0.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
+        const double dx_td = j0.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
+        allowed = std::min(room(dx_lo) + sg * kLimitEaseM,
+                           std::min(room(dx_td), room(j0.x + ahead_end - targets.swing_end_x[leg])) +
+                               (1 - sg) * kLimitEaseM);
+      }
       double& drop = fore ? shoulder_drop : hip_drop;
       drop = std::max(drop, j0.y - SoftMin(j0.y, allowed));
     }

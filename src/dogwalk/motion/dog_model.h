@@ -148,7 +148,7 @@ class DogModel {
   LegCurvePose CurvePose(const GaitSampler& gait, int leg, const LegState& s, double time_s) const;
   // Stages of Evaluate, each writing its part of the frame.
   void PawTargets(const GaitSampler& gait, const SpeedCurve& speed, const GaitSample& sample,
-                  double dist, const std::array<LegCurvePose, kLegCount>& legs,
+                  double dist, double time_s, const std::array<LegCurvePose, kLegCount>& legs,
                   LegTargets& out) const;
   Trunk TrunkPose(const GaitSampler& gait, const SpeedCurve& speed, const GaitSample& sample,
                   double dist, const BodyState& state,

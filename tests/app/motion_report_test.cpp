@@ -1,0 +1,169 @@
+// The motion report and the body's invariants (issue: motion realism):
+// anatomical bend directions, no full extension, separate leg planes,
+// continuity and determinism on random scripts; the report's figures at the
+// gaits' reference speeds against the real dog's ranges (docs/motion.md).
+#include "dogwalk/app/motion_report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dogwalk/app/animation.h"
+#include "dogwalk/motion/dog_model.h"
+#include "motion/motion_fixture.h"
+#include "test_util.h"
+
+namespace dogwalk::testing {
+namespace {
+
+constexpr double kRad = 180.0 / std::numbers::pi;
+
+Animation Load(const std::vector<SpeedKey>& keys, double duration_s) {
+  Script script;
+  script.path = "test.txt";
+  script.keys = keys;
+  script.duration_s.value = duration_s;
+  script.duration_s.set = true;
+  return Animation::Load(std::move(script));
+}
+
+double SegmentAngle(const Vec3& a, const Vec3& b) { return std::atan2(b.x - a.x, -(b.y - a.y)); }
+
+TEST(MotionInvariants, RandomScriptsBendTheAnatomicalWayNeverStraightenAndKeepLegPlanesApart) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Animation a = Load(RandomKeys(seed, 14, 9.0), 14);
+    const DogModel& body = a.body();
+    const DogJoints& J = body.joints();
+    const double max_elbow = body.body().max_elbow_deg, max_stifle = body.body().max_stifle_deg;
+    MotionFrame f;
+    double worst_elbow = 0, worst_stifle = 0, worst_planes = 1;
+    for (int i = 0; i < 14 * 120; ++i) {
+      a.Evaluate(i / 120.0, f);
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        const auto& idx = J.leg[leg];
+        const double a1 = SegmentAngle(f.world_m[idx[0]], f.world_m[idx[1]]);
+        const double a2 = SegmentAngle(f.world_m[idx[1]], f.world_m[idx[2]]);
+        if (IsFore(static_cast<Leg>(leg))) {
+          // The elbow points back: the radius turns forward of the humerus.
+          EXPECT_GT(a2 - a1, 0) << seed << " t " << i / 120.0;
+          worst_elbow = std::max(worst_elbow, 180 - (a2 - a1) * kRad);
+        } else {
+          // The stifle points forward.
+          EXPECT_LT(a2 - a1, 0) << seed << " t " << i / 120.0;
+          worst_stifle = std::max(worst_stifle, 180 + (a2 - a1) * kRad);
+        }
+      }
+      for (int side = 0; side < 2; ++side) {
+        for (int k = 1; k < 4; ++k) {
+          worst_planes = std::min(
+              worst_planes, std::fabs(f.world_m[J.leg[side][k]].z - f.world_m[J.leg[2 + side][k]].z));
+        }
+      }
+    }
+    fmt::print("seed {}: largest elbow {:.1f} deg (limit {}), stifle {:.1f} (limit {}), same-side "
+               "legs {:.1f} cm apart\n",
+               seed, worst_elbow, max_elbow, worst_stifle, max_stifle, worst_planes * 100);
+    EXPECT_LE(worst_elbow, max_elbow + 0.01);
+    EXPECT_LE(worst_stifle, max_stifle + 0.01);
+    EXPECT_GE(worst_planes, 0.02);
+  }
+}
+
+// The demo's frames (30 fps): no trunk joint drops or rises more than 4 cm
+// from one frame to the next, through every connecting state (the issue's
+// starting point was 3.9-4.5 cm; docs/motion.md says what is still open).
+TEST(MotionInvariants, TheDemosTrunkMovesAtMostFourCentimetresAFrame) {
+  const Animation a = Animation::Load(DemoScript());
+  const DogJoints& J = a.body().joints();
+  MotionFrame f, prev;
+  double worst = 0;
+  for (long long k = 0; k < a.FrameCount(); ++k) {
+    a.Evaluate(a.FrameTimeS(k), f);
+    if (k > 0) {
+      for (int j : {J.pelvis, J.lumbar, J.spine, J.thorax, J.withers}) {
+        worst = std::max(worst, std::fabs(f.world_m[j].y - prev.world_m[j].y));
+      }
+    }
+    prev = f;
+  }
+  fmt::print("demo: largest trunk joint move in one frame {:.1f} mm\n", worst * 1000);
+  EXPECT_LT(worst, 0.04);
+}
+
+TEST(MotionInvariants, TheBodyTrackIsTheSameWhateverIsAskedAndBuildsTheSameTwice) {
+  const std::vector<SpeedKey> keys = RandomKeys(7, 12, 9.0);
+  const Animation a = Load(keys, 12), b = Load(keys, 12);
+  MotionFrame fa, fb;
+  for (double t : {9.3, 0.5, 4.21, 11.9, 9.3}) {
+    a.Evaluate(t, fa);
+    b.Evaluate(t, fb);
+    for (size_t j = 0; j < a.skeleton().joints.size(); ++j) EXPECT_EQ(fa.world_m[j], fb.world_m[j]);
+  }
+}
+
+// Steady scripts at each gait's reference speed: the figures the model now
+// reaches (docs/motion.md, "Motion report", lists every figure and which miss).
+struct ReferenceCase {
+  Gait gait;
+  double speed_mps;
+  std::vector<std::string> in_range;
+};
+
+TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
+  const std::vector<std::string> common = {
+      "head / withers rise",     "skull nod range",       "tail swing against the pelvis",
+      "largest share of the bend at one joint", "largest elbow angle", "largest stifle angle",
+      "duty factor",             "same-side leg planes apart", "largest stance paw slide",
+      "lowest paw"};
+  const ReferenceCase cases[] = {
+      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "fore stance travel"}},
+      {Gait::kTrot, 2.0, {"fore swing clearance", "hind swing clearance", "fore stance travel",
+                          "flight share of the stride"}},
+      {Gait::kGallop, 3.5, {"withers rise and fall", "trunk pitch range", "spine flexion range",
+                            "fore paw lands ahead of the shoulder", "flight share of the stride"}},
+  };
+  for (const ReferenceCase& c : cases) {
+    const Animation a = Load({{0, 0, Segment::kLinear, {}},
+                              {0.5, 0, Segment::kEase, {}},
+                              {3, c.speed_mps, Segment::kLinear, {}},
+                              {10, c.speed_mps, Segment::kLinear, {}}},
+                             10);
+    const std::vector<GaitMotionReport> reports = MeasureMotion(a);
+    const GaitMotionReport* steady = nullptr;
+    for (const GaitMotionReport& r : reports) {
+      if (r.gait == c.gait && r.cycles >= 5) steady = &r;
+    }
+    ASSERT_NE(steady, nullptr) << GaitName(c.gait);
+    fmt::print("{}", FormatMotionReport({*steady}));
+    std::vector<std::string> names = common;
+    names.insert(names.end(), c.in_range.begin(), c.in_range.end());
+    for (const std::string& name : names) {
+      const MotionFigure* f = steady->Find(name);
+      ASSERT_NE(f, nullptr) << name;
+      EXPECT_TRUE(f->InRange()) << GaitName(c.gait) << ": " << name << " " << f->value << " not in "
+                                << f->low << " - " << f->high;
+    }
+  }
+}
+
+TEST(MotionReport, FormatsEachStretchWithItsReferenceAndVerdict) {
+  const Animation a = Load({{0, 0, Segment::kLinear, {}},
+                            {0.5, 0, Segment::kEase, {}},
+                            {2, 0.9, Segment::kLinear, {}},
+                            {8, 0.9, Segment::kLinear, {}}},
+                           8);
+  const std::string text = FormatMotionReport(MeasureMotion(a));
+  EXPECT_EQ(text.rfind("walk at 0.90 m/s, ", 0), 0u) << text;
+  EXPECT_NE(text.find("  largest elbow angle "), std::string::npos);
+  EXPECT_NE(text.find("real dog 110 - 150"), std::string::npos);
+  EXPECT_EQ(FormatMotionReport({}),
+            "no steady walk, trot or gallop of three cycles or more to measure\n");
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
