@@ -196,6 +196,22 @@ if(DOGWALK_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME docs.check_figures_self_test
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh --self-test)
+  # The render-farm paths of docs/scale-out.md, run for real: Slurm on a
+  # private one-node cluster the test starts and stops, GNU parallel, and the
+  # OpenJD template's commands. Label `farm`: scripts/sanitize.sh leaves them
+  # out (they test the scripts; the sanitized binary adds only minutes).
+  add_test(NAME farm.slurm
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/farm/slurm_test.sh $<TARGET_FILE:dogwalk>
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME farm.parallel
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/farm/parallel_test.sh $<TARGET_FILE:dogwalk>
+                   ${PROJECT_SOURCE_DIR})
+  # Debian's python3 by its path: python3-yaml is installed for it, not for a
+  # pyenv or venv python3 that may come first on PATH.
+  add_test(NAME farm.openjd
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/farm/openjd_test.py
+                   $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(farm.slurm farm.parallel farm.openjd PROPERTIES LABELS farm TIMEOUT 300)
 endif()
 
 if(DOGWALK_BUILD_BENCHMARKS)

@@ -3,6 +3,8 @@
 # (CMake option DOGWALK_SANITIZE) in build-asan/ and runs the whole CTest suite
 # under them: the CLI tests run the sanitized dogwalk binary too. Any report
 # (leak, overflow, use after free, undefined behaviour) fails the test it is in.
+# The `farm` tests (tests/farm/*.sh: Slurm, GNU parallel, OpenJD) are left out:
+# they test the scripts around dogwalk, whose own runs the other tests cover.
 #   scripts/sanitize.sh                 build and run every test
 #   scripts/sanitize.sh -R BadInput     extra arguments go to ctest
 set -euo pipefail
@@ -15,4 +17,4 @@ fi
 cmake --build "$BUILD" -j "$(nproc)" >&2
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$BUILD" --output-on-failure -j "$(nproc)" --timeout 600 "$@"
+ctest --test-dir "$BUILD" --output-on-failure -j "$(nproc)" --timeout 600 -LE '^farm$' "$@"

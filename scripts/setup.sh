@@ -17,6 +17,8 @@ PACKAGES=(
   time                              # /usr/bin/time -v: peak memory in scripts/bench-render.sh
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries
+  slurm-wlm munge                   # tests/farm/slurm_test.sh starts its own one-node cluster
+  parallel python3-yaml             # tests/farm/parallel_test.sh, tests/farm/openjd_test.py
 )
 
 missing=()
@@ -31,6 +33,16 @@ if ((${#missing[@]})); then
   if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  # Installing munge and slurm-wlm enables and starts their system services
+  # under systemd; the tests start private daemons of their own, so the ones
+  # this run installed are stopped and disabled again.
+  if [ -d /run/systemd/system ]; then
+    for unit in munge slurmctld slurmd; do
+      case " ${missing[*]} " in
+        *" munge "*|*" slurm-wlm "*) $SUDO systemctl disable --now "$unit" >&2 2>/dev/null || true ;;
+      esac
+    done
+  fi
 fi
 
 BUILD_DIR=${BUILD_DIR:-build}
