@@ -37,11 +37,10 @@ if ((${#missing[@]})); then
   # under systemd; the tests start private daemons of their own, so the ones
   # this run installed are stopped and disabled again.
   if [ -d /run/systemd/system ]; then
-    for unit in munge slurmctld slurmd; do
-      case " ${missing[*]} " in
-        *" munge "*|*" slurm-wlm "*) $SUDO systemctl disable --now "$unit" >&2 2>/dev/null || true ;;
-      esac
-    done
+    units=()
+    case " ${missing[*]} " in *" munge "*) units+=(munge) ;; esac
+    case " ${missing[*]} " in *" slurm-wlm "*) units+=(slurmctld slurmd) ;; esac
+    for unit in "${units[@]}"; do $SUDO systemctl disable --now "$unit" >&2 2>/dev/null || true; done
   fi
 fi
 

@@ -2,6 +2,7 @@
 // or EXR frames (docs/render.md). Options override the script's settings.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -34,6 +36,7 @@ struct RenderArgs {
   std::optional<double> fps, line_width_px;
   int threads = 0;
   int png_compression = kDefaultPngCompression;
+  std::string progress = "auto";
   bool skip_existing = false, overwrite = false, quiet = false, hud = false;
 };
 
@@ -54,48 +57,100 @@ std::string Clock(double seconds) {
                    : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
-// Progress on stderr: a redrawn bar on a terminal, a line every 10 % otherwise.
+// How progress is reported (--progress): a redrawn bar on stderr, plain lines
+// on stderr for logs, Open Job Description's messages on stdout, or nothing.
+enum class ProgressStyle { kBar, kLines, kOpenJd, kNone };
+
+ProgressStyle ProgressFromName(const std::string& name, bool stderr_is_terminal) {
+  if (name == "bar") return ProgressStyle::kBar;
+  if (name == "lines") return ProgressStyle::kLines;
+  if (name == "openjd") return ProgressStyle::kOpenJd;
+  if (name == "none") return ProgressStyle::kNone;
+  return stderr_is_terminal ? ProgressStyle::kBar : ProgressStyle::kLines;  // auto
+}
+
+// Writes to stdout and flushes at once: a scheduler reading a pipe must see a
+// progress line when it is printed, not when the buffer fills at exit.
+// Failures are ignored, as for stderr: progress never changes the outcome.
+void PrintStdout(std::string_view text) noexcept {
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  std::fflush(stdout);
+  std::clearerr(stdout);
+}
+
 class Progress {
  public:
-  explicit Progress(bool terminal) : terminal_(terminal), start_(Now()) {}
+  explicit Progress(ProgressStyle style) : style_(style), start_(Now()) {}
   void Update(long long done, long long total) {
+    if (style_ == ProgressStyle::kNone) return;
     if (first_ < 0) {  // the first call: frames kept on disk, not rendered by this run
       first_ = done;
       start_ = Now();
+      if (style_ == ProgressStyle::kOpenJd) {
+        OpenJd(fmt::format("openjd_status: rendering {} frames{}\n", total - done,
+                           done ? fmt::format(" ({} kept on disk)", done) : ""));
+        Percent(done, total);
+      }
       return;
     }
     const double elapsed = Now() - start_;
     const double rate = elapsed > 0 ? (done - first_) / elapsed : 0;
     const double left = rate > 0 ? (total - done) / rate : 0;
-    if (terminal_) {
-      if (done < total && elapsed - last_draw_ < 0.1) return;
-      last_draw_ = elapsed;
-      const int width = 30;
-      const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
-      Say("\r[{}{}] {}/{} frames  {:.1f} frames/s  {} left ",
-                 std::string(filled, '#'), std::string(width - filled, '-'), done, total, rate,
-                 Clock(left));
-      if (done == total) Say("\n");
-      return;
-    }
-    const long long step = std::max(1LL, total / 10);
-    if (done == total || done / step != last_line_ / step) {
-      last_line_ = done;
-      Say("dogwalk: {}/{} frames ({:.0f} %), {:.1f} frames/s, {} left\n", done,
-                 total, 100.0 * done / total, rate, Clock(left));
+    switch (style_) {
+      case ProgressStyle::kBar: {
+        if (done < total && elapsed - last_draw_ < 0.1) return;
+        last_draw_ = elapsed;
+        const int width = 30;
+        const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
+        Say("\r[{}{}] {}/{} frames  {:.1f} frames/s  {} left ", std::string(filled, '#'),
+            std::string(width - filled, '-'), done, total, rate, Clock(left));
+        if (done == total) Say("\n");
+        return;
+      }
+      case ProgressStyle::kLines: {
+        // A line each time another tenth of the selection is done: at most
+        // ten lines a task, whatever its length.
+        const long long step = std::max(1LL, total / 10);
+        if (done == total || done / step != last_line_ / step) {
+          last_line_ = done;
+          Say("dogwalk: {}/{} frames ({:.0f} %), {:.1f} frames/s, {} left\n", done, total,
+              100.0 * done / total, rate, Clock(left));
+        }
+        return;
+      }
+      case ProgressStyle::kOpenJd:
+        Percent(done, total);
+        return;
+      case ProgressStyle::kNone:
+        return;
     }
   }
+  // The closing status line (openjd only); the summary on stderr is separate.
+  void Finish(const std::string& status) {
+    if (style_ == ProgressStyle::kOpenJd) OpenJd(fmt::format("openjd_status: {}\n", status));
+  }
+  bool draws_bar() const { return style_ == ProgressStyle::kBar; }
 
  private:
   static double Now() {
     using namespace std::chrono;
     return duration<double>(steady_clock::now().time_since_epoch()).count();
   }
-  bool terminal_;
+  static void OpenJd(const std::string& line) { PrintStdout(line); }
+  // "openjd_progress: P" with P in 0..100, printed when its whole percent
+  // changes, so at most 101 lines however many frames.
+  void Percent(long long done, long long total) {
+    const int percent = total > 0 ? static_cast<int>(100 * done / total) : 100;
+    if (percent == last_percent_) return;
+    last_percent_ = percent;
+    OpenJd(fmt::format("openjd_progress: {}\n", percent));
+  }
+  ProgressStyle style_;
   double start_;
   double last_draw_ = -1;
   long long last_line_ = 0;
   long long first_ = -1;  // frames already done when the run began; -1 before the first call
+  int last_percent_ = -1;
 };
 
 int RunRender(const RenderArgs& args) {
@@ -139,7 +194,8 @@ int RunRender(const RenderArgs& args) {
   const InterruptScope interruptible;  // SIGINT, SIGTERM: finish the frames in flight, then stop
 
   const auto start = std::chrono::steady_clock::now();
-  Progress progress(isatty(STDERR_FILENO) == 1);
+  Progress progress(args.quiet ? ProgressStyle::kNone
+                               : ProgressFromName(args.progress, isatty(STDERR_FILENO) == 1));
   RenderProgress on_progress;
   if (!args.quiet) {
     on_progress = [&progress](long long done, long long total) { progress.Update(done, total); };
@@ -155,13 +211,16 @@ int RunRender(const RenderArgs& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.cancelled) {
     const int sig = InterruptSignal() ? InterruptSignal() : SIGINT;
-    // On a terminal the bar is still on its line.
-    if (!args.quiet && isatty(STDERR_FILENO) == 1) Say("\n");
+    // The bar is still on its line.
+    if (progress.draws_bar()) Say("\n");
+    progress.Finish(fmt::format("interrupted by {}; {} frames written", SignalName(sig),
+                                result.rendered));
     Say("dogwalk: interrupted by {}; {} frames written, none partial (resume with "
         "--skip-existing)\n",
         SignalName(sig), result.rendered);
     return 128 + sig;
   }
+  progress.Finish(fmt::format("wrote {} frames, kept {}", result.rendered, result.skipped));
   if (!args.quiet) {
     Say("dogwalk: wrote {} frames to {} in {:.1f} s ({:.1f} frames/s){}{}\n", result.rendered,
         pattern_text, seconds, seconds > 0 ? result.rendered / seconds : 0.0,
@@ -201,7 +260,14 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
   auto* over = cmd->add_flag("--overwrite", a->overwrite, "Replace frames already on disk");
   skip->excludes(over);
   over->excludes(skip);
-  cmd->add_flag("--quiet", a->quiet, "No progress or summary on stderr (errors are still printed)");
+  auto* quiet = cmd->add_flag("--quiet", a->quiet,
+                              "No progress or summary on stderr (errors are still printed)");
+  cmd->add_option("--progress", a->progress,
+                  "auto (a bar on a terminal, else lines; default), bar, lines (a line on "
+                  "stderr every 10 %, for logs), openjd (openjd_progress: and openjd_status: "
+                  "lines on stdout for Open Job Description schedulers) or none")
+      ->check(CLI::IsMember({"auto", "bar", "lines", "openjd", "none"}))
+      ->excludes(quiet);
   cmd->add_flag("--hud", a->hud, "Draw time, speed and gait in the top-left corner");
   cmd->add_option("--png-compression", a->png_compression,
                   "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
