@@ -10,6 +10,8 @@
 #   scripts/figures.sh            # quick: REPEAT=1 BENCH_FRAMES=150 MIN_TIME=0.1, a few minutes
 #   REPEAT=5 BENCH_FRAMES=600 MIN_TIME=1 scripts/figures.sh   # full: about 15 minutes; on an idle machine
 #   FIGURES_OUT=/tmp/f.md scripts/figures.sh    # somewhere else
+#   FARM_ONLY=1 scripts/figures.sh    # only the render-farm section (about a minute a
+#                                     # REPEAT), replaced in place; its heading names its own commit
 # Build first (Release, with benchmarks and tests): scripts/setup.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,9 +29,69 @@ start_load=$(cut -d' ' -f1-3 /proc/loadavg)
 start_date=$(date -u '+%Y-%m-%d %H:%M UTC')
 body=$(mktemp); trap 'rm -f "$body"' EXIT
 
+# The render-farm section: tests/farm/slurm_test.sh's whole 1-node Slurm run
+# against a local render of the same frames, best of REPEAT runs. Between
+# <!-- farm:start --> and <!-- farm:end -->, so FARM_ONLY=1 can replace it alone.
+farm_section() {
+  local times best_slurm="" best_local="" best_startup="" best_cluster="" i load
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  times=$(mktemp)
+  for ((i = 0; i < REPEAT; i++)); do
+    FARM_TIMES=$times tests/farm/slurm_test.sh "$BUILD/dogwalk" . > /dev/null ||
+      { echo "figures: tests/farm/slurm_test.sh failed; no farm figures" >&2; rm -f "$times"; return 1; }
+    # shellcheck disable=SC1090
+    . "$times"
+    best_slurm=$(awk -v a="${best_slurm:-$slurm_s}" -v b="$slurm_s" 'BEGIN { print (b < a) ? b : a }')
+    best_local=$(awk -v a="${best_local:-$local_s}" -v b="$local_s" 'BEGIN { print (b < a) ? b : a }')
+    best_startup=$(awk -v a="${best_startup:-$startup_s}" -v b="$startup_s" 'BEGIN { print (b < a) ? b : a }')
+    best_cluster=$(awk -v a="${best_cluster:-$cluster_s}" -v b="$cluster_s" 'BEGIN { print (b < a) ? b : a }')
+  done
+  rm -f "$times"
+  local per_task
+  per_task=$(awk -v s="$best_slurm" -v l="$best_local" -v n="$tasks" 'BEGIN { printf "%.2f", (s - l) / n }')
+  local cmd="FARM_TIMES=FILE tests/farm/slurm_test.sh $BUILD/dogwalk ."
+  echo '<!-- farm:start -->'
+  echo
+  echo "### Render farm: Slurm on one node against a local render"
+  echo
+  echo "Measured at \`$(git rev-parse --short HEAD)\` on $(date -u '+%Y-%m-%d %H:%M UTC'), load $load, best of $REPEAT run(s) of"
+  echo "tests/farm/slurm_test.sh: $frames frames of 160x90 in $tasks array tasks of 7 (\`--threads 1\`) on the"
+  echo "test's private one-node cluster ($(nproc) CPUs), \`scripts/slurm-render.sh --wait --poll 0.2\`"
+  echo "from submission until the video job has ended, against one \`dogwalk render\` of the same frames."
+  echo "Frames this small make the run all overhead: it measures what a task costs, not rendering."
+  echo
+  echo "| id | figure | measured | load | command |"
+  echo "|---|---|---|---|---|"
+  printf '| <a id="farm-slurm-run"></a>`farm-slurm-run` | %s frames in %s Slurm tasks plus the video job, submit to done | %s s | %s | `%s` |\n' "$frames" "$tasks" "$best_slurm" "$load" "$cmd"
+  printf '| <a id="farm-local-run"></a>`farm-local-run` | the same %s frames, one local `dogwalk render` | %s s | %s | `%s` |\n' "$frames" "$best_local" "$load" "$cmd"
+  printf '| <a id="farm-task-startup"></a>`farm-task-startup` | one `dogwalk render --frames 0` process: the start-up every task pays | %s s | %s | `%s` |\n' "$best_startup" "$load" "$cmd"
+  printf '| <a id="farm-slurm-per-task"></a>`farm-slurm-per-task` | (Slurm run - local run) / %s tasks: scheduling, start-up and the video job, per task | %s s | %s | derived from the rows above |\n' "$tasks" "$per_task" "$load"
+  printf '| <a id="farm-cluster-start"></a>`farm-cluster-start` | starting munged, slurmctld and slurmd until the node is idle | %s s | %s | `%s` |\n' "$best_cluster" "$load" "$cmd"
+  echo
+  echo '<!-- farm:end -->'
+}
+
+if [ "${FARM_ONLY:-0}" = 1 ]; then
+  [ -f "$OUT_FILE" ] || { echo "figures: FARM_ONLY=1 replaces a section of $OUT_FILE, which does not exist" >&2; exit 1; }
+  farm_section > "$body"
+  if grep -q '^<!-- farm:start -->$' "$OUT_FILE"; then
+    awk -v section="$body" '
+      /^<!-- farm:start -->$/ { while ((getline line < section) > 0) print line; skip = 1; next }
+      /^<!-- farm:end -->$/ { skip = 0; next }
+      !skip' "$OUT_FILE" > "$OUT_FILE.new"
+  else
+    { cat "$OUT_FILE"; echo; cat "$body"; } > "$OUT_FILE.new"
+  fi
+  mv "$OUT_FILE.new" "$OUT_FILE"
+  echo "figures: replaced the render-farm section of $OUT_FILE"
+  exit 0
+fi
+
 # The eval section is left out: bench-google.sh runs the same benchmarks.
 FIGURES=$body SECTIONS="png exr scaling memory compression" scripts/bench-render.sh
 FIGURES=$body scripts/bench-google.sh
+
+{ echo; farm_section || echo "(tests/farm/slurm_test.sh failed: no render-farm figures in this run)"; } >> "$body"
 
 # Test counts: what the test binary itself lists (parameterised cases of a suite).
 # A missing binary leaves the rows, saying so, rather than lose the run.

@@ -47,21 +47,21 @@ echo "farm.parallel: case 1 ok: 5 chunks identical to the local render"
 # --- 2
 cat > "$tmp/dogwalk-fails" <<EOF
 #!/bin/bash
-[[ " \$* " != *" --frames 14-20 "* ]] || { echo "chunk 14-20 fails on purpose" >&2; exit 3; }
+[[ " \$* " != *" --frames 10-19 "* ]] || { echo "chunk 10-19 fails on purpose" >&2; exit 3; }
 exec "$dogwalk" "\$@"
 EOF
 chmod +x "$tmp/dogwalk-fails"
 set +e
-"$run" "$tmp/walk.txt" "$tmp/out2" --chunk 7 --jobs 1 --dogwalk "$tmp/dogwalk-fails" 2> "$tmp/err"
+"$run" "$tmp/walk.txt" "$tmp/out2" --chunk 10 --jobs 1 --dogwalk "$tmp/dogwalk-fails" 2> "$tmp/err"
 code=$?
 set -e
 [[ $code -eq 4 ]] || fail "a failing chunk gave exit $code, expected 4: $(cat "$tmp/err")"
-grep -q 'chunk 14-20 fails on purpose' "$tmp/err" || fail "the failing chunk's message is not shown: $(cat "$tmp/err")"
+grep -q 'chunk 10-19 fails on purpose' "$tmp/err" || fail "the failing chunk's message is not shown: $(cat "$tmp/err")"
 grep -q 'a chunk failed' "$tmp/err" || fail "no failure summary: $(cat "$tmp/err")"
-"$run" "$tmp/walk.txt" "$tmp/out2" --chunk 7 --jobs 2 --dogwalk "$dogwalk" 2> "$tmp/err" ||
+"$run" "$tmp/walk.txt" "$tmp/out2" --chunk 10 --jobs 2 --dogwalk "$dogwalk" 2> "$tmp/err" ||
   fail "running again failed: $(cat "$tmp/err")"
-grep -q $'^14-20\tdogwalk: wrote 7 frames' "$tmp/err" || fail "the rerun did not render chunk 14-20: $(cat "$tmp/err")"
-grep -q $'^0-6\tdogwalk: wrote 0 frames .*kept 7 existing' "$tmp/err" || fail "the rerun did not keep chunk 0-6: $(cat "$tmp/err")"
+grep -q $'^10-19\tdogwalk: wrote 10 frames' "$tmp/err" || fail "the rerun did not render chunk 10-19: $(cat "$tmp/err")"
+grep -q $'^0-9\tdogwalk: wrote 0 frames .*kept 10 existing' "$tmp/err" || fail "the rerun did not keep chunk 0-9: $(cat "$tmp/err")"
 same_as_local "$tmp/out2"
 echo "farm.parallel: case 2 ok: a failed chunk fails the run; running again completes it"
 

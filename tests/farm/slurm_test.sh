@@ -80,6 +80,7 @@ cluster_s=$(seconds "$t0" "$(now)")
 echo "farm.slurm: cluster up in $cluster_s s ($SLURM_CONF)"
 
 # --- 1. a bad script never reaches the queue
+t_case=$(now)
 printf 'duration 2\n0 1.0\n1 fast\n' > "$tmp/bad.txt"
 expected_err=$("$dogwalk" check "$tmp/bad.txt" 2>&1 > /dev/null) && fail "dogwalk check accepted bad.txt"
 set +e
@@ -99,7 +100,7 @@ set -e
 [[ $code -eq 2 ]] || fail "slurm-render.sh exited $code on --size 99999x9, expected 2: $(cat "$tmp/bad.err")"
 grep -q -- '--size' "$tmp/bad.err" || fail "the --size refusal does not name --size: $(cat "$tmp/bad.err")"
 [[ "$(scontrol show jobs)" == "No jobs in the system" ]] || fail "a job was queued for a bad --size"
-echo "farm.slurm: case 1 ok: a bad script and a bad option are refused before queueing"
+echo "farm.slurm: case 1 ok: a bad script and a bad option are refused before queueing ($(seconds "$t_case" "$(now)") s)"
 
 # --- 2. the whole render through Slurm
 t0=$(now)
@@ -129,6 +130,7 @@ n=$(video_frames "$tmp/out.mp4")
 echo "farm.slurm: case 2 ok: 5 tasks in $slurm_s s, frames identical to the local render ($local_s s), video of 30 frames"
 
 # --- 3. a task cancelled mid-chunk, then resubmitted
+t_case=$(now)
 # The wrapper renders the first half of chunk 2 (frames 14-16), then starts
 # dogwalk on the whole chunk and stops it (SIGSTOP) before it draws anything,
 # standing for a task still at work; the test cancels it there. Every other
@@ -174,7 +176,7 @@ same_as_local "$tmp/out2"
 [[ -z "$(find "$tmp/out2" -name '.*' -type f)" ]] || fail "temporaries left: $(find "$tmp/out2" -name '.*' -type f)"
 n=$(video_frames "$tmp/out2.mp4")
 [[ "$n" == 30 ]] || fail "the resumed video has $n frames, expected 30"
-echo "farm.slurm: case 3 ok: a task cancelled mid-chunk, resubmitted with --chunks 2, set identical"
+echo "farm.slurm: case 3 ok: a task cancelled mid-chunk, resubmitted with --chunks 2, set identical ($(seconds "$t_case" "$(now)") s)"
 
 echo "farm.slurm: times: cluster start $cluster_s s; 30 frames in 5 Slurm tasks (with the video job) $slurm_s s; local render $local_s s; one 1-frame dogwalk process $startup_s s"
 if [[ -n "${FARM_TIMES:-}" ]]; then
