@@ -54,7 +54,7 @@ farm_section() {
   echo
   echo "### Render farm: Slurm on one node against a local render"
   echo
-  echo "Measured at \`$(git rev-parse --short HEAD)\` on $(date -u '+%Y-%m-%d %H:%M UTC'), load $load, best of $REPEAT run(s) of"
+  echo "Measured at \`$(git rev-parse --short HEAD)\` ($tree) on $(date -u '+%Y-%m-%d %H:%M UTC'), load $load, best of $REPEAT run(s) of"
   echo "tests/farm/slurm_test.sh: $frames frames of 160x90 in $tasks array tasks of 7 (\`--threads 1\`) on the"
   echo "test's private one-node cluster ($(nproc) CPUs), \`scripts/slurm-render.sh --wait --poll 0.2\`"
   echo "from submission until the video job has ended, against one \`dogwalk render\` of the same frames."
