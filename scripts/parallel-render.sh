@@ -27,7 +27,7 @@
 set -euo pipefail
 
 me=parallel-render.sh
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0" >&2; exit 1; }
 die() { echo "$me: $1" >&2; exit "${2:-1}"; }
 
 script="" outdir="" chunk=100 jobs="" threads=1 sshlogin="" dogwalk=""
@@ -108,7 +108,7 @@ if [[ $failed -ne 0 ]]; then
   die "a chunk failed (parallel exit $failed; its output is above); run the same command again to render what is missing" 4
 fi
 for ((k = 0; k < frames; k++)); do
-  f=$(printf "$pattern" "$k")
+  printf -v f "$pattern" "$k"  # no subshell: a long script has 100,000s of frames
   [[ -f "$f" ]] || die "frame $f is missing after every chunk succeeded" 4
 done
 echo "$me: all $frames frames are in $outdir" >&2

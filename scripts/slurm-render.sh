@@ -43,7 +43,7 @@
 set -euo pipefail
 
 me=slurm-render.sh
-usage() { sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0" >&2; exit 1; }
 die() { echo "$me: $1" >&2; exit "${2:-1}"; }
 
 script="" outdir="" chunk="" threads=2 chunks="" max_running="" dogwalk="" video=""
@@ -187,7 +187,7 @@ video_job=$(sbatch --parsable --job-name="dogwalk-$name-video" --dependency="aft
 #!/bin/bash
 set -euo pipefail
 for ((k = 0; k < $frames; k++)); do
-  f=\$(printf $(q "$pattern") "\$k")
+  printf -v f $(q "$pattern") "\$k"
   [[ -f "\$f" ]] || { echo "dogwalk: frame \$f is missing (the script has $frames frames)" >&2; exit 2; }
 done
 echo "dogwalk: all $frames frames are in $(q "$outdir")"
