@@ -59,6 +59,10 @@ farm_section() {
   echo "test's private one-node cluster ($(nproc) CPUs), \`scripts/slurm-render.sh --wait --poll 0.2\`"
   echo "from submission until the video job has ended, against one \`dogwalk render\` of the same frames."
   echo "Frames this small make the run all overhead: it measures what a task costs, not rendering."
+  if awk -v l="$load" -v n="$(nproc)" 'BEGIN { exit !(l > n) }'; then
+    echo "**Noisy:** the load average was above the $(nproc) cores when these runs began; other"
+    echo "programs shared the machine, and every process start-up here is slower for it."
+  fi
   echo
   echo "| id | figure | measured | load | command |"
   echo "|---|---|---|---|---|"

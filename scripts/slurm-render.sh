@@ -136,23 +136,23 @@ else
 fi
 [[ -z "$max_running" ]] || array+="%$max_running"
 
-mkdir -p "$outdir"
-outdir=$(cd "$outdir" && pwd)
+# Every path absolute (the nodes do not share this shell's folder), checked
+# before anything is made or submitted.
+outdir=$(realpath -m "$outdir")
 name=$(basename "$script"); name=${name%.*}
 pattern="$outdir/$name.%04d.$ext"
-[[ -n "$log_dir" ]] || log_dir="$outdir/logs"
-mkdir -p "$log_dir"
-log_dir=$(cd "$log_dir" && pwd)
+log_dir=$(realpath -m "${log_dir:-$outdir/logs}")
 if [[ "$ext" != png ]]; then no_video=1; fi
 if [[ $no_video -eq 0 ]]; then
-  [[ -n "$video" ]] || video="$outdir.mp4"
-  video=$(cd "$(dirname "$video")" && pwd)/$(basename "$video")
+  video=$(realpath -m "${video:-$outdir.mp4}")
   [[ -x "$make_video" ]] || die "--make-video $make_video is not an executable file"
+  make_video=$(realpath "$make_video")
   if [[ -e "$video" && $overwrite_video -eq 0 ]]; then
     die "$video exists; pass --overwrite-video to replace it, or --video FILE"
   fi
 fi
 command -v sbatch > /dev/null || die "sbatch not found: run this on a Slurm submit host" 3
+mkdir -p "$outdir" "$log_dir"
 
 q() { printf '%q' "$1"; }
 render_opts=""
