@@ -34,14 +34,19 @@ if ((${#missing[@]})); then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
   # Installing munge and slurm-wlm enables and starts their system services
-  # under systemd; the tests start private daemons of their own, so the ones
-  # this run installed are stopped and disabled again.
-  if [ -d /run/systemd/system ]; then
-    units=()
-    case " ${missing[*]} " in *" munge "*) units+=(munge) ;; esac
-    case " ${missing[*]} " in *" slurm-wlm "*) units+=(slurmctld slurmd) ;; esac
-    for unit in "${units[@]}"; do $SUDO systemctl disable --now "$unit" >&2 2>/dev/null || true; done
-  fi
+  # (under systemd, or through their init scripts where no policy-rc.d stops
+  # that); the tests start private daemons of their own, so the services of
+  # the packages this run installed are stopped and disabled again.
+  units=()
+  case " ${missing[*]} " in *" munge "*) units+=(munge) ;; esac
+  case " ${missing[*]} " in *" slurm-wlm "*) units+=(slurmctld slurmd) ;; esac
+  for unit in "${units[@]}"; do
+    if [ -d /run/systemd/system ]; then
+      $SUDO systemctl disable --now "$unit" >&2 2>/dev/null || true
+    elif [ -x "/etc/init.d/$unit" ]; then
+      $SUDO "/etc/init.d/$unit" stop >&2 2>/dev/null || true
+    fi
+  done
 fi
 
 BUILD_DIR=${BUILD_DIR:-build}
