@@ -15,6 +15,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "dogwalk/app/camera_track.h"
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
@@ -132,9 +133,7 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
 
   // Framing from frame 0 and the fixed camera's spot from the middle of the
   // script, whatever the selection, so split renders match whole ones.
-  const Framing framing = FramingOf(source.PoseAt(0));
-  const double offset_x_m = framing.center_x_m - source.TravelM(0);
-  const double fixed_x_m = source.TravelM(source.FrameCount() / 2) + offset_x_m;
+  const CameraTrack cameras(source, options.camera, options.width_px, options.height_px);
 
   result.skipped = static_cast<long long>(kept.size());
   if (kept.size() < options.frames.size()) {
@@ -164,8 +163,7 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     w.image.Resize(options.width_px, options.height_px,
                    options.encode.format == ImageFormat::kExr);
     const Pose pose = source.PoseAt(frame);
-    const Camera camera = MakeCamera(options.camera, framing, source.TravelM(frame) + offset_x_m,
-                                     fixed_x_m, options.width_px, options.height_px);
+    const Camera camera = cameras.At(source.TravelM(frame));
     PaintFrame(source.skeleton(), pose.world_m, camera, style, w.image);
     const GaitSample sample = source.GaitAt(frame);
     if (options.hud) {
