@@ -72,6 +72,10 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+# glTF export (src/dogwalk/output/gltf_writer.cpp): Debian's libtinygltf-dev,
+# compiled into that one file without its image support, over nlohmann-json.
+find_package(nlohmann_json 3 REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # The pipeline: every .cpp under src/dogwalk except tests, benchmarks and fuzzers.
 file(GLOB_RECURSE DOGWALK_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dogwalk/*.cpp)
@@ -83,7 +87,8 @@ target_compile_definitions(dogwalk_core PUBLIC
   DOGWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dogwalk_core
   PUBLIC fmt::fmt Threads::Threads
-  PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+  PRIVATE OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json)
+target_include_directories(dogwalk_core SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 
 # The data folder (scenes/*.txt and scenes/dogs/, laid out as in the source
 # tree) is found at run time relative to the executable (src/dogwalk/app/data_dir.h):
@@ -166,7 +171,9 @@ if(DOGWALK_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE DOGWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES})
-  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO)
+  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO
+                        nlohmann_json::nlohmann_json)
+  target_include_directories(dogwalk_tests SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
   target_include_directories(dogwalk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(dogwalk_tests PRIVATE
     DOGWALK_BINARY="$<TARGET_FILE:dogwalk>"

@@ -17,6 +17,7 @@ PACKAGES=(
   time                              # /usr/bin/time -v: peak memory in scripts/bench-render.sh
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries
+  libtinygltf-dev nlohmann-json3-dev  # glTF export (src/dogwalk/output/gltf_writer.cpp)
 )
 
 missing=()

@@ -1,36 +1,131 @@
-// dogwalk export SCRIPT -o motion.bvh: the posed skeleton of every frame as
-// BVH motion capture (docs/motion.md, "BVH export").
+// dogwalk export SCRIPT -o motion.bvh|.gltf|.glb: the posed skeleton of every
+// frame as BVH motion capture (docs/motion.md, "BVH export") or as glTF 2.0
+// with the renderer's camera (docs/interchange.md); --camera-file adds the
+// camera as a CSV or a Blender script for BVH users.
+#include <algorithm>
+#include <cctype>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/cli_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "dogwalk/app/animation.h"
+#include "dogwalk/app/camera_track.h"
+#include "dogwalk/app/render_settings.h"
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/motion/bvh_writer.h"
+#include "dogwalk/output/camera_export.h"
+#include "dogwalk/output/gltf_writer.h"
 #include "dogwalk/script/script.h"
 
 namespace dogwalk {
 namespace {
 
+enum class ExportFormat { kBvh, kGltf, kGlb };
+enum class CameraFileFormat { kCsv, kBlenderPy };
+
 struct ExportOptions {
   std::string script_path;
   OutputArgs output;
+  std::optional<std::string> format;  // bvh, gltf, glb; default from the -o extension
+  std::optional<std::string> size;
+  std::optional<CameraKind> camera;
+  std::string camera_file;
 };
 
+std::string LowerExtension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+ExportFormat FormatOf(const ExportOptions& o) {
+  const std::string name = o.format ? *o.format : LowerExtension(o.output.path);
+  if (name == "gltf") return ExportFormat::kGltf;
+  if (name == "glb") return ExportFormat::kGlb;
+  return ExportFormat::kBvh;  // .bvh, '-', any other name: as before glTF existed
+}
+
+CameraFileFormat CameraFileFormatOf(const std::string& path) {
+  const std::string ext = LowerExtension(path);
+  if (ext == "csv") return CameraFileFormat::kCsv;
+  if (ext == "py") return CameraFileFormat::kBlenderPy;
+  throw InputError(FileLoc{"--camera-file"},
+                   "'" + path + "' names no camera file format; expected a name ending in "
+                   ".csv (a CSV of the camera per frame) or .py (a Blender script)");
+}
+
 int RunExport(const ExportOptions& o) {
-  const Animation a = Animation::Load(ParseScript(ReadTextFile(o.script_path), o.script_path));
-  const BvhFrameSource source = [&a](long long k, MotionFrame& frame) {
+  const Script script = ParseScript(ReadTextFile(o.script_path), o.script_path);
+  // The camera is the one `render` would use with the same --size and --camera.
+  RenderOverrides overrides;
+  overrides.size = o.size;
+  overrides.camera = o.camera;
+  const RenderSettings settings = ResolveRenderSettings(script, overrides);
+  const ExportFormat format = FormatOf(o);
+  std::optional<CameraFileFormat> camera_format;
+  if (!o.camera_file.empty()) camera_format = CameraFileFormatOf(o.camera_file);
+  const Animation a = Animation::Load(script);
+  const CameraTrack track(a, settings.camera, settings.width_px, settings.height_px);
+  const auto camera_at = [&a, &track](long long k) {
+    return PoseOfCamera(track.At(a.TravelM(k)), track.width_px(), track.height_px());
+  };
+  const auto motion = [&a](long long k, MotionFrame& frame) {
     ThrowIfInterrupted();  // SIGINT between frames: nothing is left behind
     a.body().Evaluate(a.timeline(), a.speed(), a.FrameTimeS(k), frame);
   };
-  const double frame_time_s = 1.0 / a.script().fps.value;
+
   const InterruptScope interruptible;
-  AtomicTextFile file(o.output.path, RulesFor(o.output, a));
-  WriteBvh(a.skeleton(), a.FrameCount(), frame_time_s, source, file.stream());
+  const OutputRules rules = RulesFor(o.output, a);
+  // Both paths are checked before either is written.
+  if (camera_format) {
+    if (o.camera_file == o.output.path) {
+      throw InputError(FileLoc{"--camera-file"}, "'" + o.camera_file +
+                                                     "' is also the --output file; give "
+                                                     "the camera file another name");
+    }
+    CheckOutputPath(o.output.path, rules);
+    CheckOutputPath(o.camera_file, rules);
+  }
+  AtomicTextFile file(o.output.path, rules);
+  if (format == ExportFormat::kBvh) {
+    WriteBvh(a.skeleton(), a.FrameCount(), 1.0 / a.script().fps.value, motion, file.stream());
+  } else {
+    GltfExportInput in;
+    in.skeleton = &a.skeleton();
+    in.frame_count = a.FrameCount();
+    in.fps = a.Fps();
+    in.motion = motion;
+    in.camera = [&camera_at](long long k) {
+      ThrowIfInterrupted();
+      return camera_at(k);
+    };
+    WriteGltf(in, format == ExportFormat::kGlb ? GltfContainer::kGlb : GltfContainer::kGltf,
+              file.stream());
+  }
+  if (camera_format) {
+    AtomicTextFile cam(o.camera_file, rules);
+    CameraFileInfo info{a.FrameCount(), a.Fps(), settings.width_px, settings.height_px,
+                        [&camera_at](long long k) {
+                          ThrowIfInterrupted();
+                          return camera_at(k);
+                        }};
+    if (*camera_format == CameraFileFormat::kCsv) {
+      WriteCameraCsv(info, cam.stream());
+    } else {
+      WriteCameraBlenderScript(info, cam.stream());
+    }
+    cam.Commit();
+  }
   file.Commit();
   return kExitOk;
 }
@@ -39,20 +134,40 @@ int RunExport(const ExportOptions& o) {
 
 void AddExportCommand(CLI::App& app, CommandRunner& run) {
   CLI::App* cmd = app.add_subcommand(
-      "export", "Write the dog's motion as BVH (one frame per frame, joints named as in trace)");
+      "export", "Write the dog's motion as BVH or glTF (joints named as in trace), and its camera");
   auto o = std::make_shared<ExportOptions>();
   cmd->add_option("SCRIPT", o->script_path, "Speed script (format: docs/script-format.md)")
       ->required();
-  AddOutputOptions(cmd, o->output, "BVH file to write");
+  AddOutputOptions(cmd, o->output, "BVH, glTF (.gltf) or binary glTF (.glb) file to write");
+  cmd->add_option("--format", o->format,
+                  "bvh, gltf or glb; default from the --output extension (.gltf, .glb), else bvh")
+      ->check(CLI::IsMember({"bvh", "gltf", "glb"}));
+  cmd->add_option("--camera", o->camera,
+                  "The exported camera: follow (default), fixed or three-quarter, as in render "
+                  "(script: camera)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, CameraKind>{{"follow", CameraKind::kFollow},
+                                            {"fixed", CameraKind::kFixed},
+                                            {"three-quarter", CameraKind::kThreeQuarter}}));
+  cmd->add_option("--size", o->size,
+                  "Image size WIDTHxHEIGHT the exported camera frames (script: size; default "
+                  "1280x720)");
+  cmd->add_option("--camera-file", o->camera_file,
+                  "Also write the camera per frame: FILE.csv (docs/interchange.md) or FILE.py "
+                  "(a Blender script that adds it); refused if it exists, unless --overwrite");
   cmd->footer(
-      "HIERARCHY: pelvis (root) with the legs LH/RH, tail, spine, withers, legs LF/RF, neck,\n"
-      "head, muzzle; joints named as the trace's columns (X_j0..X_j3 per leg, j3 = paw).\n"
+      "BVH HIERARCHY: pelvis (root) with the legs LH/RH, tail, spine, withers, legs LF/RF,\n"
+      "neck, head, muzzle; joints named as the trace's columns (X_j0..X_j3 per leg, j3 =\n"
+      "paw), plus helper joints NAME_to_CHILD where a joint branches (docs/motion.md).\n"
       "Channels: root Xposition Yposition Zposition Zrotation Xrotation Yrotation, others\n"
       "Zrotation Xrotation Yrotation; metres and degrees; x forward, y up, z to the dog's left.\n"
-      "The file is written whole or not at all (docs/motion.md).\n"
+      "glTF: one node per joint (same names), a skin, one animation sampled at every frame,\n"
+      "and the render camera 'dogwalk_camera' (docs/interchange.md).\n"
+      "Files are written whole or not at all.\n"
       "\n"
-      "Example:\n"
-      "  dogwalk export scenes/demo.txt -o out/demo.bvh");
+      "Examples:\n"
+      "  dogwalk export scenes/demo.txt -o out/demo.bvh --camera-file out/demo-camera.py\n"
+      "  dogwalk export scenes/demo.txt -o out/demo.glb --camera three-quarter");
   cmd->callback([&run, o] { run = [o] { return RunExport(*o); }; });
 }
 
