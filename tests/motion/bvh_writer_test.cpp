@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/run_binary.h"
+#include "test_util.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/skeleton/dog_skeleton.h"
@@ -141,7 +142,7 @@ TEST(BvhExportTest, ExportedMotionReproducesThePosesOfEveryFrame) {
   const Animation a = Animation::Load(ParseScript(ReadTextFile(script), script));
   ASSERT_EQ(bvh.frames, a.FrameCount());
   EXPECT_EQ(bvh.frame_time, "0.033333333");
-  ASSERT_EQ(bvh.joints.size(), a.skeleton().joints.size());
+  ASSERT_GE(bvh.joints.size(), a.skeleton().joints.size());
   EXPECT_EQ(bvh.joints[0].channels,
             (std::vector<std::string>{"Xposition", "Yposition", "Zposition", "Zrotation",
                                       "Xrotation", "Yrotation"}));
@@ -150,16 +151,53 @@ TEST(BvhExportTest, ExportedMotionReproducesThePosesOfEveryFrame) {
   for (long long f = 0; f < a.FrameCount(); ++f) {
     const std::vector<Vec3> got = BvhPositions(bvh, bvh.motion[f]);
     const Pose want = a.PoseAt(f);
+    size_t matched = 0;
     for (size_t j = 0; j < bvh.joints.size(); ++j) {
       const int k = a.skeleton().Find(bvh.joints[j].name);
-      ASSERT_GE(k, 0) << bvh.joints[j].name;
+      if (k < 0) {  // a helper that carries a branch
+        ASSERT_NE(bvh.joints[j].name.find("_to_"), std::string::npos) << bvh.joints[j].name;
+        continue;
+      }
+      ++matched;
       worst = std::max(worst, Length(got[j] - want.world_m[k]));
     }
+    ASSERT_EQ(matched, a.skeleton().joints.size());
   }
   // Six decimals of metres and degrees: errors of a few micrometres.
   EXPECT_LT(worst, 2e-5);
   for (const char* name : {"LF_j3", "RH_j3", "pelvis", "withers", "head", "tail_tip"}) {
     EXPECT_GE(a.skeleton().Find(name), 0) << name;
+  }
+}
+
+// Blender points a bone at the average of its children's heads: every BVH
+// joint with several children must have them all start at one point away
+// from its own head, and every skeleton joint must still be in the file.
+TEST(BvhExportTest, BranchingJointsPointAtOneChildSoBlenderImportsNoStubs) {
+  const Animation a = Animation::Load(testing::DemoScript());
+  std::ostringstream out;
+  WriteBvh(a.skeleton(), 2, 1.0 / 30,
+           [&a](long long k, MotionFrame& f) {
+             a.body().Evaluate(a.timeline(), a.speed(), a.FrameTimeS(k), f);
+           },
+           out);
+  const Bvh bvh = ParseBvh(out.str());
+  std::vector<std::vector<int>> children(bvh.joints.size());
+  for (size_t j = 0; j < bvh.joints.size(); ++j) {
+    if (bvh.joints[j].parent >= 0) children[bvh.joints[j].parent].push_back(static_cast<int>(j));
+  }
+  int branching = 0;
+  for (size_t j = 0; j < bvh.joints.size(); ++j) {
+    if (children[j].size() < 2) continue;
+    ++branching;
+    const std::array<double, 3>& first = bvh.joints[children[j][0]].offset;
+    EXPECT_GT(std::hypot(first[0], first[1], first[2]), 0.01) << bvh.joints[j].name;
+    for (int c : children[j]) EXPECT_EQ(bvh.joints[c].offset, first) << bvh.joints[c].name;
+  }
+  // pelvis and withers branch in the default dog.
+  EXPECT_GE(branching, 2);
+  for (const Joint& joint : a.skeleton().joints) {
+    EXPECT_NE(out.str().find(" " + joint.name + "\n"), std::string::npos) << joint.name;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -23,18 +24,78 @@ std::string Num(double v) {
   return s;
 }
 
-void WriteJoint(const Skeleton& sk, const std::vector<std::vector<int>>& children, int j,
-                int depth, std::string& text) {
+// A joint as the BVH writes it: one of the skeleton's, or a helper that
+// carries a branch (see BuildNodes).
+struct BvhNode {
+  std::string name;
+  int joint = -1;  // skeleton joint, or -1 for a helper (rotation channels always 0)
+  Vec3 offset_m{};
+  std::vector<int> children;  // indices into the node list
+};
+
+int SubtreeSize(const std::vector<std::vector<int>>& children, int j) {
+  int size = 1;
+  for (int c : children[j]) size += SubtreeSize(children, c);
+  return size;
+}
+
+// Blender's BVH importer points a bone at the average of its children's
+// heads, so a joint with several children (pelvis: hips, tail, spine;
+// withers: shoulders, neck) would come in as a stub pointing between them.
+// So a branching joint keeps one direct child, its main one (a centre-line
+// child before a leg, then the largest subtree, then the first), and every
+// other child hangs from a helper joint "<joint>_to_<child>" that starts at
+// the main child's head and does not turn: all of the joint's children then
+// start at one point, the bone points along the body, and the child sits
+// exactly where it did (its offset less the main child's, in the same frame).
+int BuildNodes(const Skeleton& sk, const std::vector<std::vector<int>>& children, int j,
+               std::vector<BvhNode>& nodes) {
+  const int self = static_cast<int>(nodes.size());
+  nodes.push_back({sk.joints[j].name, j, sk.joints[j].parent < 0 ? Vec3{} : sk.joints[j].offset_m, {}});
+  const std::vector<int>& kids = children[j];
+  if (kids.size() < 2) {
+    for (int c : kids) {
+      const int child = BuildNodes(sk, children, c, nodes);
+      nodes[self].children.push_back(child);
+    }
+    return self;
+  }
+  int main = kids[0];
+  const auto rank = [&](int c) {
+    return std::pair{sk.joints[c].side == BodySide::kCenter, SubtreeSize(children, c)};
+  };
+  for (int c : kids) {
+    if (rank(c) > rank(main)) main = c;
+  }
+  for (int c : kids) {
+    if (c == main) {
+      const int child = BuildNodes(sk, children, c, nodes);
+      nodes[self].children.push_back(child);
+      continue;
+    }
+    std::string name = sk.joints[j].name + "_to_" + sk.joints[c].name;
+    while (sk.Find(name) >= 0) name += "_";
+    const int helper = static_cast<int>(nodes.size());
+    nodes.push_back({name, -1, sk.joints[main].offset_m, {}});
+    nodes[self].children.push_back(helper);
+    const int child = BuildNodes(sk, children, c, nodes);
+    nodes[child].offset_m = sk.joints[c].offset_m - sk.joints[main].offset_m;
+    nodes[helper].children.push_back(child);
+  }
+  return self;
+}
+
+void WriteNode(const std::vector<BvhNode>& nodes, int i, int depth, std::string& text) {
   const std::string pad(2 * depth, ' ');
-  const Joint& joint = sk.joints[j];
-  const bool root = joint.parent < 0;
-  text += fmt::format("{}{} {}\n{}{{\n", pad, root ? "ROOT" : "JOINT", joint.name, pad);
-  const Vec3 o = root ? Vec3{} : joint.offset_m;
+  const BvhNode& node = nodes[i];
+  const bool root = depth == 0;
+  text += fmt::format("{}{} {}\n{}{{\n", pad, root ? "ROOT" : "JOINT", node.name, pad);
+  const Vec3 o = node.offset_m;
   text += fmt::format("{}  OFFSET {} {} {}\n", pad, Num(o.x), Num(o.y), Num(o.z));
   text += root ? fmt::format("{}  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", pad)
                : fmt::format("{}  CHANNELS 3 Zrotation Xrotation Yrotation\n", pad);
-  for (int c : children[j]) WriteJoint(sk, children, c, depth + 1, text);
-  if (children[j].empty()) {
+  for (int c : node.children) WriteNode(nodes, c, depth + 1, text);
+  if (node.children.empty()) {
     // Continue the bone's direction (its offset from the parent), or point down.
     const double len = Length(o);
     const Vec3 tip = len > 0 ? o * (kEndSiteM / len) : Vec3{0, -kEndSiteM, 0};
@@ -42,12 +103,6 @@ void WriteJoint(const Skeleton& sk, const std::vector<std::vector<int>>& childre
                         Num(tip.x), Num(tip.y), Num(tip.z), pad);
   }
   text += fmt::format("{}}}\n", pad);
-}
-
-// Joints in the order their channels appear: depth-first from the root.
-void ChannelOrder(const std::vector<std::vector<int>>& children, int j, std::vector<int>& order) {
-  order.push_back(j);
-  for (int c : children[j]) ChannelOrder(children, c, order);
 }
 
 }  // namespace
@@ -64,22 +119,24 @@ void WriteBvh(const Skeleton& skeleton, long long frame_count, double frame_time
       children[skeleton.joints[j].parent].push_back(j);
     }
   }
+  // Nodes are built depth-first, which is the order of their channels.
+  std::vector<BvhNode> nodes;
+  BuildNodes(skeleton, children, root, nodes);
   std::string text = "HIERARCHY\n";
-  WriteJoint(skeleton, children, root, 0, text);
-  std::vector<int> order;
-  ChannelOrder(children, root, order);
+  WriteNode(nodes, 0, 0, text);
   text += fmt::format("MOTION\nFrames: {}\nFrame Time: {:.9f}\n", frame_count, frame_time_s);
   out << text;
   MotionFrame frame;
   for (long long k = 0; k < frame_count; ++k) {
     source(k, frame);
     text.clear();
-    for (int j : order) {
-      if (j == root) {
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (i == 0) {
         text += fmt::format("{} {} {} ", Num(frame.root_m.x), Num(frame.root_m.y), Num(frame.root_m.z));
       }
-      text += fmt::format("{} 0.000000 0.000000", Num(frame.local_angle_rad[j] * kRadToDeg));
-      text += j == order.back() ? "\n" : " ";
+      const int j = nodes[i].joint;
+      text += fmt::format("{} 0.000000 0.000000", j < 0 ? Num(0) : Num(frame.local_angle_rad[j] * kRadToDeg));
+      text += i + 1 == nodes.size() ? "\n" : " ";
     }
     out << text;
     if (!out) throw OutputError("could not write the BVH motion (disk full?)");

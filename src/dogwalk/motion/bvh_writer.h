@@ -4,7 +4,12 @@
 // Xrotation Yrotation, every other joint Zrotation Xrotation Yrotation
 // (degrees; rotation = Rz * Rx * Ry). dogwalk's joints turn about z only, so
 // X and Y rotations are written as 0. Lengths are metres. Leaf joints (paws
-// X_j3, tail_tip, muzzle) are JOINTs followed by a short End Site.
+// X_j3, tail_tip, muzzle) are JOINTs followed by a short End Site. A joint
+// with several children keeps its main one (centre line first, then the
+// largest subtree) and reaches the others through helper joints
+// "<joint>_to_<child>" that start at the main child's head and never turn,
+// so Blender, which points a bone at the average of its children's heads,
+// imports no stub bones; every skeleton joint keeps its exact position.
 #pragma once
 
 #include <functional>
