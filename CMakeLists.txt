@@ -201,6 +201,10 @@ if(DOGWALK_BUILD_TESTS)
   # other docs link to its rows. Reads Markdown only, runs no benchmark.
   add_test(NAME docs.figures_have_one_source
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh ${PROJECT_SOURCE_DIR})
+  # scripts/make-video.sh and the README's ffmpeg line: pixel format, fps, frame count, colour tags.
+  add_test(NAME video.make_video
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/video/make_video_test.sh $<TARGET_FILE:dogwalk>
+                   ${PROJECT_SOURCE_DIR})
   add_test(NAME docs.check_figures_self_test
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh --self-test)
 endif()

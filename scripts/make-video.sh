@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Assembles a folder of dogwalk PNG frames (NAME.0000.png, NAME.0001.png, ...)
-# into an H.264 MP4 that plays everywhere (yuv420p, even size, faststart).
+# into an H.264 MP4 that plays everywhere (yuv420p, even size, faststart),
+# converted with the BT.709 matrix and tagged BT.709, TV range.
 #
-#   scripts/make-video.sh FRAME_FOLDER [OUTPUT.mp4] [--fps N] [--overwrite]
+#   scripts/make-video.sh FRAME_FOLDER [OUTPUT.mp4] [--fps N | --script FILE] [--overwrite]
 #
 # FRAME_FOLDER  holds one numbered PNG sequence (e.g. out/demo from `dogwalk render`)
 # OUTPUT.mp4    default: FRAME_FOLDER.mp4 (out/demo -> out/demo.mp4)
 # --fps N       frames per second of the render (default 30, the script default)
+# --script FILE take the fps from the speed script the frames were rendered from
+#               (`dogwalk check FILE`; dogwalk from $DOGWALK, build/, or PATH)
 # --overwrite   replace OUTPUT.mp4 if it exists (otherwise that is an error)
 #
 # The first frame on disk becomes the video's start (-start_number), so a
@@ -17,13 +20,15 @@
 # 3 ffmpeg failed.
 set -euo pipefail
 
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
 
-folder="" output="" fps=30 overwrite=0
+folder="" output="" fps=30 overwrite=0 script=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --fps) [[ $# -ge 2 ]] || usage; fps="$2"; shift 2 ;;
     --fps=*) fps="${1#--fps=}"; shift ;;
+    --script) [[ $# -ge 2 ]] || usage; script="$2"; shift 2 ;;
+    --script=*) script="${1#--script=}"; shift ;;
     --overwrite) overwrite=1; shift ;;
     -h|--help) usage ;;
     -*) echo "make-video.sh: unknown option $1" >&2; usage ;;
@@ -31,6 +36,16 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ -n "$folder" ]] || usage
+if [[ -n "$script" ]]; then
+  dogwalk="${DOGWALK:-}"
+  if [[ -z "$dogwalk" ]]; then
+    here="$(cd "$(dirname "$0")/.." && pwd)"
+    if [[ -x "$here/build/dogwalk" ]]; then dogwalk="$here/build/dogwalk"; else dogwalk=dogwalk; fi
+  fi
+  summary=$("$dogwalk" check "$script") || { echo "make-video.sh: cannot read the fps of $script (dogwalk check failed)" >&2; exit 2; }
+  fps=$(awk '$1 == "fps" { print $2; exit }' <<< "$summary")
+  [[ -n "$fps" ]] || { echo "make-video.sh: dogwalk check $script printed no fps" >&2; exit 2; }
+fi
 if ! [[ "$fps" =~ ^[0-9]+([.][0-9]+)?(/[0-9]+)?$ ]] || [[ "$fps" =~ ^0+([.]0*)?$ ]]; then
   echo "make-video.sh: --fps '$fps' is not a frame rate; expected a number above 0 such as 30 or 30000/1001" >&2
   exit 1
@@ -76,8 +91,10 @@ fi
 pattern="$folder/${prefix//%/%%}%0${pad}d.png"
 if ! ffmpeg -hide_banner -loglevel error -nostdin -y \
     -framerate "$fps" -start_number "$first" -i "$pattern" \
-    -vf "pad=ceil(iw/2)*2:ceil(ih/2)*2:0:0:color=0xEBE8E2" \
-    -c:v libx264 -preset medium -crf 18 -pix_fmt yuv420p -movflags +faststart \
+    -vf "pad=ceil(iw/2)*2:ceil(ih/2)*2:0:0:color=0xEBE8E2,scale=out_color_matrix=bt709:out_range=tv,format=yuv420p" \
+    -c:v libx264 -preset medium -crf 18 -pix_fmt yuv420p \
+    -colorspace bt709 -color_primaries bt709 -color_trc bt709 -color_range tv \
+    -movflags +faststart \
     "$output"; then
   echo "make-video.sh: ffmpeg failed making $output" >&2
   exit 3
