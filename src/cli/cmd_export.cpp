@@ -4,7 +4,6 @@
 // camera as a CSV or a Blender script for BVH users.
 #include <algorithm>
 #include <cctype>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,7 +33,7 @@ struct ExportOptions {
   OutputArgs output;
   std::optional<std::string> format;  // bvh, gltf, glb; default from the -o extension
   std::optional<std::string> size;
-  std::optional<CameraKind> camera;
+  std::optional<std::string> camera;  // follow, fixed, three-quarter
   std::string camera_file;
 };
 
@@ -69,7 +68,11 @@ int RunExport(const ExportOptions& o) {
   // The camera is the one `render` would use with the same --size and --camera.
   RenderOverrides overrides;
   overrides.size = o.size;
-  overrides.camera = o.camera;
+  if (o.camera) {
+    overrides.camera = *o.camera == "fixed"           ? CameraKind::kFixed
+                       : *o.camera == "three-quarter" ? CameraKind::kThreeQuarter
+                                                      : CameraKind::kFollow;
+  }
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   const ExportFormat format = FormatOf(o);
   std::optional<CameraFileFormat> camera_format;
@@ -145,10 +148,7 @@ void AddExportCommand(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--camera", o->camera,
                   "The exported camera: follow (default), fixed or three-quarter, as in render "
                   "(script: camera)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, CameraKind>{{"follow", CameraKind::kFollow},
-                                            {"fixed", CameraKind::kFixed},
-                                            {"three-quarter", CameraKind::kThreeQuarter}}));
+      ->check(CLI::IsMember({"follow", "fixed", "three-quarter"}));
   cmd->add_option("--size", o->size,
                   "Image size WIDTHxHEIGHT the exported camera frames (script: size; default "
                   "1280x720)");
