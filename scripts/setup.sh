@@ -18,6 +18,7 @@ PACKAGES=(
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries
   libtinygltf-dev nlohmann-json3-dev  # glTF export (src/dogwalk/output/gltf_writer.cpp)
+  blender python3-numpy             # BlenderRoundTrip test: imports the glTF (numpy) and BVH headless
 )
 
 missing=()

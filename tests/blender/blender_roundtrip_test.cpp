@@ -1,0 +1,86 @@
+// The glTF, the BVH and the camera script imported into Debian's Blender,
+// headless, as docs/interchange.md tells users to (tests/blender/roundtrip.py):
+// joint positions against the trace, fps and frame count, the imported
+// cameras against the renderer's pixels, and no stub bones.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/run_binary.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/app/camera_track.h"
+#include "test_util.h"
+
+namespace dogwalk {
+namespace {
+
+using testing::RunDogwalk;
+
+TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
+  ASSERT_TRUE(std::filesystem::exists("/usr/bin/blender"))
+      << "Debian's blender is missing: scripts/setup.sh installs it";
+  testing::TempDir dir;
+  constexpr const char* kScript = "duration 2\nsize 640x360\n0 0.4\n1 1.2\n2 2.6\n";
+  const std::string script = dir.Write("s.txt", kScript);
+  const auto path = [&dir](const char* name) { return (dir.path() / name).string(); };
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"export", script, "-o", path("dog.glb"), "--camera", "three-quarter"},
+        std::vector<std::string>{"export", script, "-o", path("dog.bvh"), "--camera", "three-quarter",
+                                 "--camera-file", path("camera.py")},
+        std::vector<std::string>{"trace", script, "-o", path("trace.csv")}}) {
+    const auto r = RunDogwalk(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+
+  const Animation a = Animation::Load(ParseScript(kScript, script));
+  const CameraTrack track(a, CameraKind::kThreeQuarter, 640, 360);
+  const std::vector<long long> frames{0, 17, 38, a.FrameCount() - 1};
+  std::string joints, pixels, branching;
+  std::vector<int> children(a.skeleton().joints.size());
+  for (const Joint& j : a.skeleton().joints) {
+    joints += fmt::format("{}\"{}\"", joints.empty() ? "" : ",", j.name);
+    if (j.parent >= 0) ++children[j.parent];
+  }
+  for (size_t j = 0; j < children.size(); ++j) {
+    if (children[j] < 2) continue;
+    branching += fmt::format("{}\"{}\"", branching.empty() ? "" : ",", a.skeleton().joints[j].name);
+  }
+  for (long long k : frames) {
+    const Camera cam = track.At(a.TravelM(k));
+    const Pose pose = a.PoseAt(k);
+    for (size_t j = 0; j < pose.world_m.size(); j += 3) {
+      const Vec2 px = cam.ToPixel(pose.world_m[j]);
+      pixels += fmt::format("{}[{},\"{}\",{:.6f},{:.6f}]", pixels.empty() ? "" : ",", k,
+                            a.skeleton().joints[j].name, px.x, px.y);
+    }
+  }
+  std::string check_frames;
+  for (long long k : frames) check_frames += fmt::format("{}{}", check_frames.empty() ? "" : ",", k);
+  const std::string expected = dir.Write(
+      "expected.json",
+      fmt::format("{{\"fps\":{},\"frames\":{},\"width\":640,\"height\":360,\"check_frames\":[{}],"
+                  "\"joints\":[{}],\"branching\":[{}],\"pixels\":[{}]}}",
+                  a.Fps(), a.FrameCount(), check_frames, joints, branching, pixels));
+
+  // Debian's Blender runs its Python against the first python3 on PATH
+  // (../shared/notes/blender-in-tests.md): put /usr/bin first.
+  testing::RunOptions options;
+  options.env = {"PATH=/usr/bin:/bin"};
+  const testing::RunResult r = testing::RunProgram(
+      "/usr/bin/blender",
+      {"-b", "--factory-startup", "--python-exit-code", "1", "--python",
+       DOGWALK_SOURCE_DIR "/tests/blender/roundtrip.py", "--", path("dog.glb"), path("dog.bvh"),
+       path("camera.py"), path("trace.csv"), expected},
+      options);
+  const size_t at = r.out.find("ROUNDTRIP ");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  ASSERT_NE(at, std::string::npos) << r.out << r.err;
+  std::printf("%s\n", r.out.substr(at, r.out.find('\n', at) - at).c_str());
+}
+
+}  // namespace
+}  // namespace dogwalk
