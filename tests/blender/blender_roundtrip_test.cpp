@@ -29,7 +29,7 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
   const auto path = [&dir](const char* name) { return (dir.path() / name).string(); };
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"export", script, "-o", path("dog.glb"), "--camera", "three-quarter"},
-        std::vector<std::string>{"export", script, "-o", path("dog.bvh"), "--camera", "three-quarter",
+        std::vector<std::string>{"export", script, "-o", path("dog.bvh"), "--camera", "follow",
                                  "--camera-file", path("camera.py")},
         std::vector<std::string>{"trace", script, "-o", path("trace.csv")}}) {
     const auto r = RunDogwalk(args);
@@ -37,9 +37,11 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
   }
 
   const Animation a = Animation::Load(ParseScript(kScript, script));
-  const CameraTrack track(a, CameraKind::kThreeQuarter, 640, 360);
+  // The glTF carries the perspective camera, the script the orthographic one.
+  const CameraTrack perspective(a, CameraKind::kThreeQuarter, 640, 360);
+  const CameraTrack orthographic(a, CameraKind::kFollow, 640, 360);
   const std::vector<long long> frames{0, 17, 38, a.FrameCount() - 1};
-  std::string joints, pixels, branching;
+  std::string joints, gltf_pixels, script_pixels, branching;
   std::vector<int> children(a.skeleton().joints.size());
   for (const Joint& j : a.skeleton().joints) {
     joints += fmt::format("{}\"{}\"", joints.empty() ? "" : ",", j.name);
@@ -49,13 +51,16 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
     if (children[j] < 2) continue;
     branching += fmt::format("{}\"{}\"", branching.empty() ? "" : ",", a.skeleton().joints[j].name);
   }
-  for (long long k : frames) {
-    const Camera cam = track.At(a.TravelM(k));
-    const Pose pose = a.PoseAt(k);
-    for (size_t j = 0; j < pose.world_m.size(); j += 3) {
-      const Vec2 px = cam.ToPixel(pose.world_m[j]);
-      pixels += fmt::format("{}[{},\"{}\",{:.6f},{:.6f}]", pixels.empty() ? "" : ",", k,
-                            a.skeleton().joints[j].name, px.x, px.y);
+  for (const auto& [track, pixels] : {std::pair{&perspective, &gltf_pixels},
+                                      std::pair{&orthographic, &script_pixels}}) {
+    for (long long k : frames) {
+      const Camera cam = track->At(a.TravelM(k));
+      const Pose pose = a.PoseAt(k);
+      for (size_t j = 0; j < pose.world_m.size(); j += 3) {
+        const Vec2 px = cam.ToPixel(pose.world_m[j]);
+        *pixels += fmt::format("{}[{},\"{}\",{:.6f},{:.6f}]", pixels->empty() ? "" : ",", k,
+                               a.skeleton().joints[j].name, px.x, px.y);
+      }
     }
   }
   std::string check_frames;
@@ -63,8 +68,10 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
   const std::string expected = dir.Write(
       "expected.json",
       fmt::format("{{\"fps\":{},\"frames\":{},\"width\":640,\"height\":360,\"check_frames\":[{}],"
-                  "\"joints\":[{}],\"branching\":[{}],\"pixels\":[{}]}}",
-                  a.Fps(), a.FrameCount(), check_frames, joints, branching, pixels));
+                  "\"joints\":[{}],\"branching\":[{}],\"gltf_pixels\":[{}],"
+                  "\"script_pixels\":[{}]}}",
+                  a.Fps(), a.FrameCount(), check_frames, joints, branching, gltf_pixels,
+                  script_pixels));
 
   // Debian's Blender runs its Python against the first python3 on PATH
   // (../shared/notes/blender-in-tests.md): put /usr/bin first.

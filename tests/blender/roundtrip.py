@@ -4,7 +4,8 @@
 # Imports the glTF and the BVH as a user would (docs/interchange.md), and
 # checks joint positions against the trace, the fps and frame count, and that
 # the imported glTF camera and the camera script put joints on the
-# renderer's pixels. Prints one line of figures; any failure raises.
+# renderer's pixels (the glTF's perspective camera, the script's orthographic
+# one). Prints one line of figures; any failure raises.
 import builtins
 import csv
 import json
@@ -48,10 +49,10 @@ def worst_joint_error(arm, frame_offset):
     return worst
 
 
-def worst_pixel_error(cam):
+def worst_pixel_error(cam, pixels):
     scene = bpy.context.scene
     worst = 0.0
-    for k, name, px, py in expected['pixels']:
+    for k, name, px, py in pixels:
         scene.frame_set(k + offset_for_camera)
         uv = world_to_camera_view(scene, cam, blender_point(trace[k], name))
         got = (uv.x * width, (1 - uv.y) * height)
@@ -75,7 +76,8 @@ assert round(last) - round(first) == frames - 1, (first, last, frames)
 gltf_error = worst_joint_error(arm, gltf_offset)
 cam = bpy.data.objects['dogwalk_camera']
 offset_for_camera = gltf_offset
-gltf_px = worst_pixel_error(cam)
+assert cam.data.type == 'PERSP', cam.data.type
+gltf_px = worst_pixel_error(cam, expected['gltf_pixels'])
 
 # BVH, with the workaround for Blender 3.4 on Python 3.11 (docs/interchange.md):
 # its importer opens files with mode 'rU', which Python 3.11 refuses.
@@ -104,11 +106,13 @@ for name in expected['branching']:
     for child in bone.children:
         assert (child.head_local - bone.tail_local).length < 1e-5, (name, child.name)
     assert bone.length > 0.01, (name, bone.length)
-# The camera script for BVH users (FRAME_OFFSET 1, as the BVH import).
+# The camera script for BVH users (FRAME_OFFSET 1, as the BVH import), orthographic.
 exec(compile(open(camera_py).read(), camera_py, 'exec'), {'__name__': 'dogwalk_camera'})
 assert (scene.render.resolution_x, scene.render.resolution_y) == (width, height)
 offset_for_camera = 1
-script_px = worst_pixel_error(bpy.data.objects['dogwalk_camera'])
+cam = bpy.data.objects['dogwalk_camera']
+assert cam.data.type == 'ORTHO', cam.data.type
+script_px = worst_pixel_error(cam, expected['script_pixels'])
 
 print('ROUNDTRIP gltf_m=%.3g gltf_px=%.3g bvh_m=%.3g camera_script_px=%.3g gltf_first_frame=%d'
       % (gltf_error, gltf_px, bvh_error, script_px, gltf_offset))

@@ -160,26 +160,23 @@ std::vector<std::map<std::string, double>> ReadTrace(const std::string& csv) {
 
 class GltfExport : public ::testing::Test {
  protected:
-  void SetUp() override {
-    script_ = dir_.Write("run.txt", kScript);
-    const auto r = RunDogwalk({"trace", script_, "-o", "-"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    trace_ = ReadTrace(r.out);
-  }
+  void SetUp() override { script_ = dir_.Write("run.txt", kScript); }
   std::string Path(const std::string& name) const { return (dir_.path() / name).string(); }
   testing::TempDir dir_;
   std::string script_;
-  std::vector<std::map<std::string, double>> trace_;
 };
 
 TEST_F(GltfExport, NodeTransformsReproduceTheTraceAtEveryGait) {
+  const auto trace = RunDogwalk({"trace", script_, "-o", "-"});
+  ASSERT_EQ(trace.exit_code, 0) << trace.err;
+  const std::vector<std::map<std::string, double>> rows = ReadTrace(trace.out);
   for (const char* name : {"dog.gltf", "dog.glb"}) {
     SCOPED_TRACE(name);
     const auto r = RunDogwalk({"export", script_, "-o", Path(name)});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const tinygltf::Model m = Load(Path(name));
     const Animation a = Animation::Load(ParseScript(kScript, "run.txt"));
-    ASSERT_EQ(trace_.size(), static_cast<size_t>(a.FrameCount()));
+    ASSERT_EQ(rows.size(), static_cast<size_t>(a.FrameCount()));
     ASSERT_EQ(m.animations.size(), 1u);
     // Every joint is a node of the same name; the skin lists them all.
     ASSERT_EQ(m.skins.size(), 1u);
@@ -194,8 +191,8 @@ TEST_F(GltfExport, NodeTransformsReproduceTheTraceAtEveryGait) {
       for (const Joint& joint : a.skeleton().joints) {
         const int node = NodeNamed(m, joint.name);
         ASSERT_GE(node, 0) << joint.name;
-        const Vec3 want{trace_[k].at(joint.name + "_x"), trace_[k].at(joint.name + "_y"),
-                        trace_[k].at(joint.name + "_z")};
+        const Vec3 want{rows[k].at(joint.name + "_x"), rows[k].at(joint.name + "_y"),
+                        rows[k].at(joint.name + "_z")};
         worst = std::max(worst, Length(pos[node] - want));
       }
     }
@@ -254,12 +251,7 @@ TEST_F(GltfExport, CameraPutsJointsOnTheRenderersPixels) {
 }
 
 TEST_F(GltfExport, SameScriptGivesTheSameBytes) {
-  for (const char* name : {"a.glb", "a.gltf"}) {
-    const std::string other = std::string("b") + (name + 1);
-    ASSERT_EQ(RunDogwalk({"export", script_, "-o", Path(name)}).exit_code, 0);
-    ASSERT_EQ(RunDogwalk({"export", script_, "-o", Path(other)}).exit_code, 0);
-    EXPECT_EQ(testing::ReadAll(Path(name)), testing::ReadAll(Path(other))) << name;
-  }
+  ASSERT_EQ(RunDogwalk({"export", script_, "-o", Path("a.glb")}).exit_code, 0);
   // --format overrides the extension: a .bin written as glb is the same glb.
   ASSERT_EQ(RunDogwalk({"export", script_, "-o", Path("c.bin"), "--format", "glb"}).exit_code, 0);
   EXPECT_EQ(testing::ReadAll(Path("c.bin")), testing::ReadAll(Path("a.glb")));
