@@ -205,6 +205,10 @@ if(DOGWALK_BUILD_TESTS)
   add_test(NAME video.make_video
            COMMAND ${PROJECT_SOURCE_DIR}/tests/video/make_video_test.sh $<TARGET_FILE:dogwalk>
                    ${PROJECT_SOURCE_DIR})
+  # Exported glTF passes the Khronos glTF Validator (installed by scripts/setup.sh).
+  add_test(NAME gltf.validator
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/gltf-validator/validate_test.sh $<TARGET_FILE:dogwalk>
+                   ${PROJECT_SOURCE_DIR})
   add_test(NAME docs.check_figures_self_test
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-figures.sh --self-test)
 endif()

@@ -19,6 +19,7 @@ PACKAGES=(
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries
   libtinygltf-dev nlohmann-json3-dev  # glTF export (src/dogwalk/output/gltf_writer.cpp)
   blender python3-numpy             # BlenderRoundTrip test: imports the glTF (numpy) and BVH headless
+  nodejs                            # the Khronos glTF Validator (npm, below) in gltf.validator
 )
 
 missing=()
@@ -40,3 +41,19 @@ if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >&2
 fi
 cmake --build "$BUILD_DIR" -j "$(nproc)" >&2
+
+# The Khronos glTF Validator for the CTest test gltf.validator, from npm at the
+# version tests/gltf-validator/package-lock.json pins, into .cache/ (git-ignored;
+# shared by every build folder, the sanitizer build's too).
+npm_dir=.cache/gltf-validator
+if ! cmp -s tests/gltf-validator/package-lock.json "$npm_dir/package-lock.json" ||
+   [ ! -f "$npm_dir/node_modules/gltf-validator/package.json" ]; then
+  if ! command -v npm > /dev/null; then  # Debian's nodejs comes without npm
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm >&2
+  fi
+  mkdir -p "$npm_dir"
+  cp tests/gltf-validator/package.json tests/gltf-validator/package-lock.json "$npm_dir/"
+  (cd "$npm_dir" && npm ci --no-audit --no-fund --loglevel=error) >&2
+fi

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every kind of glTF dogwalk exports (.gltf and .glb, orthographic and
+# perspective camera) passes the Khronos glTF Validator with no error and no
+# warning. scripts/setup.sh installs the validator (package.json here) into
+# SOURCE_DIR/.cache/gltf-validator.
+#   tests/gltf-validator/validate_test.sh DOGWALK SOURCE_DIR
+set -euo pipefail
+dogwalk="$1" src="$2"
+modules="$src/.cache/gltf-validator/node_modules"
+[[ -d "$modules/gltf-validator" ]] || { echo "validate_test: $modules/gltf-validator missing: run scripts/setup.sh" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+printf 'duration 3\n0 0\n1 1.5\n3 5\n' > "$tmp/s.txt"
+"$dogwalk" export "$tmp/s.txt" -o "$tmp/follow.gltf" --camera follow
+"$dogwalk" export "$tmp/s.txt" -o "$tmp/three-quarter.glb" --camera three-quarter
+NODE_PATH="$modules" node "$src/tests/gltf-validator/validate.js" "$tmp/follow.gltf" "$tmp/three-quarter.glb"
