@@ -21,7 +21,9 @@
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/camera_track.h"
 #include "dogwalk/common/text_file.h"
+#include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/camera_export.h"
+#include "dogwalk/output/gltf_writer.h"
 #include "test_util.h"
 
 namespace dogwalk {
@@ -329,6 +331,32 @@ TEST_F(GltfExport, CameraCsvReproducesTheRenderersProjection) {
   EXPECT_NE(r.err.find("--camera-file: '" + Path("cam.txt") + "' names no camera file format"),
             std::string::npos)
       << r.err;
+}
+
+// The whole animation is held in memory: a glTF past the limit is refused
+// before a single frame is evaluated or a byte written.
+TEST(GltfWriter, RefusesAnAnimationTooLargeToHoldInMemory) {
+  Skeleton sk;
+  sk.joints.push_back({"pelvis", -1, BodySide::kCenter, {0, 0.5, 0}});
+  sk.joints.push_back({"tip", 0, BodySide::kCenter, {0.3, 0, 0}});
+  GltfExportInput in;
+  in.skeleton = &sk;
+  in.fps = 1000;
+  in.frame_count = 20'000'000;
+  ASSERT_GT(GltfBufferBytes(2, in.frame_count, false), kMaxGltfBufferBytes);
+  long long evaluated = 0;
+  in.motion = [&evaluated](long long, MotionFrame&) { ++evaluated; };
+  std::ostringstream out;
+  try {
+    WriteGltf(in, GltfContainer::kGlb, out);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--output: a glTF of 20000000 frames needs a "),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(evaluated, 0);
+  EXPECT_EQ(out.str(), "");
 }
 
 TEST(CameraPose, OrthographicAndPerspectiveCamerasMatchToPixel) {
