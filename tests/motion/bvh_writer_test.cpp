@@ -178,7 +178,7 @@ TEST(BvhExportTest, BranchingJointsPointAtOneChildSoBlenderImportsNoStubs) {
   std::ostringstream out;
   WriteBvh(a.skeleton(), 2, 1.0 / 30,
            [&a](long long k, MotionFrame& f) {
-             a.body().Evaluate(a.timeline(), a.speed(), a.FrameTimeS(k), f);
+             a.Evaluate(a.FrameTimeS(k), f);
            },
            out);
   const Bvh bvh = ParseBvh(out.str());
