@@ -251,7 +251,9 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     if (s.stance) {
       out.x[leg] = PawX(gait, speed, leg, s);
       out.y[leg] = 0;
-      out.end_s[leg] = Finite(s.segment_end_s) ? s.segment_end_s : time_s;
+      LegState first, last;
+      StanceChain(gait, leg, s, first, last);
+      out.end_s[leg] = std::max(time_s, ChainEndS(speed, first, last));
       continue;
     }
     // Curve paw path at the swing's ends (blend done at u = 1, started at u = 0).
@@ -272,7 +274,13 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
     const double end_x = next.stance ? PawX(gait, speed, leg, next) : d_end + j0x + r1x;
-    out.end_s[leg] = next.stance && Finite(next.segment_end_s) ? next.segment_end_s : s.segment_end_s;
+    if (next.stance) {
+      LegState first, last;
+      StanceChain(gait, leg, next, first, last);
+      out.end_s[leg] = std::max(s.segment_end_s, ChainEndS(speed, first, last));
+    } else {
+      out.end_s[leg] = s.segment_end_s;
+    }
     out.swing_start_x[leg] = start_x;
     out.swing_end_x[leg] = end_x;
     // The curve's paw path relative to j0 splits into its chord (lift-off to

@@ -11,7 +11,7 @@ namespace {
 double SegmentAngle(double dx, double dy) { return std::atan2(dx, -dy); }
 
 // Fraction of the upper two segments' length where the soft reach limit begins.
-constexpr double kSoftReach = 0.985;
+constexpr double kSoftReach = 0.96;
 
 double WrapPi(double a) {
   return a - 2 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2 * std::numbers::pi));
