@@ -58,6 +58,35 @@ if(DOGWALK_FUZZ)
   return()
 endif()
 
+find_package(CLI11 CONFIG REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+# The frames: EXR through OpenEXR, PNG through libdeflate (own chunks), the
+# HUD through FreeType. OpenImageIO only in the dogwalk-oiio module below.
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DOGWALK_LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+
+# The pipeline: every .cpp under src/dogwalk except tests, benchmarks and
+# fuzzers, and except what needs OpenImageIO (DOGWALK_OIIO_SOURCES).
+file(GLOB_RECURSE DOGWALK_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dogwalk/*.cpp)
+list(FILTER DOGWALK_LIB_SOURCES EXCLUDE REGEX "(_test|_bench|_fuzz)\\.cpp$")
+set(DOGWALK_OIIO_SOURCES ${PROJECT_SOURCE_DIR}/src/dogwalk/output/footfall_diagram.cpp)
+list(REMOVE_ITEM DOGWALK_LIB_SOURCES ${DOGWALK_OIIO_SOURCES}
+     ${PROJECT_SOURCE_DIR}/src/dogwalk/output/oiio_module.cpp)
+add_library(dogwalk_core STATIC ${DOGWALK_LIB_SOURCES})
+target_include_directories(dogwalk_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(dogwalk_core PUBLIC
+  DOGWALK_VERSION="${PROJECT_VERSION}"
+  DOGWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(dogwalk_core
+  PUBLIC fmt::fmt Threads::Threads
+  PRIVATE TBB::tbb OpenEXR::OpenEXR Freetype::Freetype PkgConfig::DOGWALK_LIBDEFLATE ${CMAKE_DL_LIBS})
+
+# OpenImageIO, behind a module loaded only when used (output/image_module.h):
+# Debian's brings about 260 shared libraries, which made every start-up of
+# dogwalk take 0.12-0.3 s before this (docs/performance.md, "Start-up").
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 even when OpenCV is
 # not installed; drop include folders that do not exist rather than pull in OpenCV.
@@ -69,21 +98,16 @@ foreach(dir ${_oiio_includes})
   endif()
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
-find_package(CLI11 CONFIG REQUIRED)
-find_package(TBB REQUIRED)
-find_package(Threads REQUIRED)
-
-# The pipeline: every .cpp under src/dogwalk except tests, benchmarks and fuzzers.
-file(GLOB_RECURSE DOGWALK_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dogwalk/*.cpp)
-list(FILTER DOGWALK_LIB_SOURCES EXCLUDE REGEX "(_test|_bench|_fuzz)\\.cpp$")
-add_library(dogwalk_core STATIC ${DOGWALK_LIB_SOURCES})
-target_include_directories(dogwalk_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(dogwalk_core PUBLIC
-  DOGWALK_VERSION="${PROJECT_VERSION}"
-  DOGWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dogwalk_core
-  PUBLIC fmt::fmt Threads::Threads
-  PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+# The module resolves the pipeline's symbols (GaitTimeline, AtomicFile, ...)
+# from the executable that loads it (ENABLE_EXPORTS below), so it holds only
+# its own code and one copy of every global (the interrupt flag) exists.
+add_library(dogwalk_oiio MODULE ${DOGWALK_OIIO_SOURCES}
+            ${PROJECT_SOURCE_DIR}/src/dogwalk/output/oiio_module.cpp)
+set_target_properties(dogwalk_oiio PROPERTIES PREFIX "" OUTPUT_NAME dogwalk-oiio)
+target_include_directories(dogwalk_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(dogwalk_oiio PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+set(DOGWALK_INSTALL_MODULEDIR "${CMAKE_INSTALL_LIBDIR}/dogwalk"
+    CACHE STRING "Where 'cmake --install' puts dogwalk-oiio.so, under the prefix")
 
 # The data folder (scenes/*.txt and scenes/dogs/, laid out as in the source
 # tree) is found at run time relative to the executable (src/dogwalk/app/data_dir.h):
@@ -98,44 +122,27 @@ else()
   set(_data_full "${CMAKE_INSTALL_PREFIX}/${DOGWALK_INSTALL_DATADIR}")
 endif()
 file(RELATIVE_PATH DOGWALK_INSTALL_DATA_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${_data_full}")
+if(IS_ABSOLUTE "${DOGWALK_INSTALL_MODULEDIR}")
+  set(_module_full "${DOGWALK_INSTALL_MODULEDIR}")
+else()
+  set(_module_full "${CMAKE_INSTALL_PREFIX}/${DOGWALK_INSTALL_MODULEDIR}")
+endif()
+file(RELATIVE_PATH DOGWALK_INSTALL_MODULE_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${_module_full}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/dogwalk/output/image_module.cpp PROPERTIES
+  COMPILE_DEFINITIONS "DOGWALK_INSTALLED_MODULE_FROM_BIN=\"${DOGWALK_INSTALL_MODULE_FROM_BIN}\"")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/dogwalk/app/data_dir.cpp PROPERTIES
   COMPILE_DEFINITIONS "DOGWALK_BUILD_BIN_DIR=\"$<TARGET_FILE_DIR:dogwalk>\";DOGWALK_INSTALLED_DATA_FROM_BIN=\"${DOGWALK_INSTALL_DATA_FROM_BIN}\"")
 
 file(GLOB DOGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(dogwalk ${DOGWALK_CLI_SOURCES})
-# Start-up: Debian's OpenImageIO brings about 260 shared libraries, and the
-# dynamic loader resolves each of their ~150,000 symbol references by looking
-# through the libraries in load order (LD_DEBUG=bindings). 81 % of them are
-# C++ libraries' references to their own symbols: 77,000 resolve into these
-# four, which sit 29th to 196th in load order. Loading them first makes
-# `dogwalk --version` 0.155 -> 0.121 s (docs/performance.md). Only libraries
-# already in OpenImageIO's dependencies (ldd) are listed, so nothing extra is
-# ever loaded. The order can change which library's definition wins for a
-# symbol defined twice; frames were byte-identical with and without it (788
-# frames, PNG and EXR, all cameras) and the goldens pass.
-set(DOGWALK_LOAD_FIRST libopenvdb.so.10.0 libxerces-c-3.2.so libgdal.so.32 libgeos.so.3.11.1
-    CACHE STRING "Shared libraries of OpenImageIO's closure the dogwalk executable loads first")
-get_target_property(_oiio_lib OpenImageIO::OpenImageIO LOCATION)
-set(_oiio_deps "")
-if(_oiio_lib AND EXISTS "${_oiio_lib}")
-  execute_process(COMMAND ldd "${_oiio_lib}" OUTPUT_VARIABLE _oiio_deps ERROR_QUIET)
-endif()
-set(_load_first "")
-foreach(soname ${DOGWALK_LOAD_FIRST})
-  string(FIND "${_oiio_deps}" "${soname} => " _at)
-  find_library(_lib_${soname} NAMES ${soname})
-  if(_at GREATER -1 AND _lib_${soname})
-    list(APPEND _load_first "${_lib_${soname}}")
-  endif()
-endforeach()
-message(STATUS "dogwalk loads first: ${_load_first}")
-if(_load_first)
-  target_link_libraries(dogwalk PRIVATE -Wl,--push-state,--no-as-needed ${_load_first} -Wl,--pop-state)
-endif()
+# The OpenImageIO module takes the pipeline's symbols from the executable.
+set_target_properties(dogwalk PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(dogwalk dogwalk_oiio)
 target_link_libraries(dogwalk PRIVATE dogwalk_core CLI11::CLI11)
 
 # cmake --install build --prefix DIR: the binary, the data folder, the docs.
 install(TARGETS dogwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dogwalk_oiio LIBRARY DESTINATION ${DOGWALK_INSTALL_MODULEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${DOGWALK_INSTALL_DATADIR}
         FILES_MATCHING PATTERN "*.txt" PATTERN "*.dog")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -165,8 +172,10 @@ if(DOGWALK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE DOGWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
-  add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES})
-  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO)
+  # The tests draw diagrams and compare images with OpenImageIO, linked in.
+  add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES} ${DOGWALK_OIIO_SOURCES})
+  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO
+                                              OpenEXR::OpenEXR)
   target_include_directories(dogwalk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(dogwalk_tests PRIVATE
     DOGWALK_BINARY="$<TARGET_FILE:dogwalk>"
@@ -190,6 +199,9 @@ if(DOGWALK_BUILD_TESTS)
   set_tests_properties(install.deb PROPERTIES SKIP_RETURN_CODE 77)
   # Both install from the build tree, which writes its install_manifest.txt.
   set_tests_properties(install.prefix install.deb PROPERTIES RESOURCE_LOCK dogwalk_install)
+  # The core starts without OpenImageIO; diagram loads it through the module.
+  add_test(NAME lean_core
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/lean_core_test.sh $<TARGET_FILE:dogwalk> ${PROJECT_SOURCE_DIR})
   # Measured figures stand only in docs/figures.md (scripts/figures.sh writes it);
   # other docs link to its rows. Reads Markdown only, runs no benchmark.
   add_test(NAME docs.figures_have_one_source

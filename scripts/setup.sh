@@ -9,11 +9,13 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
+  libopenexr-dev libimath-dev libdeflate-dev libfreetype-dev   # frames and HUD (the core)
+  libopenimageio-dev openimageio-tools                        # diagram module, image tests
   libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core
   libpng-dev libcairo2-dev          # benchmark baselines only (scripts/bench-render.sh)
+  hyperfine                         # start-up times in scripts/bench-render.sh
   time                              # /usr/bin/time -v: peak memory in scripts/bench-render.sh
   clang libclang-rt-14-dev          # fuzzing and sanitizer builds
   dpkg-dev file                     # cpack -G DEB: dpkg-shlibdeps, and file to find the binaries

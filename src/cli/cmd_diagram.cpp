@@ -16,7 +16,7 @@
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/gait/gait_timeline.h"
-#include "dogwalk/output/footfall_diagram.h"
+#include "dogwalk/output/image_module.h"
 #include "dogwalk/script/script.h"
 
 namespace dogwalk {
@@ -63,7 +63,8 @@ int RunDiagram(const DiagramOptions& o) {
   options.width_px = o.width_px;
   options.title = o.script_path;
   const InterruptScope interruptible;
-  WriteFootfallDiagram(animation.timeline(), options, o.output.path, RulesFor(o.output, animation));
+  WriteFootfallDiagramWithModule(animation.timeline(), options, o.output.path,
+                                 RulesFor(o.output, animation));
   return kExitOk;
 }
 

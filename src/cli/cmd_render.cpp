@@ -10,6 +10,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -19,6 +20,7 @@
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/render_job.h"
 #include "dogwalk/app/render_settings.h"
+#include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
@@ -34,6 +36,7 @@ struct RenderArgs {
   std::optional<double> fps, line_width_px;
   int threads = 0;
   int png_compression = kDefaultPngCompression;
+  std::string exr_compression{ExrCompressionName(kDefaultExrCompression)};
   bool skip_existing = false, overwrite = false, quiet = false, hud = false;
 };
 
@@ -125,7 +128,9 @@ int RunRender(const RenderArgs& args) {
   job.width_px = settings.width_px;
   job.height_px = settings.height_px;
   job.camera = settings.camera;
-  job.encode = {settings.format, args.png_compression};
+  job.encode = {settings.format, args.png_compression, kDefaultExrCompression};
+  // The option's check admits only the names ExrCompressionFromName knows.
+  DOGWALK_CHECK(ExrCompressionFromName(args.exr_compression, &job.encode.exr_compression));
   job.pattern = pattern_text;
   job.threads = args.threads;
   job.existing = args.overwrite        ? ExistingFrames::kOverwrite
@@ -206,6 +211,16 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--png-compression", a->png_compression,
                   "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
       ->check(CLI::Range(0, 9));
+  {
+    std::vector<std::string> names;
+    for (int c = 0; c <= static_cast<int>(ExrCompression::kDwab); ++c) {
+      names.emplace_back(ExrCompressionName(static_cast<ExrCompression>(c)));
+    }
+    cmd->add_option("--exr-compression", a->exr_compression,
+                    "EXR compression: none, rle, zips, zip (default: lossless, small and fast), "
+                    "piz, pxr24, b44, b44a, dwaa, dwab (pxr24 and later are lossy)")
+        ->check(CLI::IsMember(names));
+  }
   cmd->add_option("--line-width", a->line_width_px,
                   "Bone width in pixels (default: image height / 240, at least 1.25)")
       ->check(CLI::PositiveNumber);

@@ -36,7 +36,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [[ "$(field Description)" != *";"* ]] || fail "a CMake list leaked into Description: $(field Description)"
 # Depends comes from the binary's shared libraries (dpkg-shlibdeps).
 depends=$(field Depends)
-for lib in libc6 libstdc++6 libopenimageio libtbb libfmt; do
+for lib in libc6 libstdc++6 libopenimageio libopenexr libfreetype libdeflate libtbb libfmt; do
   [[ ", $depends" == *", $lib"* ]] || fail "Depends has no $lib: $depends"
 done
 
@@ -46,4 +46,6 @@ expect 0 "" "$bin" --version
 expect_out "dogwalk $version"
 expect 0 "" "$bin" render walk.txt --quiet
 same_frames out/walk
+expect 0 "" "$bin" diagram walk.txt -o diagram.png   # through the packaged OpenImageIO module
+[ -s diagram.png ] || fail "the packaged binary wrote no diagram"
 echo "install.deb: ok, $(basename "$deb"), Depends: $depends (hidden with: ${hide[*]:-nothing})"

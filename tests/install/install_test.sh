@@ -29,6 +29,9 @@ expect 0 "" "$bin" check walk.txt
 expect_out "dog        (default)"
 expect 0 "" "$bin" render walk.txt --quiet
 same_frames out/walk
+# The diagram's OpenImageIO module is found in the relocated prefix.
+expect 0 "" "$bin" diagram walk.txt -o diagram.png
+[ -s diagram.png ] || fail "the installed binary wrote no diagram"
 # An installed example names its dog relative to itself (dog dogs/default.dog).
 expect 0 "" "$bin" check "$data/scenes/all-forms.txt"
 expect_out "dog        $data/scenes/dogs/default.dog  (line 11)"

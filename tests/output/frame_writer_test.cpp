@@ -19,6 +19,13 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -115,34 +122,119 @@ TEST_F(FrameWriterTest, MissingFolderIsAnOutputErrorAndLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
-TEST_F(FrameWriterTest, ExrHasHalfRgbaZAndMetadata) {
+TEST_F(FrameWriterTest, ExrHasHalfRgbaFloatZAndMetadata) {
   FrameWriter writer({ImageFormat::kExr, 1});
   const std::string path = (dir_ / "f.0007.exr").string();
   writer.Write(image_, {7, 7 / 29.97, 29.97, 2.25, "gallop", true}, path);
-  auto in = OIIO::ImageInput::open(path);
-  ASSERT_TRUE(in) << OIIO::geterror();
-  const OIIO::ImageSpec& spec = in->spec();
-  ASSERT_EQ(spec.nchannels, 5);
-  EXPECT_EQ(spec.channelnames, (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
-  EXPECT_EQ(spec.format, OIIO::TypeDesc::HALF);
-  const OIIO::ParamValue* fps = spec.find_attribute("framesPerSecond");
-  ASSERT_NE(fps, nullptr);
-  EXPECT_EQ(fps->type(), OIIO::TypeRational);
-  const int* r = static_cast<const int*>(fps->data());
-  EXPECT_EQ(r[0], 30000);
-  EXPECT_EQ(r[1], 1001);
-  EXPECT_EQ(spec.get_string_attribute("DateTime"), kFixedDateTime);
-  EXPECT_EQ(spec.get_string_attribute("dogwalk:gait"), "gallop");
-  EXPECT_FLOAT_EQ(spec.get_float_attribute("dogwalk:speed_mps"), 2.25f);
-  EXPECT_FLOAT_EQ(spec.get_float_attribute("dogwalk:time_s"), static_cast<float>(7 / 29.97));
-  EXPECT_EQ(spec.get_int_attribute("dogwalk:frame"), 7);
-  EXPECT_EQ(spec.get_int_attribute("dogwalk:connecting"), 1);
-  std::vector<float> px(64 * 32 * 5);
-  ASSERT_TRUE(in->read_image(0, 0, 0, 5, OIIO::TypeDesc::FLOAT, px.data()));
-  EXPECT_NEAR(px[0], 0.18f, 1e-3);
-  EXPECT_EQ(px[3], 1.0f);
-  EXPECT_EQ(px[4], kNoDepth);                     // background
-  EXPECT_EQ(px[(16 * 64 + 30) * 5 + 4], 2.5f);    // on the line
+  // Read back with OpenEXR itself: the attributes as the standard names them.
+  Imf::InputFile in(path.c_str());
+  const Imf::Header& h = in.header();
+  std::vector<std::pair<std::string, Imf::PixelType>> channels;
+  for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
+    channels.emplace_back(it.name(), it.channel().type);
+  }
+  EXPECT_EQ(channels, (std::vector<std::pair<std::string, Imf::PixelType>>{
+                          {"A", Imf::HALF}, {"B", Imf::HALF}, {"G", Imf::HALF},
+                          {"R", Imf::HALF}, {"Z", Imf::FLOAT}}));
+  EXPECT_EQ(h.compression(), Imf::ZIP_COMPRESSION);
+  ASSERT_TRUE(Imf::hasFramesPerSecond(h));
+  EXPECT_EQ(Imf::framesPerSecond(h).n, 30000);
+  EXPECT_EQ(Imf::framesPerSecond(h).d, 1001u);
+  ASSERT_TRUE(Imf::hasCapDate(h));
+  EXPECT_EQ(Imf::capDate(h), kFixedDateTime);
+  // Frame 7 at 29.97 fps (nominal 30, no drop-frame): 00:00:00:07.
+  ASSERT_TRUE(Imf::hasTimeCode(h));
+  const Imf::TimeCode& tc = Imf::timeCode(h);
+  EXPECT_EQ(tc.hours(), 0);
+  EXPECT_EQ(tc.minutes(), 0);
+  EXPECT_EQ(tc.seconds(), 0);
+  EXPECT_EQ(tc.frame(), 7);
+  EXPECT_FALSE(tc.dropFrame());
+  ASSERT_TRUE(Imf::hasChromaticities(h));
+  const Imf::Chromaticities& c = Imf::chromaticities(h);
+  EXPECT_FLOAT_EQ(c.red.x, 0.64f);
+  EXPECT_FLOAT_EQ(c.red.y, 0.33f);
+  EXPECT_FLOAT_EQ(c.green.x, 0.30f);
+  EXPECT_FLOAT_EQ(c.green.y, 0.60f);
+  EXPECT_FLOAT_EQ(c.blue.x, 0.15f);
+  EXPECT_FLOAT_EQ(c.blue.y, 0.06f);
+  EXPECT_FLOAT_EQ(c.white.x, 0.3127f);
+  EXPECT_FLOAT_EQ(c.white.y, 0.3290f);
+  EXPECT_EQ(h.typedAttribute<Imf::StringAttribute>("dogwalk:gait").value(), "gallop");
+  EXPECT_FLOAT_EQ(h.typedAttribute<Imf::FloatAttribute>("dogwalk:speed_mps").value(), 2.25f);
+  EXPECT_FLOAT_EQ(h.typedAttribute<Imf::FloatAttribute>("dogwalk:time_s").value(),
+                  static_cast<float>(7 / 29.97));
+  EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("dogwalk:frame").value(), 7);
+  EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("dogwalk:connecting").value(), 1);
+
+  std::vector<Imath::half> rgba(64 * 32 * 4);
+  std::vector<float> z(64 * 32);
+  Imf::FrameBuffer fb;
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (int k = 0; k < 4; ++k) {
+    fb.insert(names[k], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(&rgba[k]),
+                                   4 * sizeof(Imath::half), 64 * 4 * sizeof(Imath::half)));
+  }
+  fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float),
+                            64 * sizeof(float)));
+  in.setFrameBuffer(fb);
+  in.readPixels(0, 31);
+  EXPECT_NEAR(float(rgba[0]), 0.18f, 1e-3);
+  EXPECT_EQ(float(rgba[3]), 1.0f);
+  EXPECT_EQ(z[0], kNoDepth);            // background
+  EXPECT_EQ(z[16 * 64 + 30], 2.5f);     // on the line, a 32-bit float
+}
+
+// Every --exr-compression method writes a file OpenEXR reads back with that
+// method, the same colours (the lossless ones exactly), and the same bytes twice.
+TEST_F(FrameWriterTest, EveryExrCompressionRoundTrips) {
+  for (int k = 0; k <= static_cast<int>(ExrCompression::kDwab); ++k) {
+    const auto method = static_cast<ExrCompression>(k);
+    const std::string name(ExrCompressionName(method));
+    ExrCompression parsed;
+    ASSERT_TRUE(ExrCompressionFromName(name, &parsed)) << name;
+    EXPECT_EQ(parsed, method);
+    FrameWriter writer({ImageFormat::kExr, 1, method});
+    const std::string a = (dir_ / ("a-" + name + ".exr")).string();
+    const std::string b = (dir_ / ("b-" + name + ".exr")).string();
+    writer.Write(image_, {}, a);
+    writer.Write(image_, {}, b);
+    EXPECT_EQ(testing::ReadAll(a), testing::ReadAll(b)) << name;
+    Imf::InputFile in(a.c_str());
+    EXPECT_EQ(static_cast<int>(in.header().compression()), k) << name;  // OpenEXR's numbering
+    std::vector<Imath::half> r(64 * 32);
+    Imf::FrameBuffer fb;
+    fb.insert("R", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(r.data()), sizeof(Imath::half),
+                              64 * sizeof(Imath::half)));
+    in.setFrameBuffer(fb);
+    in.readPixels(0, 31);
+    const bool lossless = k <= static_cast<int>(ExrCompression::kPiz);
+    EXPECT_NEAR(float(r[2 * 64 + 2]), 0.18f, lossless ? 1e-3 : 2e-2) << name;
+    EXPECT_NEAR(float(r[16 * 64 + 30]), 0.0f, lossless ? 1e-3 : 2e-2) << name;
+  }
+  ExrCompression unused;
+  EXPECT_FALSE(ExrCompressionFromName("zip2", &unused));
+  EXPECT_FALSE(ExrCompressionFromName("", &unused));
+}
+
+TEST_F(FrameWriterTest, TimeCodes) {
+  const auto tc = [](long long frame, double fps) {
+    const TimeCodeFields t = FrameTimeCode(frame, fps);
+    return fmt::format("{:02d}:{:02d}:{:02d}:{:02d}", t.hours, t.minutes, t.seconds, t.frame);
+  };
+  EXPECT_EQ(tc(0, 30), "00:00:00:00");
+  EXPECT_EQ(tc(29, 30), "00:00:00:29");
+  EXPECT_EQ(tc(30, 30), "00:00:01:00");
+  EXPECT_EQ(tc(30 * 3661 + 5, 30), "01:01:01:05");
+  EXPECT_EQ(tc(30000, 29.97), "00:16:40:00");       // nominal 30, no drop-frame
+  EXPECT_EQ(tc(25 * 86400 + 3, 25), "00:00:00:03");  // hours wrap at 24
+  EXPECT_EQ(tc(59, 60), "00:00:00:29");              // frame pairs above 30 fps
+  EXPECT_EQ(tc(61, 60), "00:00:01:00");
+  EXPECT_EQ(tc(999, 1000), "00:00:00:29");
+  EXPECT_EQ(tc(3, 0.5), "00:00:06:00");              // other rates: from the frame's time
+  EXPECT_EQ(tc(12, 12.5), "00:00:00:12");
+  EXPECT_EQ(tc(13, 12.5), "00:00:01:00");
+  EXPECT_EQ(tc(1, kMinFps), "00:01:40:00");
 }
 
 TEST_F(FrameWriterTest, FpsRationals) {

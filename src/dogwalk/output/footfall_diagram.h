@@ -1,7 +1,8 @@
 // A footfall (Hildebrand) diagram of a gait timeline: one bar per leg (LF, RF,
 // LH, RH) over time with each stance filled, the gait intervals as coloured
 // columns (connecting states hatched) and named under the bars, the speed
-// curve, and a labelled time axis. Drawn and written through OpenImageIO.
+// curve, and a labelled time axis. Drawn and written through OpenImageIO, so
+// built into the module dogwalk-oiio.so (image_module.h), not the core.
 #pragma once
 
 #include <array>

@@ -9,13 +9,25 @@
 #include <system_error>
 
 #include <Imath/half.h>
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
+
+#include <mutex>
+#include <thread>
 
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
-#include "dogwalk/output/atomic_file_proxy.h"
+#include "dogwalk/output/png_encoder.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/script/script.h"  // kMinFps, kMaxFps
 
@@ -23,17 +35,51 @@ namespace dogwalk {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kPngFilterNone = 0x08;  // PNG_FILTER_NONE from png.h
-
-// PNG rows go to OIIO one at a time: a row with nothing drawn is the
-// background row converted once per frame, handed over as it is, and a drawn
-// row is converted into a one-row buffer that stays in cache for the encoder.
-// EXR rows go in blocks that are multiples of 16 rows (a zip line block) and
-// larger, so OpenEXR's thread pool has 16 line blocks to compress in parallel
-// per call: with 32 rows an EXR frame took 1.6x as long as writing it whole.
-// Either way the buffers are rows, not frames, and the encoded file goes to
-// disk as it is made (AtomicFile buffers 256 KB): docs/performance.md.
+// PNG rows are converted into the encoder's image of filtered rows (a row
+// with nothing drawn is a copy of the background row converted once per
+// frame), compressed in one libdeflate call. EXR rows go in blocks of 256
+// (a multiple of every method's line block, 16 zip or 32 piz blocks), so
+// OpenEXR's thread pool has blocks to compress in parallel per call: with 32
+// rows an EXR frame took 1.6x as long as writing it whole. The encoded file
+// goes to disk as it is made (AtomicFile buffers 256 KB): docs/performance.md.
 constexpr int kExrRowsPerBlock = 256;
+
+// OpenEXR writing into an AtomicFile: every write is checked by the file and
+// a failure reported by AtomicFile::Commit() (OpenEXR seeks back to fill in
+// its offset table last).
+class AtomicFileStream final : public Imf::OStream {
+ public:
+  explicit AtomicFileStream(AtomicFile& file) : Imf::OStream(file.path().c_str()), file_(file) {}
+  void write(const char c[], int n) override {
+    file_.WriteAt(c, static_cast<size_t>(n), pos_);
+    pos_ += static_cast<uint64_t>(n);
+  }
+  uint64_t tellp() override { return pos_; }
+  void seekp(uint64_t pos) override { pos_ = pos; }
+
+ private:
+  AtomicFile& file_;
+  uint64_t pos_ = 0;
+};
+
+Imf::Compression ToImf(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::kNone: return Imf::NO_COMPRESSION;
+    case ExrCompression::kRle: return Imf::RLE_COMPRESSION;
+    case ExrCompression::kZips: return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::kZip: return Imf::ZIP_COMPRESSION;
+    case ExrCompression::kPiz: return Imf::PIZ_COMPRESSION;
+    case ExrCompression::kPxr24: return Imf::PXR24_COMPRESSION;
+    case ExrCompression::kB44: return Imf::B44_COMPRESSION;
+    case ExrCompression::kB44a: return Imf::B44A_COMPRESSION;
+    case ExrCompression::kDwaa: return Imf::DWAA_COMPRESSION;
+    case ExrCompression::kDwab: return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+constexpr std::string_view kExrCompressionNames[] = {"none", "rle", "zips", "zip", "piz",
+                                                     "pxr24", "b44", "b44a", "dwaa", "dwab"};
 
 // The background as one 8-bit sRGB RGB row, rebuilt when the size or the
 // background changes.
@@ -48,16 +94,16 @@ void Srgb8BackgroundRow(const Image& image, std::vector<uint8_t>& background_row
   }
 }
 
-// Row y as 8-bit sRGB RGB: the background row itself when nothing was drawn
-// in it, else `row` with the drawn chunks (Image::ForEachDrawnChunk)
-// converted and the rest copied from the background row - the same bytes
-// (those pixels are the background) at a fraction of the cost.
-const uint8_t* Srgb8Row(const Image& image, int y, std::vector<uint8_t>& row,
-                        const std::vector<uint8_t>& background_row) {
-  if (!image.RowHasDrawing(y)) return background_row.data();
+// Row y as 8-bit sRGB RGB into out (width * 3 bytes): the drawn chunks
+// (Image::ForEachDrawnChunk) converted and the rest copied from the
+// background row - the same bytes (those pixels are the background) at a
+// fraction of the cost.
+void Srgb8Row(const Image& image, int y, uint8_t* out, const std::vector<uint8_t>& background_row) {
   const int w = image.width();
-  row.resize(static_cast<size_t>(w) * 3);
-  uint8_t* out = row.data();
+  if (!image.RowHasDrawing(y)) {
+    std::memcpy(out, background_row.data(), static_cast<size_t>(w) * 3);
+    return;
+  }
   int done = 0;  // pixels of the row written so far
   image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
     std::memcpy(out + done * 3, background_row.data() + done * 3,
@@ -67,39 +113,41 @@ const uint8_t* Srgb8Row(const Image& image, int y, std::vector<uint8_t>& row,
     done = c.span.end_px;
   });
   std::memcpy(out + done * 3, background_row.data() + done * 3, static_cast<size_t>(w - done) * 3);
-  return out;
 }
 
-// Rows [y0, y1) as half R, G, B, A, Z interleaved: drawn chunks converted,
-// the rest copied from a background row, as in Srgb8Row.
-void ToHalfRgbaz(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
-                 std::vector<uint16_t>& background_row) {
+// Rows [y0, y1) as half R, G, B, A interleaved and float Z: drawn chunks
+// converted, the rest copied from a background row, as in Srgb8Row.
+void ToHalfRgbaFloatZ(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
+                      std::vector<float>& depth, std::vector<uint16_t>& background_row) {
   const int w = image.width();
-  const size_t stride = static_cast<size_t>(w) * 5;
+  const size_t stride = static_cast<size_t>(w) * 4;
   out.resize(stride * (y1 - y0));
+  depth.resize(static_cast<size_t>(w) * (y1 - y0));
   const Rgba bg = image.background();
-  const uint16_t bg_half[5] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
-                               imath_float_to_half(bg.b), imath_float_to_half(bg.a),
-                               imath_float_to_half(kNoDepth)};
+  const uint16_t bg_half[4] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
+                               imath_float_to_half(bg.b), imath_float_to_half(bg.a)};
   if (background_row.size() != stride ||
-      !std::equal(bg_half, bg_half + 5, background_row.begin())) {
+      !std::equal(bg_half, bg_half + 4, background_row.begin())) {
     background_row.resize(stride);
-    for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 5];
+    for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 4];
   }
   for (int y = y0; y < y1; ++y) {
     uint16_t* row = out.data() + (y - y0) * stride;
+    float* z = depth.data() + static_cast<size_t>(y - y0) * w;
     int done = 0;
     image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
-      std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 5 * sizeof(uint16_t));
+      std::memcpy(row + done * 4, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 4 * sizeof(uint16_t));
+      std::fill(z + done, z + c.span.begin_px, kNoDepth);
       const int count = c.span.end_px - c.span.begin_px;
-      uint16_t* o = row + c.span.begin_px * 5;
-      for (int i = 0; i < count; ++i, o += 5) {
+      uint16_t* o = row + c.span.begin_px * 4;
+      for (int i = 0; i < count; ++i, o += 4) {
         for (int ch = 0; ch < 4; ++ch) o[ch] = imath_float_to_half(c.rgba[i * 4 + ch]);
-        o[4] = c.depth ? imath_float_to_half(c.depth[i]) : bg_half[4];
+        z[c.span.begin_px + i] = c.depth ? c.depth[i] : kNoDepth;
       }
       done = c.span.end_px;
     });
-    std::memcpy(row + done * 5, background_row.data(), static_cast<size_t>(w - done) * 5 * sizeof(uint16_t));
+    std::memcpy(row + done * 4, background_row.data(), static_cast<size_t>(w - done) * 4 * sizeof(uint16_t));
+    std::fill(z + done, z + w, kNoDepth);
   }
 }
 
@@ -125,73 +173,123 @@ void FpsRational(double fps, int* numerator, int* denominator) {
   *denominator = 1000;
 }
 
+std::string_view ExrCompressionName(ExrCompression c) {
+  return kExrCompressionNames[static_cast<int>(c)];
+}
+
+bool ExrCompressionFromName(std::string_view name, ExrCompression* out) {
+  for (size_t i = 0; i < std::size(kExrCompressionNames); ++i) {
+    if (name == kExrCompressionNames[i]) {
+      *out = static_cast<ExrCompression>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+TimeCodeFields FrameTimeCode(long long frame, double fps) {
+  DOGWALK_CHECK(frame >= 0 && fps >= kMinFps && fps <= kMaxFps);
+  int numerator, denominator;
+  FpsRational(fps, &numerator, &denominator);
+  long long seconds = 0, within = 0;  // whole seconds, and frames since the last one
+  long long rate = 0;                 // frames in a second, rounded up
+  if (denominator == 1 || denominator == 1001) {  // integer and NTSC rates: nominal counting
+    rate = (numerator + denominator - 1) / denominator;
+    seconds = frame / rate;
+    within = frame % rate;
+  } else {  // other rates: from the frame's time
+    rate = static_cast<long long>(std::ceil(fps));
+    seconds = static_cast<long long>(std::floor(frame / fps + 1e-9));
+    within = frame - static_cast<long long>(std::ceil(seconds * fps - 1e-9));
+  }
+  TimeCodeFields t;
+  t.frame = static_cast<int>(within / ((rate + 29) / 30));  // above 30 fps: steps of rate / 30
+  t.seconds = static_cast<int>(seconds % 60);
+  t.minutes = static_cast<int>(seconds / 60 % 60);
+  t.hours = static_cast<int>(seconds / 3600 % 24);
+  return t;
+}
+
 FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
   DOGWALK_CHECK(options_.png_compression >= 0 && options_.png_compression <= 9);
+  if (options_.format == ImageFormat::kPng) {
+    png_ = std::make_unique<PngEncoder>(options_.png_compression);
+  } else {
+    // OpenEXR compresses line blocks on a pool of one thread per core (what
+    // OpenImageIO set up when it wrote the frames: docs/performance.md). The
+    // blocks are written in order whatever the pool does: same bytes.
+    static std::once_flag pool;
+    std::call_once(pool, [] {
+      Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    });
+  }
 }
+
+FrameWriter::~FrameWriter() = default;
+FrameWriter::FrameWriter(FrameWriter&&) noexcept = default;
 
 void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::string& path) {
   // The render job has decided what happens to a file already there
   // (RunRenderJob); a frame is a file, never a device or a FIFO.
   AtomicFile file(path, OutputRules{.overwrite = true, .streams = false, .inputs = {}});
-  Encode(image, info, file);
+  if (options_.format == ImageFormat::kExr) {
+    EncodeExr(image, info, file);
+  } else {
+    EncodePng(image, file);
+  }
   file.Commit();
 }
 
-void FrameWriter::Encode(const Image& image, const FrameInfo& info, AtomicFile& file) {
-  const std::string& path = file.path();
-  const bool exr = options_.format == ImageFormat::kExr;
-  // The encoder writes through the file's checked writes: OpenImageIO's PNG
-  // writer ignores failed writes (on a full disk it reported success for a
-  // truncated frame; tests/robustness). The proxy is made first so that it
-  // outlives `out`, whose destructor closes through it when an error cut the
-  // encoding short.
-  AtomicFileProxy proxy(file);
-  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
-  if (!out) throw OutputError(fmt::format("cannot write {}: {}", path, OIIO::geterror()));
-  DOGWALK_CHECK(out->supports("ioproxy"));
+void FrameWriter::EncodePng(const Image& image, AtomicFile& file) {
+  const int h = image.height();
+  Srgb8BackgroundRow(image, background_row_);
+  png_->Begin(image.width(), h);
+  for (int y = 0; y < h; ++y) Srgb8Row(image, y, png_->Row(y), background_row_);
+  file.Append(png_->Finish());
+}
+
+void FrameWriter::EncodeExr(const Image& image, const FrameInfo& info, AtomicFile& file) {
   const int w = image.width(), h = image.height();
-  OIIO::ImageSpec spec;
-  OIIO::TypeDesc type;
-  if (exr) {
-    spec = OIIO::ImageSpec(w, h, 5, OIIO::TypeDesc::HALF);
-    spec.channelnames = {"R", "G", "B", "A", "Z"};
-    spec.alpha_channel = 3;
-    spec.z_channel = 4;
-    spec.attribute("compression", "zip");
-    int rational[2];
-    FpsRational(info.fps, &rational[0], &rational[1]);
-    // The OpenEXR standard attribute is framesPerSecond (lower-case f).
-    spec.attribute("framesPerSecond", OIIO::TypeRational, rational);
-    spec.attribute("DateTime", kFixedDateTime);
-    spec.attribute("dogwalk:frame", static_cast<int>(info.frame));
-    spec.attribute("dogwalk:time_s", static_cast<float>(info.time_s));
-    spec.attribute("dogwalk:speed_mps", static_cast<float>(info.speed_mps));
-    spec.attribute("dogwalk:gait", std::string(info.gait));
-    spec.attribute("dogwalk:connecting", info.connecting ? 1 : 0);
-    type = OIIO::TypeDesc::HALF;
-  } else {
-    spec = OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("png:compressionLevel", options_.png_compression);
-    spec.attribute("png:filter", kPngFilterNone);
-    type = OIIO::TypeDesc::UINT8;
-  }
-  bool ok = out->set_ioproxy(&proxy) && out->open(path, spec);
-  if (exr) {
-    for (int y0 = 0; ok && y0 < h; y0 += kExrRowsPerBlock) {
+  Imf::Header header(w, h);
+  header.compression() = ToImf(options_.exr_compression);
+  for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::Channel(Imf::HALF));
+  header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  int rational[2];
+  FpsRational(info.fps, &rational[0], &rational[1]);
+  Imf::addFramesPerSecond(header, Imf::Rational(rational[0], rational[1]));
+  const TimeCodeFields tc = FrameTimeCode(info.frame, info.fps);
+  Imf::addTimeCode(header, Imf::TimeCode(tc.hours, tc.minutes, tc.seconds, tc.frame));
+  Imf::addChromaticities(header, Imf::Chromaticities());  // Rec. 709 primaries, D65 white
+  Imf::addCapDate(header, kFixedDateTime);
+  header.insert("dogwalk:frame", Imf::IntAttribute(static_cast<int>(info.frame)));
+  header.insert("dogwalk:time_s", Imf::FloatAttribute(static_cast<float>(info.time_s)));
+  header.insert("dogwalk:speed_mps", Imf::FloatAttribute(static_cast<float>(info.speed_mps)));
+  header.insert("dogwalk:gait", Imf::StringAttribute(std::string(info.gait)));
+  header.insert("dogwalk:connecting", Imf::IntAttribute(info.connecting ? 1 : 0));
+  // OpenEXR reports failures as exceptions (Iex); a failed write never
+  // throws here (the file keeps it for Commit()).
+  try {
+    AtomicFileStream stream(file);
+    Imf::OutputFile out(stream, header, Imf::globalThreadCount());
+    for (int y0 = 0; y0 < h; y0 += kExrRowsPerBlock) {
       const int y1 = std::min(h, y0 + kExrRowsPerBlock);
-      ToHalfRgbaz(image, y0, y1, half_, background_row_half_);
-      ok = out->write_scanlines(y0, y1, 0, type, half_.data());
+      ToHalfRgbaFloatZ(image, y0, y1, half_, depth_, background_row_half_);
+      // Slices address pixel (x, y) of the frame; only rows y0..y1 are read.
+      const size_t half_row = static_cast<size_t>(w) * 4 * sizeof(uint16_t);
+      const size_t float_row = static_cast<size_t>(w) * sizeof(float);
+      char* rgba = reinterpret_cast<char*>(half_.data()) - static_cast<ptrdiff_t>(y0 * half_row);
+      char* z = reinterpret_cast<char*>(depth_.data()) - static_cast<ptrdiff_t>(y0 * float_row);
+      Imf::FrameBuffer fb;
+      const char* names[4] = {"R", "G", "B", "A"};
+      for (int c = 0; c < 4; ++c) {
+        fb.insert(names[c], Imf::Slice(Imf::HALF, rgba + c * sizeof(uint16_t), 4 * sizeof(uint16_t), half_row));
+      }
+      fb.insert("Z", Imf::Slice(Imf::FLOAT, z, sizeof(float), float_row));
+      out.setFrameBuffer(fb);
+      out.writePixels(y1 - y0);
     }
-  } else {
-    Srgb8BackgroundRow(image, background_row_);
-    for (int y = 0; ok && y < h; ++y) {
-      ok = out->write_scanline(y, 0, type, Srgb8Row(image, y, row_, background_row_));
-    }
-  }
-  if (!ok || !out->close()) {
-    std::string why = out->geterror();
-    if (why.empty()) why = OIIO::geterror();
-    throw OutputError(fmt::format("cannot write {}: {}", path, why.empty() ? "unknown error" : why));
+  } catch (const std::exception& e) {
+    throw OutputError(fmt::format("cannot write {}: {}", file.path(), e.what()));
   }
 }
 

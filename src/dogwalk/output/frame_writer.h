@@ -1,10 +1,13 @@
-// Writes rendered frames as PNG (8-bit sRGB RGB) or EXR (half-float linear
-// RGBA + Z), atomically: encoded into a hidden temporary in the frame's folder
-// with checked writes (common/atomic_file.h) and renamed, so a frame's name
-// never holds a truncated file. No OpenImageIO type appears here.
+// Writes rendered frames as PNG (8-bit sRGB RGB, own chunks over libdeflate:
+// output/png_encoder.h) or EXR (OpenEXR: half-float linear RGBA, 32-bit float
+// Z), atomically: encoded into a hidden temporary in the frame's folder with
+// checked writes (common/atomic_file.h) and renamed, so a frame's name never
+// holds a truncated file. Neither library's type appears here, and neither
+// OpenImageIO nor any other image library is loaded (docs/performance.md).
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,33 +30,61 @@ struct FrameInfo {
 
 inline constexpr int kDefaultPngCompression = 1;  // zlib level 0..9; 1 is the fast default
 
+// EXR compression, OpenEXR's methods (docs/render.md, "EXR"). zip is the
+// default: lossless, and among the lossless methods the one that gave the
+// smallest frames for the least time on the bench scene (docs/figures.md).
+enum class ExrCompression { kNone, kRle, kZips, kZip, kPiz, kPxr24, kB44, kB44a, kDwaa, kDwab };
+inline constexpr ExrCompression kDefaultExrCompression = ExrCompression::kZip;
+// "none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab".
+std::string_view ExrCompressionName(ExrCompression c);
+// The compression named `name` (as above); false when there is none.
+bool ExrCompressionFromName(std::string_view name, ExrCompression* out);
+
 struct EncodeOptions {
   ImageFormat format = ImageFormat::kPng;
   int png_compression = kDefaultPngCompression;  // 0 (none) .. 9 (smallest, slowest)
+  ExrCompression exr_compression = kDefaultExrCompression;
 };
 
-// EXR frames say when their images were made with this fixed DateTime so that
-// two runs give the same bytes.
+// EXR frames say when their images were made (capDate) with this fixed date
+// so that two runs give the same bytes.
 inline constexpr const char* kFixedDateTime = "2000:01:01 00:00:00";
 
 // One per thread: keeps its conversion buffers between frames.
+class PngEncoder;
+
 class FrameWriter {
  public:
   explicit FrameWriter(EncodeOptions options);
+  ~FrameWriter();
+  FrameWriter(FrameWriter&&) noexcept;
   // Encodes image to path atomically. Throws OutputError naming the path and
   // the reason (folder missing or read-only, disk full); leaves no temporary.
   void Write(const Image& image, const FrameInfo& info, const std::string& path);
 
  private:
-  void Encode(const Image& image, const FrameInfo& info, AtomicFile& file);
+  void EncodePng(const Image& image, AtomicFile& file);
+  void EncodeExr(const Image& image, const FrameInfo& info, AtomicFile& file);
   EncodeOptions options_;
-  std::vector<uint8_t> row_;     // sRGB 8-bit, PNG: one row
-  std::vector<uint16_t> half_;   // half floats, EXR: one block of rows
+  std::unique_ptr<PngEncoder> png_;
+  std::vector<uint16_t> half_;   // half R, G, B, A, EXR: one block of rows
+  std::vector<float> depth_;     // float Z, EXR: the same block
   // One row of the background, converted once per frame: rows are copied
   // from it outside Image::ForEachDrawnChunk() instead of converting every pixel.
   std::vector<uint8_t> background_row_;
   std::vector<uint16_t> background_row_half_;
 };
+
+// The SMPTE time code of a frame (the EXR timeCode attribute), counted from
+// 00:00:00:00 at frame 0, hours wrapping at 24. Integer and NTSC rates count
+// frames at the nominal rate (30 for 29.97, no drop-frame); other rates (12.5,
+// 0.5) take the second from the frame's time, frame / fps. The frame digits
+// hold 0-29, so above 30 fps they count in steps of rate / 30 rounded up (60
+// fps: frame pairs, as SMPTE 12-1 does).
+struct TimeCodeFields {
+  int hours = 0, minutes = 0, seconds = 0, frame = 0;
+};
+TimeCodeFields FrameTimeCode(long long frame, double fps);
 
 // The frames-per-second rational written to EXR: exact for integers and the
 // NTSC rates (29.97 or 30000/1001.0 -> 30000/1001), else rounded to 1/1000.

@@ -1,0 +1,114 @@
+#include "dogwalk/output/png_encoder.h"
+
+#include <libdeflate.h>
+
+#include <algorithm>
+#include <cstring>
+#include <new>
+
+#include "dogwalk/common/check.h"
+
+namespace dogwalk {
+namespace {
+
+void PutBe32(uint8_t* p, uint32_t v) {
+  p[0] = static_cast<uint8_t>(v >> 24);
+  p[1] = static_cast<uint8_t>(v >> 16);
+  p[2] = static_cast<uint8_t>(v >> 8);
+  p[3] = static_cast<uint8_t>(v);
+}
+
+// A zlib stream of stored (uncompressed) deflate blocks: --png-compression 0.
+// libdeflate 1.14 (Debian 12) has no level 0; its adler32 is used.
+constexpr size_t kMaxBlock = 65535;
+size_t StoredBlocks(size_t size) { return std::max<size_t>(1, (size + kMaxBlock - 1) / kMaxBlock); }
+size_t StoredZlibSize(size_t size) { return 2 + StoredBlocks(size) * 5 + size + 4; }
+void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
+  const size_t blocks = StoredBlocks(size);
+  *o++ = 0x78;  // deflate, 32 KB window
+  *o++ = 0x01;  // fastest, no dictionary (0x7801 % 31 == 0)
+  size_t at = 0;
+  for (size_t b = 0; b < blocks; ++b) {
+    const size_t n = std::min(kMaxBlock, size - at);
+    *o++ = b + 1 == blocks ? 1 : 0;  // BFINAL, BTYPE 00
+    *o++ = static_cast<uint8_t>(n), *o++ = static_cast<uint8_t>(n >> 8);
+    *o++ = static_cast<uint8_t>(~n), *o++ = static_cast<uint8_t>(~n >> 8);
+    if (n) std::memcpy(o, data + at, n);
+    o += n, at += n;
+  }
+  PutBe32(o, libdeflate_adler32(1, data, size));
+}
+
+}  // namespace
+
+PngEncoder::PngEncoder(int level) : level_(level) {
+  DOGWALK_CHECK(level >= 0 && level <= 9);
+  if (level_ > 0) {
+    compressor_ = libdeflate_alloc_compressor(level_);
+    if (!compressor_) throw std::bad_alloc();
+  }
+}
+
+PngEncoder::~PngEncoder() {
+  if (compressor_) libdeflate_free_compressor(compressor_);
+}
+
+void PngEncoder::Begin(int width, int height) {
+  DOGWALK_CHECK(width > 0 && height > 0);
+  width_ = width, height_ = height;
+  stride_ = 1 + static_cast<size_t>(width) * 3;
+  // resize keeps the filter bytes (0) of a same-sized image; set them all anyway.
+  raw_.resize(stride_ * height);
+  for (int y = 0; y < height; ++y) raw_[y * stride_] = 0;
+}
+
+std::span<const uint8_t> PngEncoder::Finish() {
+  static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  constexpr size_t kHead = 8 + 25 + 8;  // signature, IHDR chunk, IDAT length and type
+  constexpr size_t kTail = 4 + 12;      // IDAT CRC, IEND chunk
+  if (compressor_) {
+    const size_t need = kHead + libdeflate_zlib_compress_bound(compressor_, raw_.size()) + kTail;
+    if (need > file_capacity_) {
+      file_.reset(new uint8_t[need]);
+      file_capacity_ = need;
+    }
+  }
+  size_t zlib_size = 0;
+  if (compressor_) {
+    zlib_size = libdeflate_zlib_compress(compressor_, raw_.data(), raw_.size(), file_.get() + kHead,
+                                         file_capacity_ - kHead - kTail);
+    DOGWALK_CHECK(zlib_size > 0);  // the bound always fits
+  } else {
+    zlib_size = StoredZlibSize(raw_.size());
+    if (kHead + zlib_size + kTail > file_capacity_) {
+      file_capacity_ = kHead + zlib_size + kTail;
+      file_.reset(new uint8_t[file_capacity_]);
+    }
+    StoredZlib(raw_.data(), raw_.size(), file_.get() + kHead);
+  }
+  DOGWALK_CHECK(zlib_size <= 0x7FFFFFFFu);
+  uint8_t* p = file_.get();
+  std::memcpy(p, kSignature, 8);
+  uint8_t* ihdr = p + 8;
+  PutBe32(ihdr, 13);
+  std::memcpy(ihdr + 4, "IHDR", 4);
+  PutBe32(ihdr + 8, static_cast<uint32_t>(width_));
+  PutBe32(ihdr + 12, static_cast<uint32_t>(height_));
+  ihdr[16] = 8;   // bit depth
+  ihdr[17] = 2;   // colour type: RGB
+  ihdr[18] = 0;   // compression: deflate
+  ihdr[19] = 0;   // filter method 0
+  ihdr[20] = 0;   // not interlaced
+  PutBe32(ihdr + 21, libdeflate_crc32(0, ihdr + 4, 17));
+  uint8_t* idat = p + 33;
+  PutBe32(idat, static_cast<uint32_t>(zlib_size));
+  std::memcpy(idat + 4, "IDAT", 4);
+  uint8_t* tail = p + kHead + zlib_size;
+  PutBe32(tail, libdeflate_crc32(0, idat + 4, zlib_size + 4));
+  PutBe32(tail + 4, 0);
+  std::memcpy(tail + 8, "IEND", 4);
+  PutBe32(tail + 12, libdeflate_crc32(0, tail + 8, 4));
+  return {p, kHead + zlib_size + kTail};
+}
+
+}  // namespace dogwalk

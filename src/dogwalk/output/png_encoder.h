@@ -1,0 +1,47 @@
+// PNG encoding without a PNG library: 8-bit RGB, not interlaced, every row
+// unfiltered (filter type 0), the pixels one zlib stream in one IDAT chunk.
+// libdeflate compresses the whole image in one call, which for dogwalk's
+// frames (flat background, thin lines) is faster than zlib at level 1 and
+// smaller (docs/performance.md). Internal to the output stage.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+struct libdeflate_compressor;
+
+namespace dogwalk {
+
+class PngEncoder {
+ public:
+  // level: 0 (stored, no compression) .. 9 (smallest); the levels are
+  // libdeflate's, which compress smaller than zlib's of the same number.
+  explicit PngEncoder(int level);
+  ~PngEncoder();
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+
+  // Starts an image of width x height pixels: rows are then set with Row(y).
+  void Begin(int width, int height);
+  // Where row y's width * 3 bytes (R, G, B) go; valid until the next Begin().
+  uint8_t* Row(int y) { return raw_.data() + static_cast<size_t>(y) * stride_ + 1; }
+  // The whole PNG file, signature to IEND; valid until the next Begin() or Finish().
+  std::span<const uint8_t> Finish();
+
+ private:
+  int level_;
+  libdeflate_compressor* compressor_ = nullptr;  // levels 1..9
+  int width_ = 0, height_ = 0;
+  size_t stride_ = 0;            // 1 filter byte + width * 3
+  std::vector<uint8_t> raw_;     // the filtered rows, height * stride_
+  // The PNG file: signature, IHDR, the IDAT header, then the zlib stream is
+  // compressed straight into it, then its CRC and IEND. Not value-initialised:
+  // the compression bound is reserved but only what is written is touched.
+  std::unique_ptr<uint8_t[]> file_;
+  size_t file_capacity_ = 0;
+};
+
+}  // namespace dogwalk
