@@ -8,13 +8,17 @@
 #        dogwalk render --png-compression 6 (level 6, no filter)
 #                        vs  build/cairo_baseline (Cairo drawing + cairo_surface_write_to_png:
 #                            libpng's defaults, level 6 with adaptive filters)
-#   EXR  dogwalk render --format exr  vs  build/exr_floor (OIIO writing the same buffers)
+#   EXR  dogwalk render --format exr  vs  build/openexr_floor (OpenEXR alone writing the same
+#                                         pixels) and build/exr_floor (OIIO writing them)
+# and start-up (hyperfine: --version, check, a 1-frame render), dogwalk's PNG
+# levels 1, 6, 9 against libpng's at the same level, every --exr-compression
+# (size and time against OpenEXR alone) at 720p and zip at 1080p and 4K,
 # then 1 vs 2 threads, peak RSS of a 1-minute and a 60-minute script (same
 # 300 frames) at 1280x720 and 1920x1080, gait and pose evaluation speed, and
 # the PNG compression levels. Figures are printed, never asserted.
 #   scripts/bench-render.sh                 # everything, best of 3 runs each
 #   REPEAT=5 THREADS=2 scripts/bench-render.sh
-#   SECTIONS="png exr" scripts/bench-render.sh   # png exr scaling memory eval compression
+#   SECTIONS="png exr" scripts/bench-render.sh   # startup png pnglevels exr exrcomp scaling memory eval compression
 #   BENCH_FRAMES=150 scripts/bench-render.sh  # quick: the first 150 frames of every render
 #                                             # (memory and compression: at most 300 and 150 as always)
 #   FIGURES=FILE scripts/bench-render.sh      # also append each figure as a Markdown row to FILE
@@ -27,10 +31,10 @@ BUILD=${BUILD_DIR:-build}
 OUT=${BENCH_DIR:-$BUILD/bench}
 THREADS=${THREADS:-$(nproc)}
 REPEAT=${REPEAT:-3}
-SECTIONS=${SECTIONS:-"png exr scaling memory eval compression"}
+SECTIONS=${SECTIONS:-"startup png pnglevels exr exrcomp scaling memory eval compression"}
 SCENE=scenes/bench.txt
 DW=$BUILD/dogwalk
-for tool in dogwalk png_floor cairo_baseline exr_floor pose_bench gait_bench; do
+for tool in dogwalk png_floor cairo_baseline exr_floor openexr_floor pose_bench gait_bench; do
   [ -x "$BUILD/$tool" ] || { echo "bench-render: $BUILD/$tool missing; build first (scripts/setup.sh)" >&2; exit 1; }
 done
 [ -x /usr/bin/time ] || { echo "bench-render: /usr/bin/time missing (Debian package 'time'; scripts/setup.sh installs it)" >&2; exit 1; }
@@ -96,6 +100,30 @@ echo "scene: $SCENE, frames 0-$((FRAMES - 1)) of $ALL_FRAMES at 1280x720; thread
 
 render_png() { "$DW" render "$SCENE" "${SEL[@]}" --output "$OUT/png/bench.####.png" --overwrite --quiet --threads "$1" "${@:2}"; }
 
+if [[ " $SECTIONS " == *" startup "* ]]; then
+  echo; echo "== Start-up (hyperfine, median wall time of 20 runs after 3 warm-ups)"
+  figures_section "Start-up (hyperfine: median wall time of 20 runs, mean CPU time)" startup
+  command -v hyperfine >/dev/null || { echo "bench-render: hyperfine missing (scripts/setup.sh installs it)" >&2; exit 1; }
+  mkdir -p "$OUT/startup"
+  # startup ID TARGET_MS WHAT CMD: one hyperfine run; median wall and mean user+system CPU, ms.
+  startup() {
+    local id=$1 target=$2 what=$3; shift 3
+    local l json med cpu
+    l=$(load); json="$OUT/startup/$id.json"
+    hyperfine --runs 20 --warmup 3 --style none --export-json "$json" "$*" >/dev/null 2>&1
+    med=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['results'][0]; print('%.1f %.1f' % (r['median']*1000, (r['user']+r['system'])*1000))" "$json")
+    cpu=${med#* }; med=${med% *}
+    line "$what" "$med ms wall (median), $cpu ms CPU  target < $target ms  $(verdict "$med" '<=' "$target")  (load $l)"
+    figure "$id" "$what: median wall, mean CPU (user + system)" "**$med ms**, $cpu ms CPU" "< $target ms ($(verdict "$med" '<=' "$target"))" "$l"
+  }
+  startup startup-version 20 "dogwalk --version" "$DW --version"
+  startup startup-check 40 "dogwalk check scenes/demo.txt" "$DW check scenes/demo.txt"
+  startup startup-render1 60 "dogwalk render, 1 frame 1280x720 PNG" "$DW render scenes/demo.txt --frames 100 --output $OUT/startup/one.####.png --overwrite --quiet"
+  libs=$(ldd "$DW" | wc -l)
+  line "shared objects the executable lists (ldd)" "$libs"
+  figure startup-libs "shared objects \`ldd build/dogwalk\` lists (OpenImageIO's module for diagram not among them)" "$libs" "" ""
+fi
+
 if [[ " $SECTIONS " == *" png "* ]]; then
   echo; echo "== PNG 1280x720 (ms per frame of wall time)"
   figures_section "PNG 1280x720, $THREADS threads, ms per frame of wall time" png
@@ -119,8 +147,8 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   line "dogwalk render (whole process)" "$render_ms ms  (load $l)"
   line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
   line "cairo_baseline --png libpng (level 1, none)" "$cairo1_ms ms  (draw alone $draw_ms ms of thread time)"
-  r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
-  figure png-floor "dogwalk render / png_floor (render $render_ms ms, floor $floor_ms ms)" "**$r**" "<= 1.25 ($(verdict "$r" '<=' 1.25))" "$l"
+  r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target < 1 (issue 18)  $(verdict "$r" '<=' 1)"
+  figure png-floor "whole dogwalk render, start-up included / png_floor, encodes alone (render $render_ms ms, floor $floor_ms ms)" "**$r**" "< 1 ($(verdict "$r" '<=' 1))" "$l"
   r=$(ratio "$cairo1_ms" "$render_ms"); line "cairo / render (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
   figure cairo-equal "Cairo / dogwalk at equal PNG settings, level 1, no filter (Cairo $cairo1_ms ms, of which drawing $draw_ms ms of thread time; dogwalk $render_ms ms)" "**${r}x**" ">= 2 ($(verdict "$r" '>=' 2))" "$l"
 
@@ -155,25 +183,76 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   figure png-bytes-6 "bytes per frame at level 6: dogwalk / Cairo without filters / Cairo's write_to_png with adaptive filters" "${b//\// \/ }" "" ""
 fi
 
+if [[ " $SECTIONS " == *" pnglevels "* ]]; then
+  echo; echo "== PNG levels: dogwalk (libdeflate) against libpng at the same level (frames 0-$((LEVEL_FRAMES - 1)), no filter)"
+  figures_section "PNG levels, dogwalk (libdeflate) against libpng at the same level, no row filter (frames 0-$((LEVEL_FRAMES - 1)), $THREADS threads)" pnglevels
+  printf '%-6s %16s %16s %10s %14s %14s %10s\n' level "dogwalk ms" "libpng ms" "time" "dogwalk B" "libpng B" "size"
+  for level in 1 6 9; do
+    l=$(load)
+    rm -rf "$OUT/pl-$level" "$OUT/pl-floor-$level"
+    run_pl() { "$DW" render "$SCENE" --frames "0-$((LEVEL_FRAMES - 1))" --png-compression "$level" --output "$OUT/pl-$level/c.####.png" --overwrite --quiet --threads "$THREADS"; }
+    run_pl
+    s=""; f=""
+    for _ in $(seq "$REPEAT"); do
+      s=$(min_of "$s" "$(wall_s run_pl)")
+      f=$(min_of "$f" "$("$BUILD/png_floor" --input "$OUT/pl-$level" --output "$OUT/pl-floor-$level" --threads "$THREADS" --level "$level" | field ms_per_frame)")
+    done
+    dms=$(ms_per_frame "$s" "$LEVEL_FRAMES"); f=$(awk -v v="$f" 'BEGIN { printf "%.3f", v }')
+    db=$(bytes_per_frame "$OUT/pl-$level" "$LEVEL_FRAMES"); fb=$(bytes_per_frame "$OUT/pl-floor-$level" "$LEVEL_FRAMES")
+    printf '%-6s %16s %16s %10s %14s %14s %10s\n' "$level" "$dms" "$f" "$(ratio "$dms" "$f")" "$db" "$fb" "$(ratio "$db" "$fb")"
+    figure "pnglevel-$level" "level $level: whole dogwalk render / libpng encodes alone, ms per frame; bytes per frame dogwalk / libpng" "$dms / $f ms ($(ratio "$dms" "$f")); $db / $fb B ($(ratio "$db" "$fb"))" "time < 1, size <= 1 ($(verdict "$(ratio "$dms" "$f")" '<=' 1), $(verdict "$(ratio "$db" "$fb")" '<=' 1))" "$l"
+  done
+fi
+
 if [[ " $SECTIONS " == *" exr "* ]]; then
   echo; echo "== EXR 1280x720, half RGBA + Z, zip (ms per frame of wall time)"
   figures_section "EXR 1280x720, half RGBA + Z, zip, $THREADS threads, ms per frame of wall time" exr
   rm -rf "$OUT/exr" "$OUT/exr-floor"
   render_exr() { "$DW" render "$SCENE" "${SEL[@]}" --format exr --output "$OUT/exr/bench.####.exr" --overwrite --quiet --threads "$THREADS"; }
   render_exr
-  l=$(load); s=""; exr_floor_ms=""
+  l=$(load); s=""; exr_floor_ms=""; openexr_ms=""
   for _ in $(seq "$REPEAT"); do
     s=$(min_of "$s" "$(wall_s render_exr)")
+    openexr_ms=$(min_of "$openexr_ms" "$("$BUILD/openexr_floor" --input "$OUT/exr" --output "$OUT/openexr-floor" --threads "$THREADS" | field ms_per_frame)")
     exr_floor_ms=$(min_of "$exr_floor_ms" "$("$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" ${EXR_FLOOR_FLAGS:-} | field ms_per_frame)")
   done
   exr_ms=$(ms_per_frame "$s" "$FRAMES"); exr_floor_ms=$(awk -v v="$exr_floor_ms" 'BEGIN { printf "%.3f", v }')
+  openexr_ms=$(awk -v v="$openexr_ms" 'BEGIN { printf "%.3f", v }')
   line "dogwalk render --format exr" "$exr_ms ms  (load $l)"
-  line "exr_floor (OIIO write of the same buffers)" "$exr_floor_ms ms  (alternating with the render)"
+  line "openexr_floor (OpenEXR write of the same pixels)" "$openexr_ms ms  (alternating with the render)"
+  line "exr_floor (OIIO write of the same pixels)" "$exr_floor_ms ms"
+  r=$(ratio "$exr_ms" "$openexr_ms"); line "render / OpenEXR alone" "$r   target <= 1  $(verdict "$r" '<=' 1)"
+  figure exr-openexr "whole dogwalk render --format exr / openexr_floor, writes alone (render $exr_ms ms, OpenEXR alone $openexr_ms ms)" "**$r**" "<= 1 ($(verdict "$r" '<=' 1))" "$l"
   r=$(ratio "$exr_ms" "$exr_floor_ms"); line "render / OIIO alone" "$r   target <= 1.25  $(verdict "$r" '<=' 1.25)"
-  figure exr-floor "dogwalk render --format exr / exr_floor (render $exr_ms ms, OIIO alone $exr_floor_ms ms)" "**$r**" "<= 1.25 ($(verdict "$r" '<=' 1.25))" "$l"
+  figure exr-floor "dogwalk render --format exr / exr_floor, OIIO writing the same pixels (render $exr_ms ms, OIIO alone $exr_floor_ms ms)" "**$r**" "<= 1.25 ($(verdict "$r" '<=' 1.25))" "$l"
   l=$(load); v=$(best_field ms_per_frame "$BUILD/exr_floor" --input "$OUT/exr" --output "$OUT/exr-floor" --threads "$THREADS" --exr-threads -1)
   line "(exr_floor without OpenEXR's pool, exr_threads -1)" "$v ms  (load $l)"
   figure exr-no-pool "exr_floor without OpenEXR's pool (exr_threads -1), ms per frame" "$v" "" "$l"
+fi
+
+if [[ " $SECTIONS " == *" exrcomp "* ]]; then
+  echo; echo "== EXR compression (--exr-compression; whole render against OpenEXR alone writing the same pixels)"
+  figures_section "EXR compression (--exr-compression), $THREADS threads: whole render / openexr_floor, ms and bytes per frame" exrcomp
+  printf '%-10s %-6s %7s %12s %14s %8s %14s\n' size method frames "dogwalk ms" "OpenEXR ms" ratio "bytes/frame"
+  # exr_case SIZE METHOD FRAMES: one row.
+  exr_case() {
+    local size=$1 method=$2 n=$3 l s f dms b
+    l=$(load); rm -rf "$OUT/ec" "$OUT/ec-floor"
+    run_ec() { "$DW" render "$SCENE" --frames "0-$((n - 1))" --size "$size" --format exr --exr-compression "$method" --output "$OUT/ec/c.####.exr" --overwrite --quiet --threads "$THREADS"; }
+    run_ec
+    s=""; f=""
+    for _ in $(seq "$REPEAT"); do
+      s=$(min_of "$s" "$(wall_s run_ec)")
+      f=$(min_of "$f" "$("$BUILD/openexr_floor" --input "$OUT/ec" --output "$OUT/ec-floor" --threads "$THREADS" | field ms_per_frame)")
+    done
+    dms=$(ms_per_frame "$s" "$n"); f=$(awk -v v="$f" 'BEGIN { printf "%.3f", v }')
+    b=$(( $(du -cb "$OUT/ec"/*.exr | tail -1 | cut -f1) / n ))
+    printf '%-10s %-6s %7s %12s %14s %8s %14s\n' "$size" "$method" "$n" "$dms" "$f" "$(ratio "$dms" "$f")" "$b"
+    figure "exr-$method${4:-}" "$size --exr-compression $method, $n frames: whole render / OpenEXR alone, ms per frame; bytes per frame" "$dms / $f ms ($(ratio "$dms" "$f")); $b B" "<= 1 ($(verdict "$(ratio "$dms" "$f")" '<=' 1))" "$l"
+  }
+  for method in none rle zips zip piz pxr24 b44 b44a dwaa dwab; do exr_case 1280x720 "$method" "$LEVEL_FRAMES"; done
+  exr_case 1920x1080 zip "$(( LEVEL_FRAMES < 60 ? LEVEL_FRAMES : 60 ))" -1080p
+  exr_case 3840x2160 zip "$(( LEVEL_FRAMES < 30 ? LEVEL_FRAMES : 30 ))" -4k
 fi
 
 if [[ " $SECTIONS " == *" scaling "* ]]; then
@@ -213,8 +292,10 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
       figure "rss-$size-$fmt" "peak RSS $size $fmt: 1-minute / 60-minute script (difference)" "$a / $b MiB ($g %)" "within 10 % ($(verdict "${g#[+-]}" '<=' 10))" "$l"
       if [ "$size" = 1920x1080 ]; then
         peak=$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')
-        line "$size $fmt: peak of both" "$peak MiB  target < 200 MB (= 190.7 MiB)  $(verdict "$peak" '<=' 190.7)"
-        figure "rss-peak-$fmt" "peak RSS at $size $fmt, the larger of both scripts" "**$peak MiB**" "< 200 MB = 190.7 MiB ($(verdict "$peak" '<=' 190.7))" "$l"
+        if [ "$fmt" = png ]; then cap_mb=80; else cap_mb=100; fi   # issue 18
+        cap=$(awk -v m="$cap_mb" 'BEGIN { printf "%.1f", m * 1e6 / 1048576 }')
+        line "$size $fmt: peak of both" "$peak MiB  target < $cap_mb MB (= $cap MiB)  $(verdict "$peak" '<=' "$cap")"
+        figure "rss-peak-$fmt" "peak RSS at $size $fmt, $THREADS threads, the larger of both scripts" "**$peak MiB**" "< $cap_mb MB = $cap MiB ($(verdict "$peak" '<=' "$cap"))" "$l"
       fi
     done
   done

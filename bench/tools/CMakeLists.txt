@@ -1,6 +1,6 @@
 # Whole-process baselines for scripts/bench-render.sh (docs/performance.md):
 # the PNG encode floor (libpng), the Cairo baseline and the EXR floor (OIIO).
-# Bench-only dependencies; the product writes through OpenImageIO alone.
+# Bench-only dependencies: the product writes PNG on libdeflate, EXR on OpenEXR.
 # Next to dogwalk and the other benchmarks: build/png_floor etc.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 find_package(PkgConfig)
@@ -23,3 +23,6 @@ else()
 endif()
 add_executable(exr_floor exr_floor.cpp)
 target_link_libraries(exr_floor PRIVATE OpenImageIO::OpenImageIO Threads::Threads)
+# OpenEXR alone, what dogwalk's EXR frames are measured against (issue 18).
+add_executable(openexr_floor openexr_floor.cpp)
+target_link_libraries(openexr_floor PRIVATE OpenEXR::OpenEXR Threads::Threads)

@@ -57,6 +57,9 @@ TEST(RenderCliTest, OptionErrorsSayWhatIsExpectedAndWriteNothing) {
       {{"--png-compression", "12"}, 1,
        "--png-compression: Value 12 not in range 0 to 9\nRun with --help for more "
        "information.\n"},
+      {{"--exr-compression", "zip2"}, 1,
+       "--exr-compression: zip2 not in {none,rle,zips,zip,piz,pxr24,b44,b44a,dwaa,dwab}\nRun "
+       "with --help for more information.\n"},
   };
   for (const ErrorCase& c : cases) {
     std::vector<std::string> args = {"render", script};
@@ -167,6 +170,26 @@ TEST(RenderCliTest, ExrFromTheExtensionAndDefaultPattern) {
                   "--output", "e/w.#.exr"}, in_dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(ReadAll(dir.path() / "e" / "w.3.exr").substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
+}
+
+// --exr-compression reaches the file: the compression byte of the header
+// (OpenEXR's numbering, zip = 3, piz = 4), zip when not given.
+TEST(RenderCliTest, ExrCompressionOption) {
+  TempDir dir;
+  const auto compression = [](const std::string& bytes) {
+    const size_t at = bytes.find(std::string("compression\0compression\0", 24));
+    return at == std::string::npos ? -1 : static_cast<int>(bytes[at + 24 + 4]);
+  };
+  for (const auto& [option, expected] : {std::pair<std::string, int>{"", 3}, {"piz", 4},
+                                         {"none", 0}, {"dwaa", 8}}) {
+    std::vector<std::string> args = {"render", "scenes/walk.txt", "--frames", "3", "--size",
+                                     "32x18", "--quiet", "--output",
+                                     (dir.path() / ("e-" + option + ".#.exr")).string()};
+    if (!option.empty()) args.insert(args.end(), {"--exr-compression", option});
+    const RunResult r = RunDogwalk(args);
+    ASSERT_EQ(r.exit_code, 0) << option << ": " << r.err;
+    EXPECT_EQ(compression(ReadAll(dir.path() / ("e-" + option + ".3.exr"))), expected) << option;
+  }
 }
 
 }  // namespace
