@@ -1,6 +1,7 @@
 // Inner loops of a frame at 1280x720: drawing ~60 anti-aliased 3 px segments
-// and 20 dots in linear float, the sRGB table, PNG and EXR encodes through
-// OpenImageIO (docs/render.md, docs/performance.md). One thread.
+// and 20 dots in linear float, the HUD text (FreeType), the sRGB table, PNG
+// (libdeflate) and EXR (OpenEXR: half RGBA, float Z) encodes
+// (docs/render.md, docs/performance.md). One thread.
 //   build/render_bench --benchmark_min_time=0.5
 #include <unistd.h>
 

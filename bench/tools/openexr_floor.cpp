@@ -62,7 +62,8 @@ Frame Read(const std::filesystem::path& path) {
   return f;
 }
 
-void Write(Frame& f, const std::string& path) {
+void Write(Frame& f, const std::string& path, int zip_level) {
+  if (zip_level >= 0) f.header->zipCompressionLevel() = zip_level;
   Imf::OutputFile out(path.c_str(), *f.header, Imf::globalThreadCount());
   out.setFrameBuffer(Buffer(f));
   const Imath::Box2i dw = f.header->dataWindow();
@@ -73,10 +74,12 @@ void Write(Frame& f, const std::string& path) {
 
 int main(int argc, char** argv) {
   using namespace dogwalk::bench;
-  const Flags flags(argc, argv, "openexr_floor --input DIR --output DIR [--threads N] [--batch K]");
+  const Flags flags(argc, argv, "openexr_floor --input DIR --output DIR [--threads N] [--batch K] [--zip-level L]");
   const std::string input = flags.Get("input"), output = flags.Get("output");
   const int threads = flags.GetInt("threads", DefaultThreads());
   const size_t batch = static_cast<size_t>(flags.GetInt("batch", 32));
+  // zlib level of zip and zips (not stored in the file); -1: OpenEXR's default.
+  const int zip_level = flags.GetInt("zip-level", -1);
   Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   std::filesystem::create_directories(output);
   const auto files = ListFiles(input, ".exr");
@@ -99,7 +102,7 @@ int main(int argc, char** argv) {
     const double start = NowS();
     ParallelFor(n, threads, [&](size_t i, int t) {
       const double c0 = ThreadCpuS();
-      Write(frames[i], output + "/" + frames[i].name);
+      Write(frames[i], output + "/" + frames[i].name, zip_level);
       cpu_s[t] += ThreadCpuS() - c0;
     });
     write_s += NowS() - start;
