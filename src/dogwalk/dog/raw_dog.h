@@ -113,9 +113,9 @@ struct BodyParams {
   double stand_blend_s = 0.3;      // time to settle into the stand pose's angles
   // Trunk: a rigid body carried by four compliant, actuated legs.
   double weight_on_fore = 0.6;     // share of the weight the fore legs carry standing
-  double leg_stiffness = 9;        // k L / (m g) of a fore + hind pair of legs
+  double leg_stiffness = 6;        // k L / (m g) of a fore + hind pair of legs
   double leg_damping = 0.2;        // damping ratio of the trunk on its legs
-  double pitch_gyration_m = 0.14;  // trunk's radius of gyration about its centre of mass
+  double pitch_gyration_m = 0.22;  // trunk's radius of gyration about its centre of mass
   double pivot_above_com_m = 0.1;  // ground forces point at this point above the centre of mass
   double pitch_hold_hz = 2.5;      // the legs' posture servo on the pitch, critically damped
   double height_hold_hz = 1.0;     // and on the height
@@ -136,7 +136,7 @@ struct BodyParams {
   double head_steadiness = 0.7;    // 0: head bobs with the withers, 1: head height fixed
   double nod_hz = 3.0;             // natural frequency of the skull's nod
   double nod_damping = 0.35;       // its damping ratio
-  double nod_gain = 0.25;          // share of a free head's inertial nod kept (0..1)
+  double nod_gain = 0.15;          // share of a free head's inertial nod kept (0..1)
   // Tail: a chain of damped segments driven by the pelvis; carriage of the
   // root segment below the trunk line per gait (stand and walk, trot, gallop)
   // and the droop each further segment adds, degrees.
