@@ -62,29 +62,7 @@ for a in "${render_args[@]}"; do
   esac
 done
 command -v parallel > /dev/null || die "GNU parallel not found (scripts/setup.sh installs it)"
-if [[ -z "$dogwalk" ]]; then
-  dogwalk=$(command -v dogwalk) || die "dogwalk is not on PATH; install it or pass --dogwalk PATH"
-fi
-[[ -x "$dogwalk" ]] || die "--dogwalk $dogwalk is not an executable file"
-dogwalk=$(cd "$(dirname "$dogwalk")" && pwd)/$(basename "$dogwalk")
-[[ -f "$script" ]] || die "$script: no such file" 2
-script=$(cd "$(dirname "$script")" && pwd)/$(basename "$script")
-
-err=$(mktemp)
-probe=$(mktemp -d)
-trap 'rm -rf "$err" "$probe"' EXIT
-summary=$("$dogwalk" check "$script" 2> "$err") || { code=$?; cat "$err" >&2; exit "$code"; }
-frames=$(awk '$1 == "frames" { print $2 }' <<< "$summary")
-format=$(awk '$1 == "format" { print $2 }' <<< "$summary")
-[[ "$frames" =~ ^[0-9]+$ && -n "$format" ]] || die "cannot read frames and format from \`dogwalk check $script\`"
-for ((i = 0; i < ${#render_args[@]}; i++)); do
-  case "${render_args[i]}" in
-    --format) format="${render_args[i + 1]:-}" ;;
-    --format=*) format="${render_args[i]#--format=}" ;;
-  esac
-done
-"$dogwalk" render "$script" --frames 0 --threads 1 --quiet --output "$probe/probe.%04d.$format" \
-    "${render_args[@]}" 2> "$err" || { code=$?; cat "$err" >&2; exit "$code"; }
+source "$(dirname "${BASH_SOURCE[0]}")/farm-preflight.sh"
 
 mkdir -p "$outdir"
 outdir=$(cd "$outdir" && pwd)

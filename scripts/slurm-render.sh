@@ -86,35 +86,8 @@ for a in "${render_args[@]}"; do
   esac
 done
 
-# The nodes run what this machine names, by absolute path.
-if [[ -z "$dogwalk" ]]; then
-  dogwalk=$(command -v dogwalk) || die "dogwalk is not on PATH; install it or pass --dogwalk PATH"
-fi
-[[ -x "$dogwalk" ]] || die "--dogwalk $dogwalk is not an executable file"
-dogwalk=$(cd "$(dirname "$dogwalk")" && pwd)/$(basename "$dogwalk")
-[[ -f "$script" ]] || die "$script: no such file" 2
-script=$(cd "$(dirname "$script")" && pwd)/$(basename "$script")
-
-# The script as `dogwalk check` sees it; its refusal is passed on verbatim.
-check_err=$(mktemp)
-probe=$(mktemp -d)
-trap 'rm -rf "$check_err" "$probe"' EXIT
-summary=$("$dogwalk" check "$script" 2> "$check_err") || { code=$?; cat "$check_err" >&2; exit "$code"; }
-frames=$(awk '$1 == "frames" { print $2 }' <<< "$summary")
-fps=$(awk '$1 == "fps" { print $2 }' <<< "$summary")
-format=$(awk '$1 == "format" { print $2 }' <<< "$summary")
-[[ "$frames" =~ ^[0-9]+$ && -n "$fps" && -n "$format" ]] || die "cannot read frames, fps and format from \`dogwalk check $script\`"
-for ((i = 0; i < ${#render_args[@]}; i++)); do
-  case "${render_args[i]}" in
-    --format) format="${render_args[i + 1]:-}" ;;
-    --format=*) format="${render_args[i]#--format=}" ;;
-  esac
-done
+source "$(dirname "${BASH_SOURCE[0]}")/farm-preflight.sh"
 ext=$format
-
-# Frame 0 with the render options, so a bad option fails here, not in every task.
-"$dogwalk" render "$script" --frames 0 --threads 1 --quiet --output "$probe/probe.%04d.$ext" \
-    "${render_args[@]}" 2> "$check_err" || { code=$?; cat "$check_err" >&2; exit "$code"; }
 
 if [[ -z "$chunk" ]]; then
   chunk=$(( (frames + 999) / 1000 ))

@@ -84,13 +84,9 @@ int main(int argc, char** argv) {
     const size_t n = std::min(batch, files.size() - first);
     std::vector<Frame> frames(n);
     ParallelFor(n, threads, [&](size_t i, int) { frames[i] = Read(files[first + i]); });
-    const double start = NowS();
-    ParallelFor(n, threads, [&](size_t i, int t) {
-      const double c0 = ThreadCpuS();
+    write_s += TimedParallelFor(n, threads, cpu_s, [&](size_t i) {
       Write(frames[i], output + "/" + frames[i].name, oiio_threads);
-      cpu_s[t] += ThreadCpuS() - c0;
     });
-    write_s += NowS() - start;
     for (const Frame& f : frames) bytes += std::filesystem::file_size(output + "/" + f.name);
   }
   double cpu = 0;

@@ -99,13 +99,9 @@ int main(int argc, char** argv) {
       const int c = static_cast<int>(frames[0].header->compression());
       compression = c >= 0 && c < 10 ? kNames[c] : "?";
     }
-    const double start = NowS();
-    ParallelFor(n, threads, [&](size_t i, int t) {
-      const double c0 = ThreadCpuS();
+    write_s += TimedParallelFor(n, threads, cpu_s, [&](size_t i) {
       Write(frames[i], output + "/" + frames[i].name, zip_level);
-      cpu_s[t] += ThreadCpuS() - c0;
     });
-    write_s += NowS() - start;
     for (const Frame& f : frames) bytes += std::filesystem::file_size(output + "/" + f.name);
   }
   double cpu = 0;

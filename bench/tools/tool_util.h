@@ -86,6 +86,20 @@ inline void ParallelFor(size_t count, int threads,
   for (std::thread& th : pool) th.join();
 }
 
+// ParallelFor over the frames with each thread's CPU time added to
+// cpu_s[thread] (sized to `threads`); returns the wall time, seconds. The
+// floors time their encoders this one way.
+inline double TimedParallelFor(size_t count, int threads, std::vector<double>& cpu_s,
+                               const std::function<void(size_t)>& fn) {
+  const double start = NowS();
+  ParallelFor(count, threads, [&](size_t i, int t) {
+    const double c0 = ThreadCpuS();
+    fn(i);
+    cpu_s[t] += ThreadCpuS() - c0;
+  });
+  return NowS() - start;
+}
+
 // Regular files in `folder` whose names end in `suffix`, sorted by name.
 inline std::vector<std::filesystem::path> ListFiles(const std::string& folder,
                                                     const std::string& suffix) {

@@ -33,10 +33,11 @@ void Animate(const dogwalk::GaitParams& gait, const dogwalk::DogModel& body) {
   keys[3] = {2.5, 0.0, dogwalk::Segment::kLinear, {}};
   const dogwalk::SpeedCurve speed(keys);
   const dogwalk::GaitTimeline timeline(gait, speed, 3.0);
+  const dogwalk::BodyTrack track = body.Simulate(timeline, speed, 4.0);
   for (int frame = 0; frame <= 90; frame += 7) {
     const double t = frame / 30.0;
     (void)timeline.At(t);
-    (void)body.PoseAt(timeline, speed, t);
+    (void)body.PoseAt(timeline, speed, track, t);
   }
 }
 
