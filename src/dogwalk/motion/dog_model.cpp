@@ -18,8 +18,6 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 // How far before a segment's start the previous segment is looked up.
 constexpr double kLookBackS = 1e-7;
-// Planted paws are kept within this fraction of the leg's full length.
-constexpr double kReachFraction = kLegReachFraction;
 // A swing leg's height limit rises this far above its plants' limits mid-swing.
 constexpr double kLimitEaseM = 0.3;
 // Least fraction of the curve's swing bulge kept on a long stride.
@@ -134,7 +132,6 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
     }
-    m.stand_leg_m_[leg] = std::hypot(m.stand_paw_x_m_[leg], fore ? m.rest_shoulder_y_m_ : m.rest_hip_y_m_);
   }
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
   // The trunk's chord: hip joints to shoulder joints at the stand heights.

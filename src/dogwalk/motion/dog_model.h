@@ -175,7 +175,6 @@ class DogModel {
   // The trunk as a rigid body: the chord from the hip joints to the shoulder
   // joints at rest (length, angle), and the centre of mass along it.
   double chord_m_ = 0, chord_rest_rad_ = 0, com_from_hip_m_ = 0;
-  std::array<double, kLegCount> stand_leg_m_{};  // j0 to paw in the stand pose
   std::array<double, 2> max_middle_rad_{};       // elbow, stifle limits
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
