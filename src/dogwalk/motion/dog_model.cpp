@@ -190,13 +190,15 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
 }
 
 double DogModel::PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-                      const LegState& stance) const {
+                      const LegState& stance, double* chain_end_s) const {
   // A stance that follows a stance (a stop cutting a step short) keeps the paw
   // where the first of them planted it.
   LegState first, last;
   StanceChain(gait, leg, stance, first, last);
+  const double end_s = ChainEndS(speed, first, last);
+  if (chain_end_s != nullptr) *chain_end_s = end_s;
   const double d0 = ClampedDistance(speed, first.segment_start_s);
-  const double travel = ClampedDistance(speed, ChainEndS(speed, first, last)) - d0;
+  const double travel = ClampedDistance(speed, end_s) - d0;
   double mid = stand_paw_x_m_[leg];
   if (first.curve_gait != Gait::kStand) {
     const int g = static_cast<int>(first.curve_gait) - 1;
@@ -246,11 +248,10 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     const bool fore = IsFore(static_cast<Leg>(leg));
     const double j0x = j0_rest_m_[leg].x;
     if (s.stance) {
-      out.x[leg] = PawX(gait, speed, leg, s);
+      double chain_end_s = 0;
+      out.x[leg] = PawX(gait, speed, leg, s, &chain_end_s);
       out.y[leg] = 0;
-      LegState first, last;
-      StanceChain(gait, leg, s, first, last);
-      out.end_s[leg] = std::max(time_s, ChainEndS(speed, first, last));
+      out.end_s[leg] = std::max(time_s, chain_end_s);
       continue;
     }
     // Curve paw path at the swing's ends (blend done at u = 1, started at u = 0).
@@ -270,14 +271,9 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     LegState next = gait.LegAt(leg, s.segment_end_s);
     if (!next.stance) next = gait.LegAt(leg, s.segment_end_s + kLookBackS);
     const double d_end = speed.DistanceAt(s.segment_end_s);
-    const double end_x = next.stance ? PawX(gait, speed, leg, next) : d_end + j0x + r1x;
-    if (next.stance) {
-      LegState first, last;
-      StanceChain(gait, leg, next, first, last);
-      out.end_s[leg] = std::max(s.segment_end_s, ChainEndS(speed, first, last));
-    } else {
-      out.end_s[leg] = s.segment_end_s;
-    }
+    double next_end_s = s.segment_end_s;
+    const double end_x = next.stance ? PawX(gait, speed, leg, next, &next_end_s) : d_end + j0x + r1x;
+    out.end_s[leg] = std::max(s.segment_end_s, next_end_s);
     out.swing_start_x[leg] = start_x;
     out.swing_end_x[leg] = end_x;
     // The curve's paw path relative to j0 splits into its chord (lift-off to

@@ -132,8 +132,9 @@ class DogModel {
   // touch-down, half the stance's travel ahead of the curve's mid-stance
   // point. The gait engine keeps every stance's travel within the leg's
   // reach (max_stance_travel_m), so the paw never has to move.
+  // chain_end_s, if given, receives when the paw lifts off again (ChainEndS).
   double PawX(const GaitSampler& gait, const SpeedCurve& speed, int leg,
-              const LegState& stance) const;
+              const LegState& stance, double* chain_end_s = nullptr) const;
 
  private:
   struct LegCurvePose;
