@@ -35,6 +35,9 @@ std::vector<BadInput> Catalogue() {
   const std::string bad_number = Replace(dog, "swing_s 0.295", "swing_s fast");
   const std::string bad_range = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m -0.1");
   const std::string unknown_key = dog + "wings 2\n";
+  const std::string elbow_range = Replace(dog, "\nmax_elbow_deg 150", "\nmax_elbow_deg 190");
+  const std::string old_body_key = dog + "rest_weight 0.15\n";
+  const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
   std::string missing_key = dog;
   missing_key = Replace(missing_key, "top_speed_mps 9.0", "");
   const std::string missing_cycles = Replace(dog, "\nfile leg-cycles.txt", "\nfile nope.txt");
@@ -138,6 +141,12 @@ std::vector<BadInput> Catalogue() {
        "--threads: Value 0 not in range 1 to 1024" + usage},
       {"UnknownOption", {{"s.txt", kOk}}, {"render", "@/s.txt", "--bogus"}, 1,
        "The following argument was not expected: --bogus" + usage},
+      {"RenderProgressUnknown", {{"s.txt", kOk}}, {"render", "@/s.txt", "--progress", "fast"}, 1,
+       "--progress: fast not in {auto,bar,lines,openjd,none}" + usage},
+      {"RenderExrCompressionUnknown", {{"s.txt", kOk}}, {"render", "@/s.txt", "--exr-compression", "lzw"}, 1,
+       "--exr-compression: lzw not in {none,rle,zips,zip,piz,pxr24,b44,b44a,dwaa,dwab}" + usage},
+      {"ExportFormatUnknown", {{"s.txt", kOk}}, {"export", "@/s.txt", "--format", "obj", "-o", "@/m.obj"}, 1,
+       "--format: obj not in {bvh,gltf,glb}" + usage},
       {"PatternWithoutFrameNumber", {{"s.txt", kOk}},
        {"render", "@/s.txt", "--output", "@/out/f.png", "--quiet"}, 2,
        "--output: output pattern '@/out/f.png' has no frame number but 30 frames are selected; "
@@ -164,6 +173,16 @@ std::vector<BadInput> Catalogue() {
       {"DogUnknownKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", unknown_key}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(unknown_key, "\nwings", 1) + ": unknown key 'wings' in section '[body]'\n"},
+      {"DogElbowLimitOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", elbow_range}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(elbow_range, "\nmax_elbow_deg 190", 15) +
+           ": 'max_elbow_deg' must be between 100 and 179, got 190\n"},
+      {"DogOldBodyKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", old_body_key}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(old_body_key, "\nrest_weight", 1) + ": unknown key 'rest_weight' in section '[body]'\n"},
+      {"DogNeckCarriageNeedsThreeGaits", {{"s.txt", dog_script("d.dog")}, {"d.dog", one_neck}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(one_neck, "\nneck_deg 40", 1) + ": 'neck_deg' takes 3 number(s), got 1\n"},
       {"DogMissingKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", missing_key}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog: section '[gait choice]' needs 'top_speed_mps'\n"},
