@@ -26,6 +26,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
+#include "dogwalk/render/frame_painter.h"
 #include "dogwalk/script/frame_selection.h"
 #include "dogwalk/script/script.h"
 
@@ -41,6 +42,8 @@ struct RenderArgs {
   std::string progress = "auto";
   std::string exr_compression{ExrCompressionName(kDefaultExrCompression)};
   bool skip_existing = false, overwrite = false, quiet = false, hud = false;
+  std::string style;                 // empty: the script's
+  std::string hidden_lines = "hide";
 };
 
 
@@ -166,6 +169,11 @@ int RunRender(const RenderArgs& args) {
   if (args.format) overrides.format = FormatFromName(*args.format);
   if (args.camera) overrides.camera = CameraFromName(*args.camera);
   overrides.hud = args.hud;
+  if (!args.style.empty()) {
+    DrawStyle style;
+    DOGWALK_CHECK(DrawStyleFromName(args.style, &style));  // the option admits only these
+    overrides.style = style;
+  }
   overrides.line_width_px = args.line_width_px;
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   // Frame times come from the script's fps: the resolved one.
@@ -192,6 +200,8 @@ int RunRender(const RenderArgs& args) {
                  : args.skip_existing  ? ExistingFrames::kSkip
                                        : ExistingFrames::kRefuse;
   job.hud = settings.hud;
+  job.style = settings.style;
+  job.hidden_opacity = args.hidden_lines == "dim" ? kDimmedHiddenOpacity : 0.0f;
   job.line_width_px = settings.line_width_px;
   job.cancel = &InterruptRequested();
   job.inputs = animation.InputPaths();
@@ -274,6 +284,13 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       ->check(CLI::IsMember({"auto", "bar", "lines", "openjd", "none"}))
       ->excludes(quiet);
   cmd->add_flag("--hud", a->hud, "Draw time, speed and gait in the top-left corner");
+  cmd->add_option("--style", a->style,
+                  "hull (the body as a wireframe with hidden lines, default), skeleton (bones "
+                  "and joints, the paper's view) or both (script: style)")
+      ->check(CLI::IsMember({"hull", "skeleton", "both"}));
+  cmd->add_option("--hidden-lines", a->hidden_lines,
+                  "hull lines behind the body: hide (default) or dim (drawn faintly)")
+      ->check(CLI::IsMember({"hide", "dim"}));
   cmd->add_option("--png-compression", a->png_compression,
                   "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
       ->check(CLI::Range(0, 9));

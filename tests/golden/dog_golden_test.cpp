@@ -1,5 +1,6 @@
 // Golden frames of the real dog (scenes/demo.txt through the dogwalk binary):
-// each gait, a transition, each camera, the HUD, PNG and EXR, at 320x180.
+// each gait, a transition, each camera, the HUD, PNG and EXR, at 320x180, in
+// the default hull style, and the skeleton and both styles from each camera.
 // They change whenever the gait or body changes: regenerate them with
 // scripts/update-goldens.sh and look at the new frames before committing.
 #include <filesystem>
@@ -20,6 +21,7 @@ struct DogCase {
   const char* frame;
   const char* camera;
   bool hud;
+  const char* style = "hull";
 };
 
 // Names the case in test listings (gtest would otherwise print the struct's
@@ -33,7 +35,8 @@ TEST_P(DogGolden, MatchesReference) {
   const std::string out = (fs::path(GoldenOutputDir()) / c.name).string();
   std::vector<std::string> args = {"render", "scenes/demo.txt", "--frames", c.frame,
                                    "--size", "320x180", "--camera", c.camera,
-                                   "--output", out, "--overwrite", "--quiet"};
+                                   "--style", c.style, "--output", out, "--overwrite",
+                                   "--quiet"};
   if (c.hud) args.push_back("--hud");
   const RunResult r = RunDogwalk(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -51,7 +54,15 @@ INSTANTIATE_TEST_SUITE_P(
                       DogCase{"dog_to_gallop.png", "270", "follow", true},
                       DogCase{"dog_fixed.png", "240", "fixed", false},
                       DogCase{"dog_three_quarter.png", "330", "three-quarter", false},
-                      DogCase{"dog_trot.exr", "225", "follow", false}),
+                      DogCase{"dog_trot.exr", "225", "follow", false},
+                      // The other styles, from each camera kind.
+                      DogCase{"dog_trot_skeleton.png", "225", "follow", false, "skeleton"},
+                      DogCase{"dog_trot_both.png", "225", "follow", false, "both"},
+                      DogCase{"dog_three_quarter_skeleton.png", "330", "three-quarter", false,
+                              "skeleton"},
+                      DogCase{"dog_three_quarter_both.png", "330", "three-quarter", false,
+                              "both"},
+                      DogCase{"dog_fixed_skeleton.png", "240", "fixed", false, "skeleton"}),
     [](const auto& info) {
       std::string name = info.param.name;
       for (char& ch : name) if (ch == '.') ch = '_';

@@ -48,12 +48,12 @@ std::vector<BadInput> Catalogue() {
       // --- script syntax and values -------------------------------------
       {"UnknownSetting", {{"s.txt", "duration 2\n0 0\nfoo 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:3:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
-       "output, dog, hud or a keyframe 'TIME SPEED'\n"},
+       "output, dog, hud, style or a keyframe 'TIME SPEED'\n"},
       {"SpeedNotANumber", {{"s.txt", "0 0\n1 fast\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:2:3: speed must be a number in m/s, got 'fast'\n"},
       {"SeveralErrorsEachReported", {{"s.txt", "0 0\nfoo 1\n1 fast\n2x 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:2:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
-       "output, dog, hud or a keyframe 'TIME SPEED'\n"
+       "output, dog, hud, style or a keyframe 'TIME SPEED'\n"
        "@/s.txt:3:3: speed must be a number in m/s, got 'fast'\n"
        "@/s.txt:4:2: unknown time unit 'x' in '2x', expected s, ms or min\n"},
       {"UnknownSpeedUnit", {{"s.txt", "0 0\n1 2furlongs\n"}}, {"render", "@/s.txt"}, 2,
@@ -309,7 +309,7 @@ void ExpectOnlyCompleteFrames(const fs::path& folder, const std::string& ext) {
   }
 }
 
-// The 64 KB tmpfs is mounted in a private mount namespace (as root, or as
+// The 256 KB tmpfs (a few frames of either format fit, then the disk is full) is mounted in a private mount namespace (as root, or as
 // anyone where user namespaces are allowed); what the render left on it is
 // copied out, hidden temporaries included, before the namespace ends.
 TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
@@ -325,7 +325,7 @@ TEST(BadInputDiskTest, FullTmpfsFailsWithExit3AndKeepsNoPartialFrame) {
     fs::create_directories(mnt);
     fs::create_directories(left);
     const RunResult r = RunInPrivateMounts(
-        "mount -t tmpfs -o size=64k tmpfs \"$1\" || exit 99; m=$1; left=$2; shift 2; \"$@\"; rc=$?; "
+        "mount -t tmpfs -o size=256k tmpfs \"$1\" || exit 99; m=$1; left=$2; shift 2; \"$@\"; rc=$?; "
         "cp -a \"$m\"/. \"$left\" || exit 98; exit $rc",
         {mnt.string(), left.string(), DOGWALK_BINARY, "render", script, "--size", "640x360", "--threads", "1",
          "--quiet", "--output", (out / ("f.####" + ext)).string()});

@@ -242,7 +242,7 @@ TEST(ParserErrorTest, KeysBeyondTheDuration) {
 TEST(ParserErrorTest, Settings) {
   EXPECT_EQ(Errors("durtion 12\n"),
             "walk.txt:1:1: unknown setting 'durtion', expected duration, fps, size, camera, "
-            "format, output, dog, hud or a keyframe 'TIME SPEED'");
+            "format, output, dog, hud, style or a keyframe 'TIME SPEED'");
   EXPECT_EQ(Errors("duration\n"), "walk.txt:1:9: duration needs a value, e.g. 'duration 12'");
   EXPECT_EQ(Errors("duration 12 13\n"),
             "walk.txt:1:13: unexpected '13' after the duration value, expected the end of the "
@@ -401,7 +401,7 @@ TEST(ParserErrorTest, ColumnsCountCodePoints) {
   // "é" is two bytes but one column.
   EXPECT_EQ(Errors("duration 1\ncaméra fixed\n"),
             "walk.txt:2:1: unknown setting 'caméra', expected duration, fps, size, camera, "
-            "format, output, dog, hud or a keyframe 'TIME SPEED'");
+            "format, output, dog, hud, style or a keyframe 'TIME SPEED'");
   EXPECT_EQ(Errors("duration 1\nhud é x\n"), "walk.txt:2:5: hud must be on or off, got 'é'");
   EXPECT_EQ(Errors("duration 1\nhud on é\n"),
             "walk.txt:2:8: unexpected 'é' after the hud value, expected the end of the line or a "

@@ -57,7 +57,7 @@ Animation Animation::Load(Script script) {
   // A second past the script's end covers every frame's time.
   BodyTrack track = dog.body.Simulate(timeline, timeline.speed(), script.DurationS() + 1.0);
   return Animation(std::move(script), std::move(inputs), std::move(timeline), std::move(dog.body),
-                   std::move(track));
+                   std::move(track), dog.hull);
 }
 
 }  // namespace dogwalk

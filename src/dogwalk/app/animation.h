@@ -50,21 +50,24 @@ class Animation final : public FrameSource {
   }
   GaitSample GaitAt(long long frame) const override { return timeline_.At(FrameTimeS(frame)); }
   double TravelM(long long frame) const override { return speed().DistanceAt(FrameTimeS(frame)); }
+  const HullParams& hull() const override { return hull_; }
 
  private:
   Animation(Script script, std::vector<std::string> inputs, GaitTimeline timeline, DogModel body,
-            BodyTrack track)
+            BodyTrack track, HullParams hull)
       : script_(std::move(script)),
         inputs_(std::move(inputs)),
         timeline_(std::move(timeline)),
         body_(std::move(body)),
-        track_(std::move(track)) {}
+        track_(std::move(track)),
+        hull_(hull) {}
 
   Script script_;
   std::vector<std::string> inputs_;  // script, dog definition, leg cycles
   GaitTimeline timeline_;            // holds the dog's GaitParams and the speed curve
   DogModel body_;
   BodyTrack track_;  // integrated from t = 0 over the whole script
+  HullParams hull_;
 };
 
 // Path of the default dog definition, scenes/dogs/default.dog in the data

@@ -31,6 +31,7 @@ struct Worker {
   explicit Worker(const EncodeOptions& encode) : writer(encode) {}
   Image image;
   FrameWriter writer;
+  std::optional<FramePainter> painter;  // made on the thread's first frame
 };
 
 }  // namespace
@@ -144,6 +145,8 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     });
   }
   FrameStyle style = DefaultStyle(options.height_px);
+  style.draw = options.style;
+  style.hidden_opacity = options.hidden_opacity;
   if (options.line_width_px > 0) {
     style.line_width_px = options.line_width_px;
     style.joint_radius_px = options.line_width_px * 0.9;
@@ -164,7 +167,8 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
                    options.encode.format == ImageFormat::kExr);
     const Pose pose = source.PoseAt(frame);
     const Camera camera = cameras.At(source.TravelM(frame));
-    PaintFrame(source.skeleton(), pose.world_m, camera, style, w.image);
+    if (!w.painter) w.painter.emplace(source.skeleton(), source.hull());
+    w.painter->Paint(pose.world_m, camera, style, w.image);
     const GaitSample sample = source.GaitAt(frame);
     if (options.hud) {
       DrawText(w.image, hud_size_px / 2, hud_size_px * 3 / 2, HudText(sample), hud_size_px,

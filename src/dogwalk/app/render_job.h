@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/output/frame_writer.h"
 #include "dogwalk/output/path_pattern.h"
@@ -32,6 +33,12 @@ class FrameSource {
   // Distance travelled along x at a frame, metres; the cameras track it (it is
   // smoother than any joint, which surges and bobs within a stride).
   virtual double TravelM(long long frame) const = 0;
+  // The body hull's sizes (dog/raw_dog.h); a skeleton without the dog's
+  // joint names gets no hull whatever these are.
+  virtual const HullParams& hull() const {
+    static const HullParams kDefault;
+    return kDefault;
+  }
 };
 
 // What to do with a file already at a selected frame's path. Whatever the
@@ -54,6 +61,8 @@ struct RenderJobOptions {
   int threads = 0;                // 0: all cores
   ExistingFrames existing = ExistingFrames::kRefuse;
   bool hud = false;               // time, speed and gait in the top-left corner
+  DrawStyle style = DrawStyle::kHull;  // what is drawn of the dog
+  float hidden_opacity = 0;       // hull lines behind the body: 0 hidden, else this opacity
   double line_width_px = 0;       // 0: DefaultStyle(height_px)
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, no new frame starts
   std::vector<std::string> inputs;  // files the run reads: never written (OutputRules)

@@ -37,6 +37,7 @@ RenderSettings ResolveRenderSettings(const Script& script, const RenderOverrides
   }
   r.camera = o.camera.value_or(script.camera.value);
   r.hud = o.hud || script.hud.value;
+  r.style = o.style.value_or(script.style.value);
   if (o.line_width_px) {
     const double w = *o.line_width_px;
     if (!(w > 0 && w <= kMaxLineWidthPx)) {

@@ -19,6 +19,7 @@ struct RenderOverrides {
   std::optional<ImageFormat> format;  // --format
   std::optional<CameraKind> camera;   // --camera
   bool hud = false;                   // --hud (only turns it on)
+  std::optional<DrawStyle> style;     // --style
   std::optional<double> line_width_px;  // --line-width
 };
 
@@ -29,6 +30,7 @@ struct RenderSettings {
   int height_px = 720;             // width * height <= kMaxFramePixels
   CameraKind camera = CameraKind::kFollow;
   bool hud = false;
+  DrawStyle style = DrawStyle::kHull;
   ImageFormat format = ImageFormat::kPng;
   std::string pattern;             // output path pattern, ends in the format's extension
   double line_width_px = 0;        // 0: the default for the height

@@ -22,4 +22,17 @@ std::string_view LegName(Leg leg) {
   return "?";
 }
 
+bool DrawStyleFromName(std::string_view name, DrawStyle* style) {
+  if (name == "hull") {
+    *style = DrawStyle::kHull;
+  } else if (name == "skeleton") {
+    *style = DrawStyle::kSkeleton;
+  } else if (name == "both") {
+    *style = DrawStyle::kBoth;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace dogwalk

@@ -24,6 +24,11 @@ inline bool IsLeft(Leg leg) { return leg == Leg::kLF || leg == Leg::kLH; }
 
 // How the camera frames the dog (docs/render.md, "Cameras").
 enum class CameraKind { kFollow, kFixed, kThreeQuarter };
+// What a frame draws of the dog (docs/render.md, "Styles"): the body hull
+// with hidden lines, the skeleton (the paper's view), or both.
+enum class DrawStyle { kHull, kSkeleton, kBoth };
+// "hull", "skeleton", "both"; false for any other name.
+bool DrawStyleFromName(std::string_view name, DrawStyle* style);
 // The format frames are written in.
 enum class ImageFormat { kPng, kExr };
 

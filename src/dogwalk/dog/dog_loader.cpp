@@ -1,6 +1,7 @@
 #include "dogwalk/dog/dog_loader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <vector>
@@ -45,6 +46,10 @@ const Schema& DogSchema() {
                  "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
                  "tail_carriage_deg", "tail_curl_deg", "tail_hz", "tail_damping",
                  "carriage_s"};
+    s["hull"] = {"rump_m", "croup_m", "loin_m", "ribs_m", "chest_m", "withers_m", "breast_m",
+                 "rump_behind_m", "breast_ahead_m", "neck_radius_m", "occiput_m", "skull_m",
+                 "stop_m", "nose_m", "occiput_behind_m", "stop_along", "ear_m",
+                 "fore_leg_radius_m", "hind_leg_radius_m", "tail_radius_m", "ring_segments"};
     return s;
   }();
   return schema;
@@ -210,6 +215,59 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
   b.carriage_s = file.NumberOr(s, "carriage_s", b.carriage_s, 0.01, 5, errors);
 }
 
+void ReadHull(const DogFile& file, HullParams& h, DiagnosticList& errors) {
+  const std::string s = "hull";
+  auto numbers = [&](const char* key, double* v, size_t n, double lo, double hi) {
+    if (file.Find(s, key) == nullptr) return;
+    const std::vector<double> t = file.Numbers(s, key, n, lo, hi, errors);
+    for (size_t k = 0; k < n && k < t.size(); ++k) v[k] = t[k];
+  };
+  auto section = [&](const char* key, HullSection& sec) {
+    const DogEntry* e = file.Find(s, key);
+    if (e == nullptr) return;
+    const size_t before = errors.size();
+    const std::vector<double> t = file.Numbers(s, key, 3, -1, 1, errors);
+    if (errors.size() != before || t.size() != 3) return;
+    // A zero or negative size would fold the hull inside out.
+    if (!(t[0] > 0 && t[1] > 0)) {
+      errors.Add(e->loc, fmt::format("'{}' needs a positive half width and half height, got {} {}",
+                                     key, t[0], t[1]));
+      return;
+    }
+    sec = {t[0], t[1], t[2]};
+  };
+  section("rump_m", h.rump);
+  section("croup_m", h.croup);
+  section("loin_m", h.loin);
+  section("ribs_m", h.ribs);
+  section("chest_m", h.chest);
+  section("withers_m", h.withers);
+  section("breast_m", h.breast);
+  section("occiput_m", h.occiput);
+  section("skull_m", h.skull);
+  section("stop_m", h.stop);
+  section("nose_m", h.nose);
+  h.rump_behind_m = file.NumberOr(s, "rump_behind_m", h.rump_behind_m, 0, 1, errors);
+  h.breast_ahead_m = file.NumberOr(s, "breast_ahead_m", h.breast_ahead_m, 0, 1, errors);
+  h.occiput_behind_m = file.NumberOr(s, "occiput_behind_m", h.occiput_behind_m, 0, 1, errors);
+  h.stop_along = file.NumberOr(s, "stop_along", h.stop_along, 0.05, 0.95, errors);
+  h.ear_m = file.NumberOr(s, "ear_m", h.ear_m, 0, 1, errors);
+  numbers("neck_radius_m", h.neck_radius_m.data(), 2, 0.001, 1);
+  numbers("fore_leg_radius_m", h.fore_leg_radius_m.data(), 4, 0.001, 1);
+  numbers("hind_leg_radius_m", h.hind_leg_radius_m.data(), 4, 0.001, 1);
+  numbers("tail_radius_m", h.tail_radius_m.data(), 2, 0.001, 1);
+  const DogEntry* rings = file.Find(s, "ring_segments");
+  if (rings != nullptr) {
+    const double n = file.Number(s, "ring_segments", 4, 64, errors);
+    if (n != std::floor(n) || static_cast<int>(n) % 4 != 0) {
+      errors.Add(rings->loc, fmt::format("'ring_segments' must be a multiple of 4 from 4 to 64, "
+                                         "got {}", n));
+    } else {
+      h.ring_segments = static_cast<int>(n);
+    }
+  }
+}
+
 void ReadCurves(const DogFile& file, RawLegCycles& cycles, DiagnosticList& errors) {
   const DogEntry* data = file.Find("curves", "file");
   if (data == nullptr) {
@@ -269,6 +327,7 @@ RawDog ReadRawDog(const DogFile& file, DiagnosticList& errors, unsigned which) {
   if (which & kSkeletonSection) ReadSkeleton(file, raw.skeleton, errors);
   if (which & kBodySections) ReadBody(file, raw.body, errors);
   if (which & kCurvesSection) ReadCurves(file, raw.cycles, errors);
+  if (which & kHullSection) ReadHull(file, raw.hull, errors);
   CheckKnownKeys(file, DogSchema(), errors);
   return raw;
 }

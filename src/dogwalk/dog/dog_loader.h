@@ -20,7 +20,8 @@ enum DogSections : unsigned {
   kSkeletonSection = 2,   // [skeleton]
   kBodySections = 4,      // [stand], [body]
   kCurvesSection = 8,     // [curves] and the leg-cycle file it names
-  kAllDogSections = 15,
+  kHullSection = 16,      // [hull]
+  kAllDogSections = 31,
 };
 
 // Reads the sections in `which` from a parsed dog file, then reports every

@@ -149,6 +149,46 @@ struct BodyParams {
   double carriage_s = 0.25;
 };
 
+// The body hull (`[hull]`): the shape lofted along the skeleton as rings of
+// cross-sections (render/hull.h, docs/render.md "Styles"). A trunk or head
+// section is {half width, half height, top}: top is how far the section's top
+// lies above the spine line (the hip-joint -> withers line; for the head, the
+// poll -> nose line). Leg and tail sections are round, radius in metres.
+// Defaults: a medium dog of the mocap dog's size (withers 37 cm).
+struct HullSection {
+  double half_width_m = 0, half_height_m = 0, top_m = 0;
+};
+struct HullParams {
+  // The trunk, tail to head: behind the hip joints, at them (the croup), the
+  // loin (lumbar), the ribs (mid-back), the chest (thorax, deepest), at the
+  // withers, and the breast ahead of the withers.
+  HullSection rump{0.045, 0.055, 0.0};
+  HullSection croup{0.065, 0.075, 0.015};
+  HullSection loin{0.055, 0.055, 0.0};
+  HullSection ribs{0.07, 0.085, 0.0};
+  HullSection chest{0.075, 0.1, 0.0};
+  HullSection withers{0.062, 0.1, 0.0};
+  HullSection breast{0.05, 0.07, -0.035};
+  double rump_behind_m = 0.06;   // the rump section behind the hip joints
+  double breast_ahead_m = 0.08;  // the breast section ahead of the withers
+  // Neck radius at its base (withers) and at the poll (head).
+  std::array<double, 2> neck_radius_m{{0.065, 0.045}};
+  // Head sections: the back of the skull (behind the poll), the poll, the
+  // stop (eyes) and the nose.
+  HullSection occiput{0.04, 0.045, 0.01};
+  HullSection skull{0.05, 0.055, 0.025};
+  HullSection stop{0.033, 0.035, 0.0};
+  HullSection nose{0.014, 0.018, -0.005};
+  double occiput_behind_m = 0.035;
+  double stop_along = 0.45;      // the stop's place from the poll (0) to the nose (1)
+  double ear_m = 0.07;           // ear length, from the top of the skull
+  // Leg radius at the shoulder/hip, elbow/stifle, carpus/hock and paw.
+  std::array<double, 4> fore_leg_radius_m{{0.042, 0.027, 0.016, 0.015}};
+  std::array<double, 4> hind_leg_radius_m{{0.055, 0.033, 0.016, 0.015}};
+  std::array<double, 2> tail_radius_m{{0.02, 0.006}};  // root, tip
+  int ring_segments = 16;        // points around each section (4 to 64, a multiple of 4)
+};
+
 inline constexpr int kCycleSamples = 11;  // u = 0, 0.1, ..., 1
 inline constexpr int kMovingGaits = 3;    // walk, trot, gallop
 
@@ -172,6 +212,7 @@ struct RawDog {
   RawGait gait;
   SkeletonProportions skeleton;
   BodyParams body;
+  HullParams hull;
   RawLegCycles cycles;  // from the file `[curves] file` names
   DogSourceMap source;  // of the dog file (the cycles' problems are reported while reading)
 };

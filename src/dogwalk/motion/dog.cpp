@@ -49,7 +49,7 @@ void Validate(const RawDog& raw, DiagnosticList& errors) {
 }
 
 Dog BuildDog(const RawDog& raw) {
-  return Dog{BuildGaitParams(raw), DogModel::Build(raw.skeleton, raw.cycles, raw.body)};
+  return Dog{BuildGaitParams(raw), DogModel::Build(raw.skeleton, raw.cycles, raw.body), raw.hull};
 }
 
 Dog LoadDog(const std::string& path) {

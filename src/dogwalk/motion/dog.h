@@ -17,6 +17,7 @@ namespace dogwalk {
 struct Dog {
   GaitParams gait;  // timing, gait choice, stance-travel caps
   DogModel body;    // skeleton, curves and body motion
+  HullParams hull;  // the body hull's sizes, for the renderer
 };
 
 // Every rule across keys, each problem at the key to fix, each step only

@@ -15,7 +15,7 @@ Rgba Mix(Rgba a, Rgba b, float t) {
 
 // A world segment, clipped to the part in front of a perspective camera.
 void DrawWorldLine(Image& image, const Camera& camera, Vec3 a, Vec3 b, double width_px,
-                   Rgba color) {
+                   Rgba color, const DepthTest* test = nullptr) {
   constexpr double kNearM = 0.05;
   double da = camera.DepthM(a), db = camera.DepthM(b);
   if (!camera.orthographic()) {
@@ -24,11 +24,12 @@ void DrawWorldLine(Image& image, const Camera& camera, Vec3 a, Vec3 b, double wi
     if (db < kNearM) b = b + (a - b) * ((kNearM - db) / (da - db)), db = kNearM;
   }
   DrawLine(image, camera.ToPixel(a), camera.ToPixel(b), width_px, color,
-           static_cast<float>(da), static_cast<float>(db));
+           static_cast<float>(da), static_cast<float>(db), test);
 }
 
+// Ground lines the hull stands in front of are hidden by it (test may be null).
 void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_m,
-                 double center_z_m, Image& image) {
+                 double center_z_m, const DepthTest* test, Image& image) {
   const double w = image.width();
   const double line_px = std::max(1.0, style.line_width_px * 0.5);
   if (camera.orthographic()) {
@@ -37,14 +38,14 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
     const double z = center_z_m;
     const double origin_px = camera.ToPixel({0, 0, z}).x;  // where x = 0 lands
     const double left_m = (-2 - origin_px) / ppm, right_m = (w + 2 - origin_px) / ppm;
-    DrawWorldLine(image, camera, {left_m, 0, z}, {right_m, 0, z}, line_px, style.ground);
+    DrawWorldLine(image, camera, {left_m, 0, z}, {right_m, 0, z}, line_px, style.ground, test);
     const long long first = static_cast<long long>(std::floor(left_m / style.ground_tick_m));
     const long long last = static_cast<long long>(std::ceil(right_m / style.ground_tick_m));
     const long long per_metre = std::max(1LL, std::llround(1.0 / style.ground_tick_m));
     for (long long k = first; k <= last; ++k) {
       const double x = k * style.ground_tick_m;
       const double len_m = (k % per_metre == 0 ? 0.08 : 0.035) * (image.height() / ppm) / 2.0;
-      DrawWorldLine(image, camera, {x, 0, z}, {x, -len_m, z}, line_px, style.ground);
+      DrawWorldLine(image, camera, {x, 0, z}, {x, -len_m, z}, line_px, style.ground, test);
     }
     return;
   }
@@ -61,8 +62,10 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
       Rgba c = style.ground;
       c.a = static_cast<float>(0.35 * (1 - r));
       const double a = i * step, b = j * step;
-      DrawWorldLine(image, camera, {x0 + a, 0, z0 + b}, {x0 + a, 0, z0 + b + step}, line_px, c);
-      DrawWorldLine(image, camera, {x0 + b, 0, z0 + a}, {x0 + b + step, 0, z0 + a}, line_px, c);
+      DrawWorldLine(image, camera, {x0 + a, 0, z0 + b}, {x0 + a, 0, z0 + b + step}, line_px, c,
+                    test);
+      DrawWorldLine(image, camera, {x0 + b, 0, z0 + a}, {x0 + b + step, 0, z0 + a}, line_px, c,
+                    test);
     }
   }
 }
@@ -98,8 +101,12 @@ FrameStyle DefaultStyle(int height_px) {
   return s;
 }
 
-void PaintFrame(const Skeleton& skeleton, std::span<const Vec3> world_m, const Camera& camera,
-                const FrameStyle& style, Image& image) {
+FramePainter::FramePainter(const Skeleton& skeleton, const HullParams& hull)
+    : skeleton_(&skeleton), layout_(BuildHullLayout(skeleton, hull)) {}
+
+void FramePainter::Paint(std::span<const Vec3> world_m, const Camera& camera,
+                         const FrameStyle& style, Image& image) {
+  const Skeleton& skeleton = *skeleton_;
   DOGWALK_CHECK_EQ(skeleton.joints.size(), world_m.size());
   image.Clear(style.background);
   double center_x = 0, center_z = 0;
@@ -112,13 +119,32 @@ void PaintFrame(const Skeleton& skeleton, std::span<const Vec3> world_m, const C
     center_x = (lo + hi) / 2;
     center_z /= static_cast<double>(world_m.size());
   }
-  PaintGround(camera, style, center_x, center_z, image);
+  const bool hull = style.draw != DrawStyle::kSkeleton && !layout_.empty();
+  const DepthTest* test = nullptr;
+  if (hull) {
+    hull_.Build(layout_, world_m, camera, image.width(), image.height(),
+                style.line_width_px + 2);
+    if (hull_.depth_test().depth != nullptr) test = &hull_.depth_test();
+  }
+  PaintGround(camera, style, center_x, center_z, test, image);
   PaintShadow(camera, style, world_m, image);
 
   const BodySide near = camera.NearSide(center_z);
   const BodySide far = near == BodySide::kLeft ? BodySide::kRight : BodySide::kLeft;
   const Rgba far_color = Mix(style.near_side, style.background, style.far_mix);
-  // Painter's order: far side, centre line, near side.
+  if (hull) {
+    HullLineStyle lines;
+    lines.center = style.center;
+    lines.near_side = style.near_side;
+    lines.far_side = far_color;
+    lines.near = near;
+    lines.outline_px = style.line_width_px * 0.8;
+    lines.detail_px = std::max(1.0, style.line_width_px * 0.4);
+    lines.hidden_opacity = style.hidden_opacity;
+    hull_.DrawLines(layout_, lines, image);
+  }
+  if (style.draw == DrawStyle::kHull && hull) return;
+  // The skeleton, in painter's order: far side, centre line, near side.
   for (BodySide side : {far, BodySide::kCenter, near}) {
     const Rgba color = side == BodySide::kCenter ? style.center
                        : side == near            ? style.near_side

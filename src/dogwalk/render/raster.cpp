@@ -31,7 +31,7 @@ double CapsuleCoverage(Vec2 p, Vec2 a, Vec2 b, double half_width_px) {
 }
 
 void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float depth_a_m,
-              float depth_b_m) {
+              float depth_b_m, const DepthTest* test) {
   const double r = width_px / 2;
   const double reach = r + 0.5;  // beyond this distance coverage is 0
   const int y0 = ClampInt(std::floor(std::min(a.y, b.y) - reach), 0, image.height());
@@ -57,7 +57,48 @@ void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float d
       const double coverage = r + 0.5 - d;
       if (coverage <= 0) continue;
       const float depth = depth_a_m + static_cast<float>(t) * (depth_b_m - depth_a_m);
-      image.Blend(x, y, color, static_cast<float>(std::min(coverage, 1.0)), depth);
+      float c = static_cast<float>(std::min(coverage, 1.0));
+      // Visibility is decided on the line's centre, so a line is cut cleanly
+      // across its width where it passes behind a surface.
+      if (test != nullptr) {
+        c *= test->Visibility(static_cast<int>(std::floor(a.x + t * (b.x - a.x))),
+                              static_cast<int>(std::floor(a.y + t * dy)), depth);
+      }
+      image.Blend(x, y, color, c, depth);
+    }
+  }
+}
+
+void FillDepthTriangle(Vec2 a, Vec2 b, Vec2 c, float depth_a_m, float depth_b_m,
+                       float depth_c_m, int x0, int y0, int width, int height, float* depth,
+                       float* slope) {
+  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (!(std::abs(area) > 1e-9)) return;  // edge-on (or NaN): covers no area
+  // The depth plane z = za + gx (x - ax) + gy (y - ay).
+  const double db = depth_b_m - depth_a_m, dc = depth_c_m - depth_a_m;
+  const double gx = (db * (c.y - a.y) - dc * (b.y - a.y)) / area;
+  const double gy = (dc * (b.x - a.x) - db * (c.x - a.x)) / area;
+  const float s = static_cast<float>(std::abs(gx) + std::abs(gy));
+  const int px0 = ClampInt(std::floor(std::min({a.x, b.x, c.x})), x0, x0 + width);
+  const int px1 = ClampInt(std::ceil(std::max({a.x, b.x, c.x})) + 1, x0, x0 + width);
+  const int py0 = ClampInt(std::floor(std::min({a.y, b.y, c.y})), y0, y0 + height);
+  const int py1 = ClampInt(std::ceil(std::max({a.y, b.y, c.y})) + 1, y0, y0 + height);
+  const double sign = area > 0 ? 1 : -1;
+  auto edge = [sign](Vec2 p, Vec2 q, double x, double y) {
+    return sign * ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x));
+  };
+  for (int y = py0; y < py1; ++y) {
+    const double cy = y + 0.5;
+    float* drow = depth + static_cast<size_t>(y - y0) * width - x0;
+    float* srow = slope + static_cast<size_t>(y - y0) * width - x0;
+    for (int x = px0; x < px1; ++x) {
+      const double cx = x + 0.5;
+      if (edge(a, b, cx, cy) < 0 || edge(b, c, cx, cy) < 0 || edge(c, a, cx, cy) < 0) continue;
+      const float z = static_cast<float>(depth_a_m + gx * (cx - a.x) + gy * (cy - a.y));
+      if (z < drow[x]) {
+        drow[x] = z;
+        srow[x] = s;
+      }
     }
   }
 }

@@ -20,10 +20,39 @@ struct Vec2 {
 // half_width_px around segment a-b.
 double CapsuleCoverage(Vec2 p, Vec2 a, Vec2 b, double half_width_px);
 
+// A surface's depth over a window of the image, for hidden lines: a line
+// pixel farther than the surface there (by more than the bias) is hidden, or
+// drawn at hidden_opacity. The bias grows with the surface's depth slope, so
+// lines lying on a steep part of the surface itself are not hidden by it.
+struct DepthTest {
+  int x0 = 0, y0 = 0, width = 0, height = 0;  // the window, pixels
+  const float* depth = nullptr;  // width * height, row-major; kNoDepth where no surface
+  const float* slope = nullptr;  // the surface's depth change per pixel there, metres
+  float bias_m = 0.004f;         // how far behind the surface a line still shows
+  float hidden_opacity = 0;      // 0: hidden lines are not drawn
+  // Opacity 0..1 of a line at depth depth_m whose centre passes pixel (x, y).
+  float Visibility(int x, int y, float depth_m) const {
+    x -= x0, y -= y0;
+    if (x < 0 || y < 0 || x >= width || y >= height) return 1;
+    const size_t i = static_cast<size_t>(y) * width + x;
+    // A pixel's centre is up to 0.7 px from the line's centre: allow the slope over that.
+    const float allowed = depth[i] + bias_m + slope[i];
+    return depth_m <= allowed ? 1.0f : hidden_opacity;
+  }
+};
+
 // A line of width_px with round caps; depth is interpolated from depth_a_m to
-// depth_b_m along it. Parts outside the image are clipped.
+// depth_b_m along it. Parts outside the image are clipped; with a depth test,
+// parts behind its surface are hidden (or dimmed).
 void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float depth_a_m,
-              float depth_b_m);
+              float depth_b_m, const DepthTest* test = nullptr);
+
+// Fills a triangle's depth into a DepthTest's buffers (nearest wins): every
+// pixel whose centre lies inside or on its edges gets the depth interpolated
+// linearly in the image from the corners', and the triangle's depth slope.
+void FillDepthTriangle(Vec2 a, Vec2 b, Vec2 c, float depth_a_m, float depth_b_m,
+                       float depth_c_m, int x0, int y0, int width, int height, float* depth,
+                       float* slope);
 
 // A filled disc of radius_px.
 void DrawDot(Image& image, Vec2 center, double radius_px, Rgba color, float depth_m);

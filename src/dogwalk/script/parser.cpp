@@ -83,7 +83,7 @@ const Unit* FindUnit(const std::array<Unit, N>& units, std::string_view name) {
   return nullptr;
 }
 
-enum class SettingId { kDuration, kFps, kSize, kCamera, kFormat, kOutput, kDog, kHud, kCount };
+enum class SettingId { kDuration, kFps, kSize, kCamera, kFormat, kOutput, kDog, kHud, kStyle, kCount };
 
 struct SettingInfo {
   std::string_view name;
@@ -98,6 +98,7 @@ constexpr std::array<SettingInfo, static_cast<size_t>(SettingId::kCount)> kSetti
     {"output", "out/walk/walk.####.png"},
     {"dog", "dogs/default.dog"},
     {"hud", "on"},
+    {"style", "hull"},
 }};
 
 const char* ExtensionOf(ImageFormat f) { return f == ImageFormat::kExr ? ".exr" : ".png"; }
@@ -338,7 +339,7 @@ class Parser {
     if (index == kSettings.size()) {
       Error(name.column,
             "unknown setting '{}', expected duration, fps, size, camera, format, output, dog, "
-            "hud or a keyframe 'TIME SPEED'",
+            "hud, style or a keyframe 'TIME SPEED'",
             Shown(name.text));
       return;
     }
@@ -468,6 +469,15 @@ class Parser {
           return;
         }
         script_.hud = {value.text == "on", loc, true};
+        break;
+      }
+      case SettingId::kStyle: {
+        DrawStyle style;
+        if (!DrawStyleFromName(value.text, &style)) {
+          Error(value.column, "style must be hull, skeleton or both, got '{}'", Shown(value.text));
+          return;
+        }
+        script_.style = {style, loc, true};
         break;
       }
       case SettingId::kCount:

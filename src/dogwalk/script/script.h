@@ -57,6 +57,7 @@ struct Script {
   // resolved (script folder joined with it), so it opens from the current folder.
   Setting<std::string> dog_path;
   Setting<bool> hud{false, {}};         // draw time, speed and gait on the frames
+  Setting<DrawStyle> style{DrawStyle::kHull, {}};  // hull, skeleton or both
   std::vector<SpeedKey> keys;           // sorted by time_s
 
   // A position in this script's file, for messages.
