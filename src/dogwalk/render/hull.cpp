@@ -235,16 +235,17 @@ void HullFrame::Build(const HullLayout& layout, std::span<const Vec3> world_m,
         const double q = (px_[c].x - px_[a].x) * (px_[d].y - px_[b].y) -
                          (px_[c].y - px_[a].y) * (px_[d].x - px_[b].x);
         front[s * n + k] = q > 0;
-        fill(a, b, c);
-        fill(a, c, d);
+        // The hull is closed, so the surface nearest the camera anywhere is
+        // one facing it: faces turned away need no filling.
+        if (q > 0) fill(a, b, c), fill(a, c, d);
       }
     }
     const int last = r.stations - 1;
     for (int k = 0; k < n; ++k) {
-      front[(last)*n + k] = area2(tip0, v(0, k + 1), v(0, k)) > 0;
+      front[last * n + k] = area2(tip0, v(0, k + 1), v(0, k)) > 0;
       front[(last + 1) * n + k] = area2(tip1, v(last, k), v(last, k + 1)) > 0;
-      fill(tip0, v(0, k + 1), v(0, k));
-      fill(tip1, v(last, k), v(last, k + 1));
+      if (front[last * n + k]) fill(tip0, v(0, k + 1), v(0, k));
+      if (front[(last + 1) * n + k]) fill(tip1, v(last, k), v(last, k + 1));
     }
   }
 }

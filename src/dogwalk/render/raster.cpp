@@ -84,17 +84,34 @@ void FillDepthTriangle(Vec2 a, Vec2 b, Vec2 c, float depth_a_m, float depth_b_m,
   const int py0 = ClampInt(std::floor(std::min({a.y, b.y, c.y})), y0, y0 + height);
   const int py1 = ClampInt(std::ceil(std::max({a.y, b.y, c.y})) + 1, y0, y0 + height);
   const double sign = area > 0 ? 1 : -1;
-  auto edge = [sign](Vec2 p, Vec2 q, double x, double y) {
-    return sign * ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x));
-  };
+  const Vec2 corner[3] = {a, b, c};
   for (int y = py0; y < py1; ++y) {
     const double cy = y + 0.5;
+    // Each edge p->q keeps the centres with sign * cross(q - p, centre - p) >= 0:
+    // along the row that is a half-line in x, so the row's span is their overlap.
+    double lo = px0 + 0.5, hi = px1 - 0.5;
+    for (int e = 0; e < 3 && lo <= hi; ++e) {
+      const Vec2 p = corner[e], q = corner[(e + 1) % 3];
+      // sign * ((q.x - p.x) (cy - p.y) - (q.y - p.y) (x - p.x)) >= 0
+      const double k = -sign * (q.y - p.y);                // coefficient of x
+      const double c0 = sign * (q.x - p.x) * (cy - p.y) - k * p.x;  // the rest
+      if (k > 0) {
+        lo = std::max(lo, -c0 / k);
+      } else if (k < 0) {
+        hi = std::min(hi, -c0 / k);
+      } else if (c0 < 0) {
+        hi = lo - 1;  // the row is wholly outside this edge
+      }
+    }
+    if (!(lo <= hi)) continue;
+    // Pixel x has its centre at x + 0.5.
+    const int xl = std::max(px0, static_cast<int>(std::ceil(lo - 0.5)));
+    const int xr = std::min(px1 - 1, static_cast<int>(std::floor(hi - 0.5)));
     float* drow = depth + static_cast<size_t>(y - y0) * width - x0;
     float* srow = slope + static_cast<size_t>(y - y0) * width - x0;
-    for (int x = px0; x < px1; ++x) {
-      const double cx = x + 0.5;
-      if (edge(a, b, cx, cy) < 0 || edge(b, c, cx, cy) < 0 || edge(c, a, cx, cy) < 0) continue;
-      const float z = static_cast<float>(depth_a_m + gx * (cx - a.x) + gy * (cy - a.y));
+    const double row_z = depth_a_m + gy * (cy - a.y) - gx * a.x;
+    for (int x = xl; x <= xr; ++x) {
+      const float z = static_cast<float>(row_z + gx * (x + 0.5));
       if (z < drow[x]) {
         drow[x] = z;
         srow[x] = s;
