@@ -48,12 +48,12 @@ std::vector<BadInput> Catalogue() {
       // --- script syntax and values -------------------------------------
       {"UnknownSetting", {{"s.txt", "duration 2\n0 0\nfoo 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:3:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
-       "output, dog, hud or a keyframe 'TIME SPEED'\n"},
+       "output, dog, hud, background or a keyframe 'TIME SPEED'\n"},
       {"SpeedNotANumber", {{"s.txt", "0 0\n1 fast\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:2:3: speed must be a number in m/s, got 'fast'\n"},
       {"SeveralErrorsEachReported", {{"s.txt", "0 0\nfoo 1\n1 fast\n2x 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:2:1: unknown setting 'foo', expected duration, fps, size, camera, format, "
-       "output, dog, hud or a keyframe 'TIME SPEED'\n"
+       "output, dog, hud, background or a keyframe 'TIME SPEED'\n"
        "@/s.txt:3:3: speed must be a number in m/s, got 'fast'\n"
        "@/s.txt:4:2: unknown time unit 'x' in '2x', expected s, ms or min\n"},
       {"UnknownSpeedUnit", {{"s.txt", "0 0\n1 2furlongs\n"}}, {"render", "@/s.txt"}, 2,
@@ -93,6 +93,9 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt:1:8: format must be png or exr, got 'jpg'\n"},
       {"BadHud", {{"s.txt", "hud maybe\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:5: hud must be on or off, got 'maybe'\n"},
+      {"BadBackgroundInScript", {{"s.txt", "background blue\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:12: background must be #rrggbb (an sRGB colour in hex, e.g. #336699), "
+       "transparent or default, got 'blue'\n"},
       {"UnknownSegment", {{"s.txt", "0 0 wobble\n1 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:5: unexpected 'wobble' after the keyframe, expected ease, hold, linear or "
        "the end of the line\n"},

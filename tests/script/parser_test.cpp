@@ -141,6 +141,33 @@ TEST(ParserTest, EverySetting) {
   EXPECT_EQ(ParseScript("dog d.dog\n0 1\n1 1\n", "x.txt").dog_path.value, "d.dog");
 }
 
+TEST(ParserTest, BackgroundColourTransparentOrDefault) {
+  const Script colour = Parse("background #3366Cc   # a comment\n0 1\n1 1\n");
+  EXPECT_TRUE(colour.background.set);
+  EXPECT_EQ(colour.background.loc.line, 1);
+  EXPECT_EQ(colour.background.loc.column, 12);
+  EXPECT_EQ(colour.background.value,
+            (Background{Background::Kind::kColor, {0x33, 0x66, 0xCC}}));
+  EXPECT_EQ(BackgroundName(colour.background.value), "#3366cc");
+  EXPECT_EQ(Parse("background transparent\n0 1\n1 1\n").background.value.kind,
+            Background::Kind::kTransparent);
+  const Script unset = Parse("0 1\n1 1\n");
+  EXPECT_FALSE(unset.background.set);
+  EXPECT_EQ(unset.background.value.kind, Background::Kind::kDefault);
+  Background b{Background::Kind::kColor, {1, 2, 3}};
+  EXPECT_TRUE(ParseBackground("default", &b));
+  EXPECT_EQ(b, Background{});
+  EXPECT_TRUE(ParseBackground("#000000", &b));
+  EXPECT_EQ(b, (Background{Background::Kind::kColor, {0, 0, 0}}));
+  EXPECT_TRUE(ParseBackground("#FFfFff", &b));
+  EXPECT_EQ(b, (Background{Background::Kind::kColor, {255, 255, 255}}));
+  for (const char* bad : {"", "Transparent", "#fff", "#0x1234", "#12345", "#1234567", "# 12345",
+                          "#+12345", "ffffff"}) {
+    EXPECT_FALSE(ParseBackground(bad, &b)) << bad;
+    EXPECT_EQ(b, (Background{Background::Kind::kColor, {255, 255, 255}})) << bad;  // untouched
+  }
+}
+
 TEST(ParserTest, OutputPatternMayStartWithHashes) {
   const Script s = Parse("output ####.png   # the frame number is the whole name\n0 0\n1 1\n");
   EXPECT_EQ(s.output_pattern.value, "####.png");
@@ -242,7 +269,7 @@ TEST(ParserErrorTest, KeysBeyondTheDuration) {
 TEST(ParserErrorTest, Settings) {
   EXPECT_EQ(Errors("durtion 12\n"),
             "walk.txt:1:1: unknown setting 'durtion', expected duration, fps, size, camera, "
-            "format, output, dog, hud or a keyframe 'TIME SPEED'");
+            "format, output, dog, hud, background or a keyframe 'TIME SPEED'");
   EXPECT_EQ(Errors("duration\n"), "walk.txt:1:9: duration needs a value, e.g. 'duration 12'");
   EXPECT_EQ(Errors("duration 12 13\n"),
             "walk.txt:1:13: unexpected '13' after the duration value, expected the end of the "
@@ -267,6 +294,16 @@ TEST(ParserErrorTest, Settings) {
   EXPECT_EQ(Errors("duration 1\nformat jpg\n"),
             "walk.txt:2:8: format must be png or exr, got 'jpg'");
   EXPECT_EQ(Errors("duration 1\nhud yes\n"), "walk.txt:2:5: hud must be on or off, got 'yes'");
+  for (const char* bad : {"blue", "#36c", "#33669g", "336699", "#3366990", "#-36699", "#"}) {
+    EXPECT_EQ(Errors(std::string("duration 1\nbackground ") + bad + "\n"),
+              std::string("walk.txt:2:12: background must be #rrggbb (an sRGB colour in hex, e.g. "
+                          "#336699), transparent or default, got '") + bad + "'");
+  }
+  EXPECT_EQ(Errors("duration 1\nbackground\n"),
+            "walk.txt:2:11: background needs a value, e.g. 'background transparent'");
+  EXPECT_EQ(Errors("duration 1\nbackground #336699 x\n"),
+            "walk.txt:2:20: unexpected 'x' after the background value, expected the end of the "
+            "line or a '#' comment");
   EXPECT_EQ(Errors("duration 1\ndog\n"),
             "walk.txt:2:4: dog needs a value, e.g. 'dog dogs/default.dog'");
   EXPECT_EQ(Errors("duration 1\noutput\n"),
@@ -401,7 +438,7 @@ TEST(ParserErrorTest, ColumnsCountCodePoints) {
   // "é" is two bytes but one column.
   EXPECT_EQ(Errors("duration 1\ncaméra fixed\n"),
             "walk.txt:2:1: unknown setting 'caméra', expected duration, fps, size, camera, "
-            "format, output, dog, hud or a keyframe 'TIME SPEED'");
+            "format, output, dog, hud, background or a keyframe 'TIME SPEED'");
   EXPECT_EQ(Errors("duration 1\nhud é x\n"), "walk.txt:2:5: hud must be on or off, got 'é'");
   EXPECT_EQ(Errors("duration 1\nhud on é\n"),
             "walk.txt:2:8: unexpected 'é' after the hud value, expected the end of the line or a "

@@ -83,7 +83,9 @@ const Unit* FindUnit(const std::array<Unit, N>& units, std::string_view name) {
   return nullptr;
 }
 
-enum class SettingId { kDuration, kFps, kSize, kCamera, kFormat, kOutput, kDog, kHud, kCount };
+enum class SettingId {
+  kDuration, kFps, kSize, kCamera, kFormat, kOutput, kDog, kHud, kBackground, kCount
+};
 
 struct SettingInfo {
   std::string_view name;
@@ -98,6 +100,7 @@ constexpr std::array<SettingInfo, static_cast<size_t>(SettingId::kCount)> kSetti
     {"output", "out/walk/walk.####.png"},
     {"dog", "dogs/default.dog"},
     {"hud", "on"},
+    {"background", "transparent"},
 }};
 
 const char* ExtensionOf(ImageFormat f) { return f == ImageFormat::kExr ? ".exr" : ".png"; }
@@ -338,7 +341,7 @@ class Parser {
     if (index == kSettings.size()) {
       Error(name.column,
             "unknown setting '{}', expected duration, fps, size, camera, format, output, dog, "
-            "hud or a keyframe 'TIME SPEED'",
+            "hud, background or a keyframe 'TIME SPEED'",
             Shown(name.text));
       return;
     }
@@ -351,7 +354,8 @@ class Parser {
     first_line_[index] = line_;
     const auto id = static_cast<SettingId>(index);
     Word value;
-    if (!words.Next(&value, /*raw=*/id == SettingId::kOutput)) {
+    // Raw words: a pattern may start with ####, a colour is #rrggbb.
+    if (!words.Next(&value, /*raw=*/id == SettingId::kOutput || id == SettingId::kBackground)) {
       Error(words.EndColumn(), "{} needs a value, e.g. '{} {}'", info.name, info.name,
             info.example);
       return;
@@ -470,6 +474,18 @@ class Parser {
         script_.hud = {value.text == "on", loc, true};
         break;
       }
+      case SettingId::kBackground: {
+        Background background;
+        if (!ParseBackground(value.text, &background)) {
+          Error(value.column,
+                "background must be #rrggbb (an sRGB colour in hex, e.g. #336699), transparent "
+                "or default, got '{}'",
+                Shown(value.text));
+          return;
+        }
+        script_.background = {background, loc, true};
+        break;
+      }
       case SettingId::kCount:
         break;
     }
@@ -582,6 +598,33 @@ SizeParse ParseImageSize(std::string_view text, int* width_px, int* height_px) {
   *width_px = w;
   *height_px = h;
   return SizeParse::kOk;
+}
+
+bool ParseBackground(std::string_view text, Background* out) {
+  if (text == "transparent" || text == "default") {
+    *out = {text == "default" ? Background::Kind::kDefault : Background::Kind::kTransparent, {}};
+    return true;
+  }
+  if (text.size() != 7 || text[0] != '#') return false;
+  Background b{Background::Kind::kColor, {}};
+  for (size_t i = 0; i < 3; ++i) {
+    const char* first = text.data() + 1 + 2 * i;
+    unsigned value = 0;
+    const auto [end, ec] = std::from_chars(first, first + 2, value, 16);
+    if (ec != std::errc() || end != first + 2) return false;
+    b.srgb[i] = static_cast<uint8_t>(value);
+  }
+  *out = b;
+  return true;
+}
+
+std::string BackgroundName(const Background& b) {
+  switch (b.kind) {
+    case Background::Kind::kDefault: return "default";
+    case Background::Kind::kTransparent: return "transparent";
+    case Background::Kind::kColor: break;
+  }
+  return fmt::format("#{:02x}{:02x}{:02x}", b.srgb[0], b.srgb[1], b.srgb[2]);
 }
 
 long long FrameCountOf(double duration_s, double fps) {

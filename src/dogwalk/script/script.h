@@ -2,6 +2,8 @@
 // The parser knows nothing of gaits or rendering.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +36,19 @@ struct SpeedKey {
   TextPos speed_at{};    // where its speed was written
 };
 
+// What is behind the dog (script `background`, `render --background`;
+// docs/render.md, "Background and alpha").
+struct Background {
+  enum class Kind {
+    kDefault,      // the opaque default colour (FrameStyle, render/frame_painter.h)
+    kColor,        // an opaque colour, `srgb`
+    kTransparent,  // nothing: premultiplied RGBA with A = 0 where nothing is drawn
+  };
+  Kind kind = Kind::kDefault;
+  std::array<uint8_t, 3> srgb{};  // kColor: R, G, B as written, 8-bit sRGB codes
+  bool operator==(const Background&) const = default;
+};
+
 // A setting that was written in the script, with where it was written.
 template <typename T>
 struct Setting {
@@ -57,6 +72,7 @@ struct Script {
   // resolved (script folder joined with it), so it opens from the current folder.
   Setting<std::string> dog_path;
   Setting<bool> hud{false, {}};         // draw time, speed and gait on the frames
+  Setting<Background> background;       // default: the opaque default colour
   std::vector<SpeedKey> keys;           // sorted by time_s
 
   // A position in this script's file, for messages.
@@ -102,6 +118,13 @@ enum class SizeParse { kOk, kMalformed, kOutOfRange };
 // 1 to kMaxImageSide. Sets the sides only on kOk; huge numbers are
 // kOutOfRange (never wrapped).
 SizeParse ParseImageSize(std::string_view text, int* width_px, int* height_px);
+
+// The one background syntax, for the script's `background` and
+// `--background`: `#rrggbb` (six hex digits, either case, an sRGB colour),
+// `transparent` or `default`. False (and *out untouched) for anything else.
+bool ParseBackground(std::string_view text, Background* out);
+// The background as ParseBackground reads it ("#336699", "transparent", "default").
+std::string BackgroundName(const Background& background);
 
 // Parses script text (docs/script-format.md). `path` names the file in
 // messages and is the folder `dog FILE` is relative to; nothing is read from
