@@ -34,7 +34,7 @@ namespace {
 
 struct RenderArgs {
   std::string script_path;
-  std::optional<std::string> frames, size, output, format, camera;
+  std::optional<std::string> frames, size, output, format, camera, background;
   std::optional<double> fps, line_width_px;
   int threads = 0;
   int png_compression = kDefaultPngCompression;
@@ -167,6 +167,7 @@ int RunRender(const RenderArgs& args) {
   if (args.camera) overrides.camera = CameraFromName(*args.camera);
   overrides.hud = args.hud;
   overrides.line_width_px = args.line_width_px;
+  overrides.background = args.background;
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   // Frame times come from the script's fps: the resolved one.
   if (args.fps) script.fps = {settings.fps, {}, true};
@@ -193,6 +194,7 @@ int RunRender(const RenderArgs& args) {
                                        : ExistingFrames::kRefuse;
   job.hud = settings.hud;
   job.line_width_px = settings.line_width_px;
+  job.background = settings.background;
   job.cancel = &InterruptRequested();
   job.inputs = animation.InputPaths();
 
@@ -274,6 +276,10 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       ->check(CLI::IsMember({"auto", "bar", "lines", "openjd", "none"}))
       ->excludes(quiet);
   cmd->add_flag("--hud", a->hud, "Draw time, speed and gait in the top-left corner");
+  cmd->add_option("--background", a->background,
+                  "'#rrggbb' (an sRGB colour; quote the #), transparent (premultiplied RGBA, "
+                  "A = 0 where nothing is drawn; PNG frames get straight RGBA) or default "
+                  "(script: background; default an opaque light grey)");
   cmd->add_option("--png-compression", a->png_compression,
                   "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
       ->check(CLI::Range(0, 9));
@@ -300,6 +306,7 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       "  dogwalk render scenes/demo.txt\n"
       "  dogwalk render scenes/demo.txt --frames 0-89 --size 640x360 --camera three-quarter\n"
       "  dogwalk render scenes/demo.txt --format exr --output out/exr/demo.%04d.exr --overwrite\n"
+      "  dogwalk render scenes/demo.txt --format exr --background transparent --frames 0-29\n"
       "  scripts/make-video.sh out/demo out/demo.mp4");
   cmd->callback([&run, a] { run = [a] { return RunRender(*a); }; });
 }

@@ -78,6 +78,28 @@ TEST(RenderSettingsTest, OptionsOverrideTheScript) {
   EXPECT_EQ(Resolve(kOk, f).pattern, "out/walk/walk.####.exr");
 }
 
+TEST(RenderSettingsTest, BackgroundOptionOverridesTheScript) {
+  EXPECT_EQ(Resolve(kOk).background, Background{});
+  const std::string transparent = std::string("background transparent\n") + kOk;
+  EXPECT_EQ(Resolve(transparent).background.kind, Background::Kind::kTransparent);
+  RenderOverrides o;
+  o.background = "#102030";
+  EXPECT_EQ(Resolve(transparent, o).background,
+            (Background{Background::Kind::kColor, {0x10, 0x20, 0x30}}));
+  o.background = "default";
+  EXPECT_EQ(Resolve(transparent, o).background, Background{});
+  o.background = "transparent";
+  EXPECT_EQ(Resolve(kOk, o).background.kind, Background::Kind::kTransparent);
+  o.background = "#12345";
+  EXPECT_EQ(Error(kOk, o),
+            "--background: '#12345' is not a background; expected #rrggbb (an sRGB colour in "
+            "hex, e.g. '#336699'), transparent or default");
+  o.background = std::string(100, 'x');
+  EXPECT_EQ(Error(kOk, o),
+            "--background: '" + std::string(40, 'x') + "...' is not a background; expected "
+            "#rrggbb (an sRGB colour in hex, e.g. '#336699'), transparent or default");
+}
+
 TEST(RenderSettingsTest, FpsOptionIsBounded) {
   const std::string expected = " is not a frame rate; expected a number from 0.01 to 1000";
   for (const auto& [fps, shown] :

@@ -29,6 +29,23 @@ void Put(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
 
+// --skip-existing keeps a PNG only when it has the alpha the render asks for:
+// an opaque frame where a transparent one is wanted is rendered again.
+TEST(FrameCheckAlphaTest, PngMustHaveTheAskedForAlpha) {
+  testing::TempDir dir;
+  Image image(120, 80, false);
+  const std::string rgb = (dir.path() / "rgb.png").string();
+  const std::string rgba = (dir.path() / "rgba.png").string();
+  FrameWriter writer(EncodeOptions{ImageFormat::kPng, 1});
+  writer.Write(image, FrameInfo{}, rgb);
+  image.Clear({0, 0, 0, 0});
+  writer.Write(image, FrameInfo{}, rgba);
+  EXPECT_EQ(FrameFileProblem(rgb, ImageFormat::kPng, 120, 80, false), "");
+  EXPECT_EQ(FrameFileProblem(rgba, ImageFormat::kPng, 120, 80, true), "");
+  EXPECT_EQ(FrameFileProblem(rgb, ImageFormat::kPng, 120, 80, true), "it is not an 8-bit RGBA PNG");
+  EXPECT_EQ(FrameFileProblem(rgba, ImageFormat::kPng, 120, 80, false), "it is not an 8-bit RGB PNG");
+}
+
 class FrameCheckTest : public ::testing::TestWithParam<ImageFormat> {};
 
 TEST_P(FrameCheckTest, AWholeFramePassesAndEveryCutOrChangeFails) {

@@ -148,6 +148,9 @@ std::vector<BadInput> Catalogue() {
        "--progress: fast not in {auto,bar,lines,openjd,none}" + usage},
       {"RenderExrCompressionUnknown", {{"s.txt", kOk}}, {"render", "@/s.txt", "--exr-compression", "lzw"}, 1,
        "--exr-compression: lzw not in {none,rle,zips,zip,piz,pxr24,b44,b44a,dwaa,dwab}" + usage},
+      {"BackgroundOptionMalformed", {{"s.txt", kOk}}, {"render", "@/s.txt", "--background", "#fff"}, 2,
+       "--background: '#fff' is not a background; expected #rrggbb (an sRGB colour in hex, e.g. "
+       "'#336699'), transparent or default\n"},
       {"ExportFormatUnknown", {{"s.txt", kOk}}, {"export", "@/s.txt", "--format", "obj", "-o", "@/m.obj"}, 1,
        "--format: obj not in {bvh,gltf,glb}" + usage},
       {"PatternWithoutFrameNumber", {{"s.txt", kOk}},

@@ -1,6 +1,9 @@
 // Determinism through the real binary (docs/robustness.md): the same script
 // gives byte-identical PNG and EXR frames with one thread or several, rendered
-// whole or in split frame ranges (as a farm would), and run after run.
+// whole or in split frame ranges (as a farm would), and run after run; also
+// transparent frames from the perspective camera with the HUD (its EXR
+// camera matrices change every frame).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,9 +27,15 @@ class DeterminismTest : public ::testing::TestWithParam<std::string> {
   // Renders `frames` into folder `name` with `threads`; returns the folder.
   fs::path Render(const std::string& name, const std::string& frames, int threads) {
     const fs::path folder = dir_.path() / name;
-    const RunResult r = RunDogwalk({"render", script_, "--size", "320x180", "--frames", frames,
-                                    "--threads", std::to_string(threads), "--quiet", "--output",
-                                    (folder / ("f.####." + GetParam())).string()});
+    // "exr" or "exr-transparent": the format, then what else is asked for.
+    const std::string ext = GetParam().substr(0, 3);
+    std::vector<std::string> args{"render", script_, "--size", "320x180", "--frames", frames,
+                                  "--threads", std::to_string(threads), "--quiet", "--output",
+                                  (folder / ("f.####." + ext)).string()};
+    if (GetParam().ends_with("-transparent")) {
+      args.insert(args.end(), {"--background", "transparent", "--camera", "three-quarter", "--hud"});
+    }
+    const RunResult r = RunDogwalk(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return folder;
   }
@@ -51,8 +60,13 @@ TEST_P(DeterminismTest, SameBytesForAnyThreadCountSplitAndRun) {
   EXPECT_TRUE(single.begin()->second == whole.at(single.begin()->first)) << "frame 45 alone";
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, DeterminismTest, ::testing::Values("png", "exr"),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Formats, DeterminismTest,
+                         ::testing::Values("png", "exr", "png-transparent", "exr-transparent"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace dogwalk::testing

@@ -20,6 +20,7 @@
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/frame_check.h"
+#include "dogwalk/output/srgb.h"
 #include "dogwalk/output/text.h"
 #include "dogwalk/render/frame_painter.h"
 
@@ -118,8 +119,9 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     const std::string path = pattern.Format(f);
     CheckOutputPath(path, replace);  // a folder, a device, an input: refused
     if (options.existing != ExistingFrames::kSkip) continue;
-    const std::string problem = FrameFileProblem(path, options.encode.format, options.width_px,
-                                                 options.height_px);
+    const std::string problem =
+        FrameFileProblem(path, options.encode.format, options.width_px, options.height_px,
+                         options.background.kind == Background::Kind::kTransparent);
     if (problem.empty()) {
       kept.push_back(f);
     } else if (result.incomplete++ == 0) {
@@ -147,6 +149,14 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
   if (options.line_width_px > 0) {
     style.line_width_px = options.line_width_px;
     style.joint_radius_px = options.line_width_px * 0.9;
+  }
+  if (options.background.kind == Background::Kind::kTransparent) {
+    style.background = {0, 0, 0, 0};  // Image::Blend over it composites premultiplied
+  } else if (options.background.kind == Background::Kind::kColor) {
+    const auto& c = options.background.srgb;
+    style.background = {static_cast<float>(SrgbToLinear(c[0] / 255.0)),
+                        static_cast<float>(SrgbToLinear(c[1] / 255.0)),
+                        static_cast<float>(SrgbToLinear(c[2] / 255.0)), 1};
   }
   const int hud_size_px = std::max(9, options.height_px / 22);
 

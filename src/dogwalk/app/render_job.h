@@ -55,6 +55,7 @@ struct RenderJobOptions {
   ExistingFrames existing = ExistingFrames::kRefuse;
   bool hud = false;               // time, speed and gait in the top-left corner
   double line_width_px = 0;       // 0: DefaultStyle(height_px)
+  Background background;          // transparent: premultiplied RGBA (docs/render.md)
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, no new frame starts
   std::vector<std::string> inputs;  // files the run reads: never written (OutputRules)
 };

@@ -47,6 +47,13 @@ RenderSettings ResolveRenderSettings(const Script& script, const RenderOverrides
     }
     r.line_width_px = w;
   }
+  r.background = script.background.value;
+  if (o.background && !ParseBackground(*o.background, &r.background)) {
+    throw InputError(FileLoc{"--background"},
+                     fmt::format("'{}' is not a background; expected #rrggbb (an sRGB colour in "
+                                 "hex, e.g. '#336699'), transparent or default",
+                                 ShortenedWord(*o.background)));
+  }
 
   // Pattern and format: the option, else the script, else the pattern's
   // extension, else PNG.

@@ -20,6 +20,7 @@ struct RenderOverrides {
   std::optional<CameraKind> camera;   // --camera
   bool hud = false;                   // --hud (only turns it on)
   std::optional<double> line_width_px;  // --line-width
+  std::optional<std::string> background;  // --background, as typed ("#336699", "transparent")
 };
 
 struct RenderSettings {
@@ -32,6 +33,7 @@ struct RenderSettings {
   ImageFormat format = ImageFormat::kPng;
   std::string pattern;             // output path pattern, ends in the format's extension
   double line_width_px = 0;        // 0: the default for the height
+  Background background;           // kDefault: the opaque default colour
 };
 
 // Largest frame area, pixels (8K UHD): a frame buffer is 16-20 bytes a pixel

@@ -42,7 +42,7 @@ std::string SizeProblem(long long w, long long h, int width, int height) {
   return fmt::format("it is {}x{}, expected {}x{}", w, h, width, height);
 }
 
-std::string PngProblem(const std::vector<uint8_t>& f, int width, int height) {
+std::string PngProblem(const std::vector<uint8_t>& f, int width, int height, bool alpha) {
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   if (f.size() < 8 || std::memcmp(f.data(), kSignature, 8) != 0) return "it is not a PNG file";
   size_t at = 8;
@@ -57,7 +57,10 @@ std::string PngProblem(const std::vector<uint8_t>& f, int width, int height) {
     if (first) {
       if (type != "IHDR" || length != 13) return "it is not a PNG file";
       if (std::string p = SizeProblem(Be32(data), Be32(data + 4), width, height); !p.empty()) return p;
-      if (data[8] != 8 || data[9] != 2) return "it is not an 8-bit RGB PNG";
+      // Colour type 2 is RGB, 6 RGBA: a frame of the other kind is rendered again.
+      if (data[8] != 8 || data[9] != (alpha ? 6 : 2)) {
+        return alpha ? "it is not an 8-bit RGBA PNG" : "it is not an 8-bit RGB PNG";
+      }
       first = false;
     }
     at += 12 + length;
@@ -126,14 +129,15 @@ std::string ExrProblem(const std::vector<uint8_t>& f, int width, int height) {
 
 }  // namespace
 
-std::string FrameFileProblem(const std::string& path, ImageFormat format, int width, int height) {
+std::string FrameFileProblem(const std::string& path, ImageFormat format, int width, int height,
+                             bool alpha) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return fmt::format("cannot read it: {}", std::strerror(errno));
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return fmt::format("cannot read it: {}", std::strerror(errno));
   if (bytes.empty()) return "it is empty";
   return format == ImageFormat::kExr ? ExrProblem(bytes, width, height)
-                                     : PngProblem(bytes, width, height);
+                                     : PngProblem(bytes, width, height, alpha);
 }
 
 }  // namespace dogwalk

@@ -12,10 +12,12 @@
 namespace dogwalk {
 
 // "" when `path` holds a complete `format` frame of width x height as
-// dogwalk writes them (PNG: 8-bit RGB; EXR: single-part scanlines), else
+// dogwalk writes them (PNG: 8-bit RGB, or RGBA with `alpha`; EXR:
+// single-part scanlines, always RGBA), else
 // what is wrong with it: "it is empty", "it is not a PNG file", "it is
 // 640x360, expected 1280x720", "it is truncated", "a chunk's checksum is
-// wrong", "cannot read it: <reason>".
-std::string FrameFileProblem(const std::string& path, ImageFormat format, int width, int height);
+// wrong", "it is not an 8-bit RGBA PNG", "cannot read it: <reason>".
+std::string FrameFileProblem(const std::string& path, ImageFormat format, int width, int height,
+                             bool alpha = false);
 
 }  // namespace dogwalk

@@ -81,38 +81,47 @@ Imf::Compression ToImf(ExrCompression c) {
 constexpr std::string_view kExrCompressionNames[] = {"none", "rle", "zips", "zip", "piz",
                                                      "pxr24", "b44", "b44a", "dwaa", "dwab"};
 
-// The background as one 8-bit sRGB RGB row, rebuilt when the size or the
-// background changes.
-void Srgb8BackgroundRow(const Image& image, std::vector<uint8_t>& background_row) {
-  const size_t stride = static_cast<size_t>(image.width()) * 3;
+// The background as one 8-bit sRGB row of `channels` (3: RGB; 4: straight
+// RGBA, PremultipliedToSrgb8Rgba), rebuilt when the size or the background changes.
+void Srgb8BackgroundRow(const Image& image, int channels, std::vector<uint8_t>& background_row) {
+  const size_t stride = static_cast<size_t>(image.width()) * channels;
   const Rgba bg = image.background();
-  const uint8_t code[3] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b)};
-  if (background_row.size() != stride || (stride > 0 && (background_row[0] != code[0] ||
-      background_row[1] != code[1] || background_row[2] != code[2]))) {
+  uint8_t code[4] = {LinearToSrgb8(bg.r), LinearToSrgb8(bg.g), LinearToSrgb8(bg.b), 255};
+  if (channels == 4) {
+    const float pixel[4] = {bg.r, bg.g, bg.b, bg.a};
+    PremultipliedToSrgb8Rgba(pixel, code);
+  }
+  if (background_row.size() != stride ||
+      (stride > 0 && !std::equal(code, code + channels, background_row.begin()))) {
     background_row.resize(stride);
-    for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % 3];
+    for (size_t i = 0; i < stride; ++i) background_row[i] = code[i % channels];
   }
 }
 
-// Row y as 8-bit sRGB RGB into out (width * 3 bytes): the drawn chunks
+// Row y as 8-bit sRGB into out (width * channels bytes): the drawn chunks
 // (Image::ForEachDrawnChunk) converted and the rest copied from the
 // background row - the same bytes (those pixels are the background) at a
 // fraction of the cost.
-void Srgb8Row(const Image& image, int y, uint8_t* out, const std::vector<uint8_t>& background_row) {
-  const int w = image.width();
+void Srgb8Row(const Image& image, int y, int channels, uint8_t* out,
+              const std::vector<uint8_t>& background_row) {
+  const size_t w = static_cast<size_t>(image.width()), ch = static_cast<size_t>(channels);
   if (!image.RowHasDrawing(y)) {
-    std::memcpy(out, background_row.data(), static_cast<size_t>(w) * 3);
+    std::memcpy(out, background_row.data(), w * ch);
     return;
   }
-  int done = 0;  // pixels of the row written so far
+  size_t done = 0;  // pixels of the row written so far
   image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
-    std::memcpy(out + done * 3, background_row.data() + done * 3,
-                static_cast<size_t>(c.span.begin_px - done) * 3);
-    const size_t count = static_cast<size_t>(c.span.end_px - c.span.begin_px);
-    LinearToSrgb8({c.rgba, count * 4}, {out + c.span.begin_px * 3, count * 3}, 3);
-    done = c.span.end_px;
+    const size_t begin = static_cast<size_t>(c.span.begin_px);
+    std::memcpy(out + done * ch, background_row.data() + done * ch, (begin - done) * ch);
+    const size_t count = static_cast<size_t>(c.span.end_px) - begin;
+    if (channels == 4) {
+      PremultipliedToSrgb8Rgba({c.rgba, count * 4}, {out + begin * 4, count * 4});
+    } else {
+      LinearToSrgb8({c.rgba, count * 4}, {out + begin * 3, count * 3}, 3);
+    }
+    done = static_cast<size_t>(c.span.end_px);
   });
-  std::memcpy(out + done * 3, background_row.data() + done * 3, static_cast<size_t>(w - done) * 3);
+  std::memcpy(out + done * ch, background_row.data() + done * ch, (w - done) * ch);
 }
 
 // Rows [y0, y1) as half R, G, B, A interleaved and float Z: drawn chunks
@@ -242,9 +251,12 @@ void FrameWriter::Write(const Image& image, const FrameInfo& info, const std::st
 
 void FrameWriter::EncodePng(const Image& image, AtomicFile& file) {
   const int h = image.height();
-  Srgb8BackgroundRow(image, background_row_);
-  png_->Begin(image.width(), h);
-  for (int y = 0; y < h; ++y) Srgb8Row(image, y, png_->Row(y), background_row_);
+  // PNG's alpha is straight (not premultiplied); an opaque frame stays RGB.
+  const int channels = image.background().a < 1 ? 4 : 3;
+  std::vector<uint8_t>& background_row = channels == 4 ? background_row_rgba_ : background_row_;
+  Srgb8BackgroundRow(image, channels, background_row);
+  png_->Begin(image.width(), h, channels);
+  for (int y = 0; y < h; ++y) Srgb8Row(image, y, channels, png_->Row(y), background_row);
   file.Append(png_->Finish());
 }
 

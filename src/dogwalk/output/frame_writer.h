@@ -71,7 +71,8 @@ class FrameWriter {
   std::vector<float> depth_;     // float Z, EXR: the same block
   // One row of the background, converted once per frame: rows are copied
   // from it outside Image::ForEachDrawnChunk() instead of converting every pixel.
-  std::vector<uint8_t> background_row_;
+  std::vector<uint8_t> background_row_;       // PNG RGB
+  std::vector<uint8_t> background_row_rgba_;  // PNG RGBA (a transparent background)
   std::vector<uint16_t> background_row_half_;
 };
 

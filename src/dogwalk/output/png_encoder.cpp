@@ -53,10 +53,10 @@ PngEncoder::~PngEncoder() {
   if (compressor_) libdeflate_free_compressor(compressor_);
 }
 
-void PngEncoder::Begin(int width, int height) {
-  DOGWALK_CHECK(width > 0 && height > 0);
-  width_ = width, height_ = height;
-  stride_ = 1 + static_cast<size_t>(width) * 3;
+void PngEncoder::Begin(int width, int height, int channels) {
+  DOGWALK_CHECK(width > 0 && height > 0 && (channels == 3 || channels == 4));
+  width_ = width, height_ = height, channels_ = channels;
+  stride_ = 1 + static_cast<size_t>(width) * channels;
   // resize keeps the filter bytes (0) of a same-sized image; set them all anyway.
   raw_.resize(stride_ * height);
   for (int y = 0; y < height; ++y) raw_[y * stride_] = 0;
@@ -95,7 +95,7 @@ std::span<const uint8_t> PngEncoder::Finish() {
   PutBe32(ihdr + 8, static_cast<uint32_t>(width_));
   PutBe32(ihdr + 12, static_cast<uint32_t>(height_));
   ihdr[16] = 8;   // bit depth
-  ihdr[17] = 2;   // colour type: RGB
+  ihdr[17] = channels_ == 4 ? 6 : 2;  // colour type: RGBA or RGB
   ihdr[18] = 0;   // compression: deflate
   ihdr[19] = 0;   // filter method 0
   ihdr[20] = 0;   // not interlaced

@@ -1,4 +1,4 @@
-// PNG encoding without a PNG library: 8-bit RGB, not interlaced, every row
+// PNG encoding without a PNG library: 8-bit RGB or RGBA, not interlaced, every row
 // unfiltered (filter type 0), the pixels one zlib stream in one IDAT chunk.
 // libdeflate compresses the whole image in one call, which for dogwalk's
 // frames (flat background, thin lines) is faster than zlib at level 1 and
@@ -24,9 +24,11 @@ class PngEncoder {
   PngEncoder(const PngEncoder&) = delete;
   PngEncoder& operator=(const PngEncoder&) = delete;
 
-  // Starts an image of width x height pixels: rows are then set with Row(y).
-  void Begin(int width, int height);
-  // Where row y's width * 3 bytes (R, G, B) go; valid until the next Begin().
+  // Starts an image of width x height pixels of `channels` bytes, 3 (RGB,
+  // colour type 2) or 4 (RGBA, straight alpha, colour type 6): rows are then
+  // set with Row(y).
+  void Begin(int width, int height, int channels = 3);
+  // Where row y's width * channels bytes (R, G, B[, A]) go; valid until the next Begin().
   uint8_t* Row(int y) { return raw_.data() + static_cast<size_t>(y) * stride_ + 1; }
   // The whole PNG file, signature to IEND; valid until the next Begin() or Finish().
   std::span<const uint8_t> Finish();
@@ -34,8 +36,8 @@ class PngEncoder {
  private:
   int level_;
   libdeflate_compressor* compressor_ = nullptr;  // levels 1..9
-  int width_ = 0, height_ = 0;
-  size_t stride_ = 0;            // 1 filter byte + width * 3
+  int width_ = 0, height_ = 0, channels_ = 3;
+  size_t stride_ = 0;            // 1 filter byte + width * channels
   std::vector<uint8_t> raw_;     // the filtered rows, height * stride_
   // The PNG file: signature, IHDR, the IDAT header, then the zlib stream is
   // compressed straight into it, then its CRC and IEND. Not value-initialised:

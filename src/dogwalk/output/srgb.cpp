@@ -85,4 +85,25 @@ void LinearToSrgb8(std::span<const float> rgba, std::span<uint8_t> out, int out_
   }
 }
 
+void PremultipliedToSrgb8Rgba(std::span<const float> rgba, std::span<uint8_t> out) {
+  const size_t n = rgba.size() / 4;
+  DOGWALK_CHECK_EQ(out.size(), n * 4);
+  const uint8_t* code = GetTable().code.data();
+  const float* in = rgba.data();
+  uint8_t* o = out.data();
+  for (size_t i = 0; i < n; ++i, in += 4, o += 4) {
+    const float a = in[3];
+    const uint8_t a8 = Alpha8(a);
+    if (a8 == 0) {  // invisible: no stray colour under A = 0
+      o[0] = o[1] = o[2] = o[3] = 0;
+      continue;
+    }
+    const float inv = a < 1.0f ? 1.0f / a : 1.0f;
+    o[0] = code[Index(in[0] * inv)];
+    o[1] = code[Index(in[1] * inv)];
+    o[2] = code[Index(in[2] * inv)];
+    o[3] = a8;
+  }
+}
+
 }  // namespace dogwalk

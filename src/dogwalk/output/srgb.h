@@ -19,4 +19,10 @@ uint8_t LinearToSrgb8(float linear);
 // alpha dropped: frames are opaque) or pixel_count * 4 (RGBA, alpha linear).
 void LinearToSrgb8(std::span<const float> rgba, std::span<uint8_t> out, int out_channels);
 
+// Premultiplied linear RGBA (pixel_count * 4 floats) to straight 8-bit sRGB
+// RGBA (pixel_count * 4 bytes), as PNG stores alpha: the colour divided by
+// alpha, then encoded; alpha linear, rounded. Alpha that rounds to code 0
+// (below 1/510, or NaN) gives 0, 0, 0, 0.
+void PremultipliedToSrgb8Rgba(std::span<const float> rgba, std::span<uint8_t> out);
+
 }  // namespace dogwalk

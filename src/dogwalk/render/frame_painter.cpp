@@ -117,7 +117,10 @@ void PaintFrame(const Skeleton& skeleton, std::span<const Vec3> world_m, const C
 
   const BodySide near = camera.NearSide(center_z);
   const BodySide far = near == BodySide::kLeft ? BodySide::kRight : BodySide::kLeft;
-  const Rgba far_color = Mix(style.near_side, style.background, style.far_mix);
+  // Over a transparent background the far side mixes towards the default
+  // colour, so the dog's colours are the opaque frame's wherever it is drawn.
+  const Rgba far_towards = style.background.a < 1 ? FrameStyle{}.background : style.background;
+  const Rgba far_color = Mix(style.near_side, far_towards, style.far_mix);
   // Painter's order: far side, centre line, near side.
   for (BodySide side : {far, BodySide::kCenter, near}) {
     const Rgba color = side == BodySide::kCenter ? style.center

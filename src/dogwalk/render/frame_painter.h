@@ -2,7 +2,10 @@
 // (perspective) fixed in the world so it scrolls past a following camera, a soft
 // shadow under the body, then the skeleton - far side, centre, near side - as
 // lines (bones) and dots (joints). The far side is mixed halfway to the
-// background so a side view reads at a glance.
+// background so a side view reads at a glance. Over a transparent background
+// (alpha 0) the image is premultiplied RGBA: the shadow and a perspective
+// grid are semi-transparent layers, and the far side mixes towards the
+// default background colour (docs/render.md, "Background and alpha").
 #pragma once
 
 #include <span>
@@ -16,7 +19,7 @@ namespace dogwalk {
 struct FrameStyle {
   double line_width_px = 3;       // bones
   double joint_radius_px = 2.7;   // joint dots
-  Rgba background{0.83f, 0.81f, 0.76f, 1};
+  Rgba background{0.83f, 0.81f, 0.76f, 1};  // {0, 0, 0, 0}: transparent
   Rgba ground{0.30f, 0.29f, 0.27f, 1};
   Rgba center{0.035f, 0.025f, 0.02f, 1};  // spine, head, tail
   Rgba near_side{0.20f, 0.06f, 0.015f, 1};

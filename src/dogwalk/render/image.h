@@ -1,5 +1,6 @@
-// A frame being drawn: linear-light float RGBA (straight colour, alpha 1 on an
-// opaque background) plus an optional depth channel, row 0 at the top.
+// A frame being drawn: linear-light float RGBA, premultiplied (colour times
+// alpha; on an opaque background alpha is 1 and that is the colour itself),
+// plus an optional depth channel, row 0 at the top.
 //
 // The image is sparse. Each row is cut into at most 64 chunks of 32 or more
 // pixels; a chunk gets storage (from a pool the image keeps between frames)
@@ -78,8 +79,10 @@ class Image {
   bool has_depth() const { return has_depth_; }
   // kNoDepth where nothing with depth was drawn, and everywhere without a depth channel.
   float Depth(int x, int y) const;
-  // Composites colour over the pixel with coverage 0..1 (times colour.a) and keeps
-  // the nearer depth where coverage is not zero.
+  // Composites colour (straight, as given) over the pixel with coverage 0..1
+  // (times colour.a), c = coverage * colour.a: rgb += (colour - rgb) * c and
+  // a += (1 - a) * c, which is premultiplied "over" (c * colour + (1 - c) * p)
+  // whatever the background's alpha. Keeps the nearer depth where c > 0.
   void Blend(int x, int y, Rgba color, float coverage, float depth_m);
   // Sets the pixel's colour exactly, keeping its depth (text drawn elsewhere
   // and copied in).
