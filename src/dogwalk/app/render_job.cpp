@@ -187,6 +187,7 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     info.speed_mps = sample.speed_mps;
     info.gait = GaitName(sample.gait);
     info.connecting = sample.connecting;
+    info.camera = &camera;
     w.writer.Write(w.image, info, pattern.Format(frame));
     rendered.fetch_add(1);
     if (progress) {

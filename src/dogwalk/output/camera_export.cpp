@@ -133,6 +133,43 @@ Vec2 ProjectWithPose(const CameraPose& pose, int width_px, int height_px, Vec3 p
   return {width_px / 2.0 * (1 + ndc_x), height_px / 2.0 * (1 - ndc_y)};
 }
 
+ExrCameraMatrices ExrCameraMatricesOf(const CameraPose& pose) {
+  // R's columns are the camera's right, up and back axes in world
+  // coordinates (glTF: it looks along -z); OpenEXR's camera z is forward.
+  const Mat3 r = MatrixOf(pose.rotation_xyzw);
+  const Vec3 p = pose.position_m;
+  ExrCameraMatrices m;
+  Mat4& v = m.world_to_camera;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = {r[i][0], r[i][1], -r[i][2], 0};
+  }
+  for (int j = 0; j < 3; ++j) v[3][j] = -(p.x * v[0][j] + p.y * v[1][j] + p.z * v[2][j]);
+  v[3][3] = 1;
+  // Camera space to NDC, for row vectors.
+  constexpr double n = kCameraZNearM, f = kCameraZFarM;
+  Mat4 proj{};
+  if (pose.orthographic) {
+    proj[0][0] = 1 / (2 * pose.xmag_m);
+    proj[1][1] = -1 / (2 * pose.ymag_m);
+    proj[2][2] = 1 / (f - n);
+    proj[3] = {0.5, 0.5, -n / (f - n), 1};
+  } else {
+    const double t = std::tan(pose.yfov_rad / 2);
+    proj[0][0] = 1 / (2 * pose.aspect * t);
+    proj[1][1] = -1 / (2 * t);
+    proj[2] = {0.5, 0.5, f / (f - n), 1};
+    proj[3][2] = -f * n / (f - n);
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) sum += v[i][k] * proj[k][j];
+      m.world_to_ndc[i][j] = sum;
+    }
+  }
+  return m;
+}
+
 void WriteCameraCsv(const CameraFileInfo& info, std::ostream& out) {
   out << "frame,time_s,projection,x_m,y_m,z_m,qx,qy,qz,qw,yfov_deg,view_height_m,width_px,"
          "height_px\n";

@@ -43,6 +43,22 @@ CameraPose PoseOfCamera(const Camera& camera, int width_px, int height_px);
 // glTF projection: the oracle the export tests compare with Camera::ToPixel.
 Vec2 ProjectWithPose(const CameraPose& pose, int width_px, int height_px, Vec3 p_m);
 
+// OpenEXR's standard camera attributes (ImfStandardAttributes.h;
+// docs/render.md, "Camera matrices"), for row vectors as Imath multiplies
+// them: p' = [x y z 1] * M, m[row][column], the translation in row 3.
+using Mat4 = std::array<std::array<double, 4>, 4>;
+struct ExrCameraMatrices {
+  // worldToCamera: into OpenEXR's (RenderMan's) camera space, left-handed,
+  // +x right and +y up in the image, +z the view direction, so a point's z is
+  // its depth, the EXR Z channel. Metres.
+  Mat4 world_to_camera{};
+  // worldToNDC: (x, y) / w is (0, 0) at the image's top-left corner and
+  // (1, 1) at its bottom-right one, so pixel = (x / w * width, y / w * height)
+  // in Vec2's coordinates; z / w runs 0 to 1 from kCameraZNearM to kCameraZFarM.
+  Mat4 world_to_ndc{};
+};
+ExrCameraMatrices ExrCameraMatricesOf(const CameraPose& pose);
+
 // Per-frame camera files. `pose_at(k)` gives frame k's camera.
 struct CameraFileInfo {
   long long frame_count = 0;

@@ -27,6 +27,7 @@
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/output/camera_export.h"
 #include "dogwalk/output/png_encoder.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/script/script.h"  // kMinFps, kMaxFps
@@ -160,6 +161,20 @@ void ToHalfRgbaFloatZ(const Image& image, int y0, int y1, std::vector<uint16_t>&
   }
 }
 
+// worldToCamera and worldToNDC (camera_export.h), as 32-bit floats (M44f).
+void AddCameraMatrices(const Camera& camera, int width_px, int height_px, Imf::Header& header) {
+  const ExrCameraMatrices m = ExrCameraMatricesOf(PoseOfCamera(camera, width_px, height_px));
+  const auto to_m44f = [](const Mat4& a) {
+    Imath::M44f out;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) out[i][j] = static_cast<float>(a[i][j]);
+    }
+    return out;
+  };
+  Imf::addWorldToCamera(header, to_m44f(m.world_to_camera));
+  Imf::addWorldToNDC(header, to_m44f(m.world_to_ndc));
+}
+
 }  // namespace
 
 void FpsRational(double fps, int* numerator, int* denominator) {
@@ -273,6 +288,7 @@ void FrameWriter::EncodeExr(const Image& image, const FrameInfo& info, AtomicFil
   Imf::addTimeCode(header, Imf::TimeCode(tc.hours, tc.minutes, tc.seconds, tc.frame));
   Imf::addChromaticities(header, Imf::Chromaticities());  // Rec. 709 primaries, D65 white
   Imf::addCapDate(header, kFixedDateTime);
+  if (info.camera) AddCameraMatrices(*info.camera, w, h, header);
   header.insert("dogwalk:frame", Imf::IntAttribute(static_cast<int>(info.frame)));
   header.insert("dogwalk:time_s", Imf::FloatAttribute(static_cast<float>(info.time_s)));
   header.insert("dogwalk:speed_mps", Imf::FloatAttribute(static_cast<float>(info.speed_mps)));

@@ -1,6 +1,7 @@
-// Writes rendered frames as PNG (8-bit sRGB RGB, own chunks over libdeflate:
-// output/png_encoder.h) or EXR (OpenEXR: half-float linear RGBA, 32-bit float
-// Z), atomically: encoded into a hidden temporary in the frame's folder with
+// Writes rendered frames as PNG (8-bit sRGB RGB, or straight RGBA when the
+// background is transparent; own chunks over libdeflate: output/png_encoder.h)
+// or EXR (OpenEXR: half-float linear premultiplied RGBA, 32-bit float Z, the
+// camera matrices), atomically: encoded into a hidden temporary in the frame's folder with
 // checked writes (common/atomic_file.h) and renamed, so a frame's name never
 // holds a truncated file. Neither library's type appears here, and neither
 // OpenImageIO nor any other image library is loaded (docs/performance.md).
@@ -14,6 +15,7 @@
 
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/vocabulary.h"
+#include "dogwalk/render/camera.h"
 #include "dogwalk/render/image.h"
 
 namespace dogwalk {
@@ -26,6 +28,9 @@ struct FrameInfo {
   double speed_mps = 0;
   std::string_view gait = "stand";
   bool connecting = false;
+  // The camera the frame was drawn with: EXR worldToCamera and worldToNDC.
+  // Null: neither is written.
+  const Camera* camera = nullptr;
 };
 
 inline constexpr int kDefaultPngCompression = 1;  // zlib level 0..9; 1 is the fast default
