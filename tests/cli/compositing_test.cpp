@@ -195,7 +195,7 @@ TEST_F(CompositingTest, ExrCameraMatricesPutJointsWhereTheyAreDrawn) {
           worst_near_depth_m = std::max(worst_near_depth_m, double(std::abs(e.At("Z", x, y) - z_cam)));
         }
       }
-      EXPECT_LT(worst_px, 0.5);  // in fact float rounding: ~1e-3 px
+      EXPECT_LT(worst_px, 0.5);  // in fact float rounding: about 1e-4 px
       EXPECT_EQ(near_joints, 8);  // two legs of four joints
       EXPECT_LT(worst_near_depth_m, 1e-3);
     }
