@@ -35,7 +35,7 @@ namespace {
 
 struct RenderArgs {
   std::string script_path;
-  std::optional<std::string> frames, size, output, format, camera;
+  std::optional<std::string> frames, size, output, format, camera, background;
   std::optional<double> fps, line_width_px;
   int threads = 0;
   int png_compression = kDefaultPngCompression;
@@ -175,6 +175,7 @@ int RunRender(const RenderArgs& args) {
     overrides.style = style;
   }
   overrides.line_width_px = args.line_width_px;
+  overrides.background = args.background;
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   // Frame times come from the script's fps: the resolved one.
   if (args.fps) script.fps = {settings.fps, {}, true};
@@ -203,6 +204,7 @@ int RunRender(const RenderArgs& args) {
   job.style = settings.style;
   job.hidden_opacity = args.hidden_lines == "dim" ? kDimmedHiddenOpacity : 0.0f;
   job.line_width_px = settings.line_width_px;
+  job.background = settings.background;
   job.cancel = &InterruptRequested();
   job.inputs = animation.InputPaths();
 
@@ -291,6 +293,10 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--hidden-lines", a->hidden_lines,
                   "hull lines behind the body: hide (default) or dim (drawn faintly)")
       ->check(CLI::IsMember({"hide", "dim"}));
+  cmd->add_option("--background", a->background,
+                  "'#rrggbb' (an sRGB colour; quote the #), transparent (premultiplied RGBA, "
+                  "A = 0 where nothing is drawn; PNG frames get straight RGBA) or default "
+                  "(script: background; default an opaque light grey)");
   cmd->add_option("--png-compression", a->png_compression,
                   "zlib level for PNG, 0-9 (default 1: fast; 6-9: smaller, several times slower)")
       ->check(CLI::Range(0, 9));
@@ -317,6 +323,7 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       "  dogwalk render scenes/demo.txt\n"
       "  dogwalk render scenes/demo.txt --frames 0-89 --size 640x360 --camera three-quarter\n"
       "  dogwalk render scenes/demo.txt --format exr --output out/exr/demo.%04d.exr --overwrite\n"
+      "  dogwalk render scenes/demo.txt --format exr --background transparent --frames 0-29\n"
       "  scripts/make-video.sh out/demo out/demo.mp4");
   cmd->callback([&run, a] { run = [a] { return RunRender(*a); }; });
 }

@@ -64,6 +64,7 @@ struct RenderJobOptions {
   DrawStyle style = DrawStyle::kHull;  // what is drawn of the dog
   float hidden_opacity = 0;       // hull lines behind the body: 0 hidden, else this opacity
   double line_width_px = 0;       // 0: DefaultStyle(height_px)
+  Background background;          // transparent: premultiplied RGBA (docs/render.md)
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, no new frame starts
   std::vector<std::string> inputs;  // files the run reads: never written (OutputRules)
 };

@@ -3,7 +3,10 @@
 // shadow under the body, then the dog in its style: the body hull as a
 // wireframe with hidden lines (render/hull.h), and/or the skeleton - far side,
 // centre, near side - as lines (bones) and dots (joints). The far side is mixed
-// halfway to the background so a side view reads at a glance.
+// halfway to the background so a side view reads at a glance. Over a transparent
+// background (alpha 0) the image is premultiplied RGBA: the shadow and a
+// perspective grid are semi-transparent layers, and the far side mixes towards
+// the default background colour (docs/render.md, "Background and alpha").
 #pragma once
 
 #include <span>
@@ -22,7 +25,7 @@ struct FrameStyle {
   float hidden_opacity = 0;       // hull style: lines behind the body, 0 hidden (else dimmed)
   double line_width_px = 3;       // bones; the hull's outline (its rings: half)
   double joint_radius_px = 2.7;   // joint dots
-  Rgba background{0.83f, 0.81f, 0.76f, 1};
+  Rgba background{0.83f, 0.81f, 0.76f, 1};  // {0, 0, 0, 0}: transparent
   Rgba ground{0.30f, 0.29f, 0.27f, 1};
   Rgba center{0.035f, 0.025f, 0.02f, 1};  // spine, head, tail
   Rgba near_side{0.20f, 0.06f, 0.015f, 1};
