@@ -36,6 +36,7 @@ TEST(RenderSettingsTest, DefaultsComeFromTheScript) {
   EXPECT_EQ(r.height_px, 720);
   EXPECT_EQ(r.camera, CameraKind::kFollow);
   EXPECT_FALSE(r.hud);
+  EXPECT_EQ(r.style, DrawStyle::kHull);
   EXPECT_EQ(r.format, ImageFormat::kPng);
   EXPECT_EQ(r.pattern, "out/walk/walk.####.png");
   EXPECT_EQ(r.line_width_px, 0.0);
@@ -44,7 +45,8 @@ TEST(RenderSettingsTest, DefaultsComeFromTheScript) {
 TEST(RenderSettingsTest, ScriptSettingsAreUsed) {
   const RenderSettings r = Resolve(
       "duration 2\nfps 24\nsize 640x360\ncamera fixed\nhud on\nformat exr\n"
-      "output o/a.%04d.exr\n");
+      "output o/a.%04d.exr\nstyle both\n");
+  EXPECT_EQ(r.style, DrawStyle::kBoth);
   EXPECT_EQ(r.fps, 24.0);
   EXPECT_EQ(r.frame_count, 48);
   EXPECT_EQ(r.width_px, 640);
@@ -63,7 +65,10 @@ TEST(RenderSettingsTest, OptionsOverrideTheScript) {
   o.hud = true;
   o.output = "x/f.####.exr";
   o.line_width_px = 2.5;
-  const RenderSettings r = Resolve("duration 2\nfps 24\nsize 640x360\ncamera fixed\n", o);
+  o.style = DrawStyle::kSkeleton;
+  const RenderSettings r =
+      Resolve("duration 2\nfps 24\nsize 640x360\ncamera fixed\nstyle both\n", o);
+  EXPECT_EQ(r.style, DrawStyle::kSkeleton);
   EXPECT_EQ(r.fps, 10.0);
   EXPECT_EQ(r.frame_count, 20);
   EXPECT_EQ(r.width_px, 320);

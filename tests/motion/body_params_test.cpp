@@ -11,7 +11,8 @@ namespace {
 std::vector<std::string> LoadErrors(const std::string& text) {
   const DogFile file = DogFile::Parse(text, "scenes/dogs/x.dog");
   DiagnosticList errors;
-  const RawDog raw = ReadRawDog(file, errors, kSkeletonSection | kBodySections | kCurvesSection);
+  const RawDog raw = ReadRawDog(file, errors,
+                                kSkeletonSection | kBodySections | kCurvesSection | kHullSection);
   ValidateSkeleton(raw.skeleton, raw.source, errors);  // adds nothing after errors
   std::vector<std::string> out;
   for (const Diagnostic& d : errors.items()) out.push_back(d.Format());
@@ -36,6 +37,31 @@ TEST(BodyParamsTest, ProblemsAreReportedWithTheirPositions) {
   EXPECT_EQ(LoadErrors("[stand]\nfore_deg 1 2\n[curves]\nfile leg-cycles.txt\n"),
             (std::vector<std::string>{"scenes/dogs/x.dog:2:1: 'fore_deg' takes 3 number(s), got 2",
                                       "scenes/dogs/x.dog: section '[stand]' needs 'hind_deg'"}));
+}
+
+TEST(BodyParamsTest, HullSectionsAreReadAndTheirProblemsReported) {
+  const DogFile file = DogFile::Parse(
+      "[hull]\nchest_m 0.08 0.12 0.01\nfore_leg_radius_m 0.05 0.03 0.02 0.01\nring_segments 8\n",
+      "x.dog");
+  DiagnosticList errors;
+  const RawDog raw = ReadRawDog(file, errors, kHullSection);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(raw.hull.chest.half_width_m, 0.08);
+  EXPECT_EQ(raw.hull.chest.half_height_m, 0.12);
+  EXPECT_EQ(raw.hull.chest.top_m, 0.01);
+  EXPECT_EQ(raw.hull.fore_leg_radius_m[3], 0.01);
+  EXPECT_EQ(raw.hull.ring_segments, 8);
+  EXPECT_EQ(raw.hull.loin.half_width_m, HullParams{}.loin.half_width_m);  // left out: default
+
+  EXPECT_EQ(LoadErrors("[curves]\nfile leg-cycles.txt\n[hull]\nchest_m 0 0.1 0\n"
+                       "ring_segments 10\ntail_radius_m 0.02\nwings 2\n"),
+            (std::vector<std::string>{
+                "scenes/dogs/x.dog:4:1: 'chest_m' needs a positive half width and half height, "
+                "got 0 0.1",
+                "scenes/dogs/x.dog:5:1: 'ring_segments' must be a multiple of 4 from 4 to 64, "
+                "got 10",
+                "scenes/dogs/x.dog:6:1: 'tail_radius_m' takes 2 number(s), got 1",
+                "scenes/dogs/x.dog:7:1: unknown key 'wings' in section '[hull]'"}));
 }
 
 }  // namespace

@@ -34,9 +34,9 @@ std::vector<BadInput> Catalogue() {
   };
   const std::string bad_number = Replace(dog, "swing_s 0.295", "swing_s fast");
   const std::string bad_range = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m -0.1");
-  const std::string unknown_key = dog + "wings 2\n";
+  const std::string unknown_key = Replace(dog, "\n[body]\n", "\n[body]\nwings 2\n");
   const std::string elbow_range = Replace(dog, "\nmax_elbow_deg 150", "\nmax_elbow_deg 190");
-  const std::string old_body_key = dog + "rest_weight 0.15\n";
+  const std::string old_body_key = Replace(dog, "\n[body]\n", "\n[body]\nrest_weight 0.15\n");
   const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
   std::string missing_key = dog;
   missing_key = Replace(missing_key, "top_speed_mps 9.0", "");

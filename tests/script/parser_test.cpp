@@ -294,6 +294,8 @@ TEST(ParserErrorTest, Settings) {
   EXPECT_EQ(Errors("duration 1\nformat jpg\n"),
             "walk.txt:2:8: format must be png or exr, got 'jpg'");
   EXPECT_EQ(Errors("duration 1\nhud yes\n"), "walk.txt:2:5: hud must be on or off, got 'yes'");
+  EXPECT_EQ(Errors("duration 1\nstyle wire\n"),
+            "walk.txt:2:7: style must be hull, skeleton or both, got 'wire'");
   for (const char* bad : {"blue", "#36c", "#33669g", "336699", "#3366990", "#-36699", "#"}) {
     EXPECT_EQ(Errors(std::string("duration 1\nbackground ") + bad + "\n"),
               std::string("walk.txt:2:12: background must be #rrggbb (an sRGB colour in hex, e.g. "
