@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "demo_animation.h"
 #include "dogwalk/app/animation.h"
-#include "dogwalk/common/text_file.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/script.h"
@@ -13,18 +13,9 @@
 namespace dogwalk {
 namespace {
 
-// The demo as users get it (scenes/demo.txt), not a copy of its keys.
-const Animation& Demo() {
-  static const Animation a = [] {
-    const std::string path = DOGWALK_SOURCE_DIR "/scenes/demo.txt";
-    return Animation::Load(ParseScript(ReadTextFile(path), path));
-  }();
-  return a;
-}
-
 // The demo script's 480 frames in turn (stand, walk, trot, gallop, transitions).
 void BM_PoseEvaluate(benchmark::State& state) {
-  const Animation& a = Demo();
+  const Animation& a = DemoAnimation();
   MotionFrame frame;
   long long k = 0;
   for (auto _ : state) {
@@ -37,7 +28,7 @@ BENCHMARK(BM_PoseEvaluate);
 
 // The same through PoseAt (one allocation for the returned Pose).
 void BM_PoseAt(benchmark::State& state) {
-  const Animation& a = Demo();
+  const Animation& a = DemoAnimation();
   long long k = 0;
   for (auto _ : state) {
     Pose p = a.PoseAt(k++ % a.FrameCount());

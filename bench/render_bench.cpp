@@ -1,7 +1,9 @@
 // Inner loops of a frame at 1280x720: drawing ~60 anti-aliased 3 px segments
 // and 20 dots in linear float, the HUD text (FreeType), the sRGB table, PNG
 // (libdeflate) and EXR (OpenEXR: half RGBA, float Z) encodes
-// (docs/render.md, docs/performance.md). One thread.
+// (docs/render.md, docs/performance.md); then the demo dog painted in each
+// style (hull, skeleton, both) and the PNG write of its hull frame, so the
+// drawing cost of a style can be set against the encode. One thread.
 //   build/render_bench --benchmark_min_time=0.5
 #include <unistd.h>
 
@@ -12,9 +14,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "demo_animation.h"
 #include "dogwalk/output/frame_writer.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/output/text.h"
+#include "dogwalk/render/frame_painter.h"
 #include "dogwalk/render/raster.h"
 
 namespace dogwalk {
@@ -95,6 +99,50 @@ BENCHMARK_CAPTURE(BM_Write, png_level1, ImageFormat::kPng, 1)->Unit(benchmark::k
 BENCHMARK_CAPTURE(BM_Write, png_level6, ImageFormat::kPng, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Write, png_level9, ImageFormat::kPng, 9)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Write, exr_half_rgbaz_zip, ImageFormat::kExr, 1)->Unit(benchmark::kMillisecond);
+
+// The demo's frames 150, 225 and 320 (walk, trot, gallop) in turn, follow camera.
+void BM_PaintDog(benchmark::State& state, DrawStyle draw) {
+  const Animation& demo = DemoAnimation();
+  FramePainter painter(demo.skeleton(), demo.hull());
+  FrameStyle style = DefaultStyle(kH);
+  style.draw = draw;
+  const Framing framing = FramingOf(demo.PoseAt(0));
+  const long long frames[] = {150, 225, 320};
+  std::vector<Pose> poses;
+  std::vector<Camera> cameras;
+  for (long long f : frames) {
+    poses.push_back(demo.PoseAt(f));
+    cameras.push_back(MakeCamera(CameraKind::kFollow, framing, demo.TravelM(f), 0, kW, kH));
+  }
+  Image image(kW, kH, false);
+  size_t i = 0;
+  for (auto _ : state) {
+    painter.Paint(poses[i].world_m, cameras[i], style, image);
+    benchmark::DoNotOptimize(image.drawn_chunk_count());
+    i = (i + 1) % poses.size();
+  }
+}
+BENCHMARK_CAPTURE(BM_PaintDog, hull, DrawStyle::kHull)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaintDog, skeleton, DrawStyle::kSkeleton)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaintDog, both, DrawStyle::kBoth)->Unit(benchmark::kMillisecond);
+
+// The PNG (level 1) write of the demo's trot frame in the hull style.
+void BM_WriteHullFrame(benchmark::State& state) {
+  const Animation& demo = DemoAnimation();
+  FramePainter painter(demo.skeleton(), demo.hull());
+  const Camera camera = MakeCamera(CameraKind::kFollow, FramingOf(demo.PoseAt(0)),
+                                   demo.TravelM(225), 0, kW, kH);
+  Image image(kW, kH, false);
+  painter.Paint(demo.PoseAt(225).world_m, camera, DefaultStyle(kH), image);
+  FrameWriter writer({ImageFormat::kPng, 1});
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("dogwalk_bench_hull_" + std::to_string(::getpid()) + ".png"))
+                               .string();
+  for (auto _ : state) writer.Write(image, {}, path);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_WriteHullFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dogwalk

@@ -256,6 +256,7 @@ void HullFrame::DrawLines(const HullLayout& layout, const HullLineStyle& style,
   DepthTest test = test_;
   test.hidden_opacity = style.hidden_opacity;
   const DepthTest* tested = test.depth != nullptr ? &test : nullptr;
+  const bool dimmed = style.hidden_opacity > 0 || tested == nullptr;
   auto drawable = [&](int i) { return orthographic_ || depth_[i] >= kNearM; };
   auto line = [&](int a, int b, double width, Rgba color) {
     if (!drawable(a) || !drawable(b)) return;
@@ -279,15 +280,19 @@ void HullFrame::DrawLines(const HullLayout& layout, const HullLineStyle& style,
       auto cap1 = [&](int k) { return front[(last + 1) * n + (k + n) % n]; };
       const int tip0 = r.first_vertex + r.stations * n, tip1 = tip0 + 1;
       for (int k = 0; k < n; ++k) {
-        // Rings, each edge an outline where the faces either side turn.
+        // Rings, each edge an outline where the faces either side turn. An
+        // edge between two faces turned away lies behind the tube's own front
+        // (the hull is closed): hidden, so not drawn unless hidden lines are dimmed.
         for (int s = 0; s <= last; ++s) {
           const bool before = s == 0 ? cap0(k) : quad(s - 1, k);
           const bool after = s == last ? cap1(k) : quad(s, k);
+          if (!before && !after && !dimmed) continue;
           if ((before != after) == outline) line(v(s, k), v(s, k + 1), width, color);
         }
         // Long edges: the top, the sides and the bottom, and the outline.
         for (int s = 0; s < last; ++s) {
           const bool silhouette = quad(s, k - 1) != quad(s, k);
+          if (!quad(s, k - 1) && !quad(s, k) && !dimmed) continue;
           if (outline ? silhouette : !silhouette && k % (n / 4) == 0) {
             line(v(s, k), v(s + 1, k), width, color);
           }
