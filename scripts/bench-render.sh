@@ -3,9 +3,10 @@
 # (docs/performance.md). Renders scenes/bench.txt (600 frames, 1280x720) and
 # compares, on the same frames and thread count:
 #   PNG  dogwalk render  vs  build/png_floor (libpng level 1, no filter, encode only)
-#                        vs  build/cairo_baseline --png libpng (Cairo drawing, then the same
-#                            libpng settings as dogwalk: level 1, no filter)
-#        dogwalk render --png-compression 6 (level 6, no filter)
+#        dogwalk render --style skeleton
+#                        vs  build/cairo_baseline --png libpng (Cairo drawing the same stick
+#                            figure, then the same libpng settings: level 1, no filter)
+#        dogwalk render --style skeleton --png-compression 6 (level 6, no filter)
 #                        vs  build/cairo_baseline (Cairo drawing + cairo_surface_write_to_png:
 #                            libpng's defaults, level 6 with adaptive filters)
 #   EXR  dogwalk render --format exr  vs  build/openexr_floor (OpenEXR alone writing the same
@@ -127,37 +128,45 @@ fi
 if [[ " $SECTIONS " == *" png "* ]]; then
   echo; echo "== PNG 1280x720 (ms per frame of wall time)"
   figures_section "PNG 1280x720, $THREADS threads, ms per frame of wall time" png
-  rm -rf "$OUT/png" "$OUT/png-floor" "$OUT/cairo" "$OUT/cairo-1" "$OUT/png-6" "$OUT/cairo-6"
+  rm -rf "$OUT/png" "$OUT/png-skeleton" "$OUT/png-floor" "$OUT/cairo" "$OUT/cairo-1" "$OUT/png-6" "$OUT/cairo-6"
   render_png "$THREADS"   # warm: creates the files, so later runs replace them like the floor does
   cairo_run() { "$BUILD/cairo_baseline" "$SCENE" "${SEL[@]}" --threads "$THREADS" "$@"; }
   # Render, floor and Cairo alternate, so all see the same machine (a shared VM
   # drifts by 10 % over minutes); the best of REPEAT of each is kept.
   # Equal PNG settings first: dogwalk's own (zlib level 1, no row filter).
-  l=$(load); s=""; floor_ms=""; cairo1_ms=""; draw_ms=""
+  # Cairo draws the skeleton, so it is set against `--style skeleton`; the
+  # floor against the default hull style, whose frames it encodes.
+  render_skeleton() { "$DW" render "$SCENE" "${SEL[@]}" --style skeleton --output "$OUT/png-skeleton/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
+  render_skeleton
+  l=$(load); s=""; s_sk=""; floor_ms=""; cairo1_ms=""; draw_ms=""
   for _ in $(seq "$REPEAT"); do
     s=$(min_of "$s" "$(wall_s render_png "$THREADS")")
+    s_sk=$(min_of "$s_sk" "$(wall_s render_skeleton)")
     floor_ms=$(min_of "$floor_ms" "$("$BUILD/png_floor" --input "$OUT/png" --output "$OUT/png-floor" --threads "$THREADS" --level 1 | field ms_per_frame)")
     out=$(cairo_run --output "$OUT/cairo-1" --png libpng --level 1 --filter none)
     cairo1_ms=$(min_of "$cairo1_ms" "$(echo "$out" | field ms_per_frame)")
     draw_ms=$(min_of "$draw_ms" "$(echo "$out" | field draw_ms_per_frame)")
   done
-  render_ms=$(ms_per_frame "$s" "$FRAMES"); floor_ms=$(awk -v v="$floor_ms" 'BEGIN { printf "%.3f", v }')
+  render_ms=$(ms_per_frame "$s" "$FRAMES"); skeleton_ms=$(ms_per_frame "$s_sk" "$FRAMES"); floor_ms=$(awk -v v="$floor_ms" 'BEGIN { printf "%.3f", v }')
   cairo1_ms=$(awk -v v="$cairo1_ms" 'BEGIN { printf "%.3f", v }'); draw_ms=$(awk -v v="$draw_ms" 'BEGIN { printf "%.3f", v }')
   echo "-- equal PNG settings: zlib level 1, no row filter, 8-bit RGB (dogwalk's default)"
-  line "dogwalk render (whole process)" "$render_ms ms  (load $l)"
+  line "dogwalk render (whole process)" "$render_ms ms  (hull style, the default; load $l)"
+  line "dogwalk render --style skeleton" "$skeleton_ms ms"
   line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
   line "cairo_baseline --png libpng (level 1, none)" "$cairo1_ms ms  (draw alone $draw_ms ms of thread time)"
   r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target < 1 (issue 18)  $(verdict "$r" '<=' 1)"
   figure png-floor "whole dogwalk render, start-up included / png_floor, encodes alone (render $render_ms ms, floor $floor_ms ms)" "**$r**" "< 1 ($(verdict "$r" '<=' 1))" "$l"
-  r=$(ratio "$cairo1_ms" "$render_ms"); line "cairo / render (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
-  figure cairo-equal "Cairo / dogwalk at equal PNG settings, level 1, no filter (Cairo $cairo1_ms ms, of which drawing $draw_ms ms of thread time; dogwalk $render_ms ms)" "**${r}x**" ">= 2 ($(verdict "$r" '>=' 2))" "$l"
+  r=$(ratio "$skeleton_ms" "$floor_ms"); line "render --style skeleton / floor" "$r"
+  figure png-floor-skeleton "whole dogwalk render --style skeleton / png_floor of the hull frames (skeleton $skeleton_ms ms, floor $floor_ms ms)" "**$r**" "" "$l"
+  r=$(ratio "$cairo1_ms" "$skeleton_ms"); line "cairo / render --style skeleton (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
+  figure cairo-equal "Cairo / dogwalk --style skeleton (the same stick figure) at equal PNG settings, level 1, no filter (Cairo $cairo1_ms ms, of which drawing $draw_ms ms of thread time; dogwalk $skeleton_ms ms)" "**${r}x**" ">= 2 ($(verdict "$r" '>=' 2))" "$l"
 
   # Cairo's own settings: cairo_surface_write_to_png keeps libpng's defaults,
   # level 6 with adaptive row filters. dogwalk has no row filters, so the
   # closest it comes is --png-compression 6 (level 6, no filter); the third
   # run, Cairo through plain libpng at level 6 without filters, is dogwalk's
   # setting exactly and shows what the filters cost.
-  render_png6() { "$DW" render "$SCENE" "${SEL[@]}" --png-compression 6 --output "$OUT/png-6/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
+  render_png6() { "$DW" render "$SCENE" "${SEL[@]}" --style skeleton --png-compression 6 --output "$OUT/png-6/bench.####.png" --overwrite --quiet --threads "$THREADS"; }
   render_png6
   l=$(load); s6=""; cairo_ms=""; cairo6_ms=""
   for _ in $(seq "$REPEAT"); do
@@ -168,7 +177,7 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   render6_ms=$(ms_per_frame "$s6" "$FRAMES")
   cairo_ms=$(awk -v v="$cairo_ms" 'BEGIN { printf "%.3f", v }'); cairo6_ms=$(awk -v v="$cairo6_ms" 'BEGIN { printf "%.3f", v }')
   echo "-- Cairo's own PNG settings: cairo_surface_write_to_png, zlib level 6 with adaptive row filters"
-  line "dogwalk render --png-compression 6" "$render6_ms ms  (level 6, no row filter; load $l)"
+  line "dogwalk render --style skeleton --png-compression 6" "$render6_ms ms  (level 6, no row filter; load $l)"
   line "cairo_baseline (write_to_png)" "$cairo_ms ms  (level 6, adaptive filters)"
   line "cairo_baseline --png libpng (level 6, none)" "$cairo6_ms ms  (dogwalk's level-6 settings)"
   r=$(ratio "$cairo_ms" "$render6_ms"); line "cairo write_to_png / render level 6" "$r   (filters differ: adaptive against none)"

@@ -189,8 +189,10 @@ TEST_F(RenderJobTest, HudDrawsTextAndCancelStopsEarly) {
 
 TEST(RenderThreads, AtMostOnePerFrameAndNoMoreThanMemoryHolds) {
   // A frame buffer drawn everywhere: RGBA float, plus depth for EXR.
-  EXPECT_EQ(FrameBufferBytes(1280, 720, ImageFormat::kPng), 1280u * 720 * 16 + 1280 * 3 + (1u << 20));
-  EXPECT_EQ(FrameBufferBytes(100, 10, ImageFormat::kExr), 100u * 10 * 20 + 256 * 100 * 10 + (1u << 20));
+  EXPECT_EQ(FrameBufferBytes(1280, 720, ImageFormat::kPng),
+            1280u * 720 * (16 + 8) + 1280 * 3 + (1u << 20));
+  EXPECT_EQ(FrameBufferBytes(100, 10, ImageFormat::kExr),
+            100u * 10 * (20 + 8) + 256 * 100 * 10 + (1u << 20));
   bool capped = true;
   EXPECT_EQ(RenderThreads(8, 1000, 100, 10000, &capped), 8);
   EXPECT_FALSE(capped);

@@ -47,8 +47,9 @@ uint64_t FrameBufferBytes(int width_px, int height_px, ImageFormat format) {
   const uint64_t w = static_cast<uint64_t>(width_px), h = static_cast<uint64_t>(height_px);
   const bool exr = format == ImageFormat::kExr;
   // Frame: RGBA float (+ float depth). Rows for the encoder: 8-bit RGB for
-  // PNG; blocks of 256 rows of half RGBA+Z for EXR (frame_writer.cpp).
-  return w * h * (exr ? 20 : 16) + (exr ? 256 * w * 5 * 2 : w * 3) + (1u << 20);
+  // PNG; blocks of 256 rows of half RGBA+Z for EXR (frame_writer.cpp). The
+  // hull's depth window: a depth and a slope float a pixel, at most the frame.
+  return w * h * (exr ? 20 : 16) + w * h * 8 + (exr ? 256 * w * 5 * 2 : w * 3) + (1u << 20);
 }
 
 int RenderThreads(int requested, long long frames, uint64_t frame_buffer_bytes,
