@@ -58,9 +58,9 @@ TEST(BodyParamsTest, HullSectionsAreReadAndTheirProblemsReported) {
             (std::vector<std::string>{
                 "scenes/dogs/x.dog:4:1: 'chest_m' needs a positive half width and half height, "
                 "got 0 0.1",
+                "scenes/dogs/x.dog:6:1: 'tail_radius_m' takes 2 number(s), got 1",
                 "scenes/dogs/x.dog:5:1: 'ring_segments' must be a multiple of 4 from 4 to 64, "
                 "got 10",
-                "scenes/dogs/x.dog:6:1: 'tail_radius_m' takes 2 number(s), got 1",
                 "scenes/dogs/x.dog:7:1: unknown key 'wings' in section '[hull]'"}));
 }
 

@@ -44,7 +44,7 @@ TEST(ForwardKinematicsTest, DogRestPoseHasTheDefinedHeightsAndLengths) {
   const SkeletonProportions p;
   DogJoints j;
   const Skeleton sk = BuildDogSkeleton(p, &j);
-  ASSERT_EQ(sk.joints.size(), 31u);
+  ASSERT_EQ(sk.joints.size(), 37u);
   for (size_t i = 0; i < sk.joints.size(); ++i) EXPECT_LT(sk.joints[i].parent, static_cast<int>(i));
   std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
   std::vector<Vec3> world(sk.joints.size());
@@ -78,7 +78,32 @@ TEST(DogSkeletonTest, TraceOrderListsLegsThenNamedTrunkJointsThenTheRest) {
   EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 20), first);
   EXPECT_EQ(std::vector<std::string>(names.begin() + 20, names.end()),
             (std::vector<std::string>{"tail_base", "tail_1", "tail_2", "tail_3", "tail_4", "lumbar",
-                                      "spine", "thorax", "neck", "neck_mid", "muzzle"}));
+                                      "spine", "thorax", "neck", "neck_mid", "muzzle", "ilium",
+                                      "ischium", "sternum", "jaw", "ear_l", "ear_r"}));
+}
+
+TEST(DogSkeletonTest, LandmarksSitWhereTheProportionsPutThem) {
+  SkeletonProportions p;
+  p.pelvis_length_m = 0.2;
+  p.pelvis_deg = 30;
+  p.sternum_depth_m = 0.15;
+  p.jaw_m = {0.12, 0.05};
+  DogJoints j;
+  const Skeleton sk = BuildDogSkeleton(p, &j);
+  std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
+  std::vector<Vec3> world(sk.joints.size());
+  ForwardKinematics(sk, {0, 0.4, 0}, local, world, angle);  // trunk level, head straight ahead
+  const Vec3 crest = world[j.ilium] - world[j.pelvis], seat = world[j.ischium] - world[j.pelvis];
+  EXPECT_NEAR(Length(world[j.ilium] - world[j.ischium]), 0.2, 1e-12);
+  EXPECT_NEAR(std::atan2(crest.y, crest.x), 30 * std::numbers::pi / 180, 1e-12);
+  EXPECT_LT(seat.x, 0);
+  EXPECT_LT(seat.y, 0);
+  EXPECT_NEAR(world[j.thorax].y - world[j.sternum].y, 0.15, 1e-12);
+  EXPECT_NEAR(world[j.jaw].x - world[j.head].x, 0.12, 1e-12);
+  EXPECT_NEAR(world[j.head].y - world[j.jaw].y, 0.05, 1e-12);
+  EXPECT_NEAR(Length(world[j.ear_l] - world[j.head]), Length(world[j.ear_r] - world[j.head]), 1e-12);
+  EXPECT_GT(world[j.ear_l].z, 0);  // each ear on its own side
+  EXPECT_LT(world[j.ear_r].z, 0);
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ const Schema& DogSchema() {
                      "metatarsus_m", "scapula_m", "pelvis_to_spine_m", "spine_to_withers_m",
                      "neck_m", "muzzle_m", "withers_height_m", "shoulder_height_m",
                      "hip_height_m", "shoulder_half_width_m", "hip_half_width_m",
-                     "tail_base_back_m", "tail_base_up_m", "tail_segment_m"};
+                     "tail_base_back_m", "tail_base_up_m", "tail_segment_m",
+                     "pelvis_length_m", "pelvis_deg", "sternum_depth_m", "jaw_m", "ear_m"};
     s["curves"] = {"file"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
@@ -48,7 +49,7 @@ const Schema& DogSchema() {
                  "carriage_s"};
     s["hull"] = {"rump_m", "croup_m", "loin_m", "ribs_m", "chest_m", "withers_m", "breast_m",
                  "rump_behind_m", "breast_ahead_m", "neck_radius_m", "occiput_m", "skull_m",
-                 "stop_m", "nose_m", "occiput_behind_m", "stop_along", "ear_m",
+                 "stop_m", "nose_m", "occiput_behind_m", "stop_along",
                  "fore_leg_radius_m", "hind_leg_radius_m", "tail_radius_m", "ring_segments"};
     return s;
   }();
@@ -171,6 +172,14 @@ void ReadSkeleton(const DogFile& file, SkeletonProportions& p, DiagnosticList& e
   p.tail_base_back_m = file.NumberOr(s, "tail_base_back_m", p.tail_base_back_m, -1, 1, errors);
   p.tail_base_up_m = file.NumberOr(s, "tail_base_up_m", p.tail_base_up_m, -1, 1, errors);
   len("tail_segment_m", p.tail_segment_m);
+  len("pelvis_length_m", p.pelvis_length_m);
+  p.pelvis_deg = file.NumberOr(s, "pelvis_deg", p.pelvis_deg, -60, 80, errors);
+  len("sternum_depth_m", p.sternum_depth_m);
+  if (file.Find(s, "jaw_m") != nullptr) {
+    const std::vector<double> jaw = file.Numbers(s, "jaw_m", 2, 0, 1, errors);
+    for (size_t k = 0; k < 2 && k < jaw.size(); ++k) p.jaw_m[k] = jaw[k];
+  }
+  p.ear_m = file.NumberOr(s, "ear_m", p.ear_m, 0, 1, errors);
 }
 
 void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
@@ -251,7 +260,6 @@ void ReadHull(const DogFile& file, HullParams& h, DiagnosticList& errors) {
   h.breast_ahead_m = file.NumberOr(s, "breast_ahead_m", h.breast_ahead_m, 0, 1, errors);
   h.occiput_behind_m = file.NumberOr(s, "occiput_behind_m", h.occiput_behind_m, 0, 1, errors);
   h.stop_along = file.NumberOr(s, "stop_along", h.stop_along, 0.05, 0.95, errors);
-  h.ear_m = file.NumberOr(s, "ear_m", h.ear_m, 0, 1, errors);
   numbers("neck_radius_m", h.neck_radius_m.data(), 2, 0.001, 1);
   numbers("fore_leg_radius_m", h.fore_leg_radius_m.data(), 4, 0.001, 1);
   numbers("hind_leg_radius_m", h.hind_leg_radius_m.data(), 4, 0.001, 1);

@@ -99,6 +99,15 @@ struct SkeletonProportions {
   double tail_base_back_m = 0.05;     // tail root behind the hip joints
   double tail_base_up_m = 0.03;       // and above them
   double tail_segment_m = 0.055;      // each of the kTailSegments tail segments
+  // Anatomical landmarks (rigid on their bones): the pelvis bone from the
+  // crest of the ilium to the ischial tuberosity, through the hip joints, its
+  // slope (crest up) below the trunk line; the sternum below the thorax; the
+  // lower jaw's tip behind the nose and below it; the ears' tips above the poll.
+  double pelvis_length_m = 0.12;
+  double pelvis_deg = 25;
+  double sternum_depth_m = 0.17;
+  std::array<double, 2> jaw_m{{0.14, 0.045}};  // along the poll -> nose line, below it
+  double ear_m = 0.07;
 };
 
 inline constexpr int kLegSegments = 3;
@@ -181,7 +190,6 @@ struct HullParams {
   HullSection nose{0.014, 0.018, -0.005};
   double occiput_behind_m = 0.035;
   double stop_along = 0.45;      // the stop's place from the poll (0) to the nose (1)
-  double ear_m = 0.07;           // ear length, from the top of the skull
   // Leg radius at the shoulder/hip, elbow/stifle, carpus/hock and paw.
   std::array<double, 4> fore_leg_radius_m{{0.042, 0.027, 0.016, 0.015}};
   std::array<double, 4> hind_leg_radius_m{{0.055, 0.033, 0.016, 0.015}};

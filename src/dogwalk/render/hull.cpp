@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -64,7 +65,8 @@ HullLayout BuildHullLayout(const Skeleton& skeleton, const HullParams& p) {
     layout.muzzle = head.chain[1];
     layout.tubes.push_back(std::move(head));
     layout.skull = p.skull;
-    layout.ear_m = p.ear_m;
+    layout.ear_l = skeleton.Find("ear_l");
+    layout.ear_r = skeleton.Find("ear_r");
   }
   for (const char* leg : {"LF", "RF", "LH", "RH"}) {
     HullTube t;
@@ -156,21 +158,21 @@ void HullFrame::Build(const HullLayout& layout, std::span<const Vec3> world_m,
     first_face_.push_back(faces);
     faces += (range.stations + 1) * n;  // bands, then a cap at each end
   }
-  if (layout.head >= 0 && layout.ear_m > 0) {
+  if (layout.head >= 0) {
     const Vec3 poll = world_m[layout.head];
     const Vec3 t = Normalized(world_m[layout.muzzle] - poll, {1, 0, 0});
     Vec3 side, up;
     frame_at(t, &side, &up);
     const HullSection& sk = layout.skull;
-    for (double s : {1.0, -1.0}) {
-      // A pricked ear: a triangle as broad at its base as half its length,
-      // leaning back, set on the top of the skull at the poll.
+    for (const auto [joint, s] : {std::pair{layout.ear_l, 1.0}, std::pair{layout.ear_r, -1.0}}) {
+      if (joint < 0) continue;
+      // A pricked ear: a triangle from a base on the top of the skull, as
+      // broad as half the ear is long, to the skeleton's ear tip.
+      const Vec3 tip = world_m[joint];
+      const double ear_m = Length(tip - poll);
+      if (!(ear_m > 1e-6)) continue;  // ear_m 0: no ears
       const Vec3 base = poll + up * sk.top_m + side * (s * 0.6 * sk.half_width_m);
-      const Vec3 front = base + t * (0.15 * layout.ear_m);
-      const Vec3 back = base - t * (0.4 * layout.ear_m);
-      const Vec3 tip = base + up * (0.85 * layout.ear_m) - t * (0.55 * layout.ear_m) +
-                       side * (s * 0.25 * layout.ear_m);
-      ear_.insert(ear_.end(), {front, tip, back});
+      ear_.insert(ear_.end(), {base + t * (0.15 * ear_m), tip, base - t * (0.35 * ear_m)});
     }
   }
 

@@ -43,9 +43,9 @@ struct HullLayout {
   std::vector<HullTube> tubes;
   int ring_segments = 16;
   int left_hip = -1, right_hip = -1;  // the lateral axis; +z without them
-  int head = -1, muzzle = -1;         // ears sit on the skull there (-1: no ears)
+  int head = -1, muzzle = -1;         // the ears sit on the skull there
+  int ear_l = -1, ear_r = -1;         // the ears' tips (-1: no ears)
   HullSection skull;
-  double ear_m = 0;
   bool empty() const { return tubes.empty(); }
 };
 

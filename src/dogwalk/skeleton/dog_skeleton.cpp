@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
@@ -76,9 +77,21 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
     j.tail[k] = add(k == kTailSegments ? std::string("tail_tip") : fmt::format("tail_{}", k),
                     j.tail[k - 1], BodySide::kCenter, {-p.tail_segment_m, 0, 0});
   }
+  // The pelvis bone through the hip joints: the ilium's crest ahead and up,
+  // the ischium behind and down, pelvis_deg below the trunk line.
+  const double pel = p.pelvis_deg * std::numbers::pi / 180;
+  const Vec3 pelvis_dir{std::cos(pel), std::sin(pel), 0};
+  j.ilium = add("ilium", j.pelvis, BodySide::kCenter, pelvis_dir * (0.55 * p.pelvis_length_m));
+  j.ischium = add("ischium", j.pelvis, BodySide::kCenter, pelvis_dir * (-0.45 * p.pelvis_length_m));
   j.lumbar = add("lumbar", j.pelvis, BodySide::kCenter, {0.5 * p.pelvis_to_spine_m, 0, 0});
   j.spine = add("spine", j.lumbar, BodySide::kCenter, {0.5 * p.pelvis_to_spine_m, 0, 0});
   j.thorax = add("thorax", j.spine, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
+  // The sternum hangs from the mid-back, under the thorax joint. (Not from
+  // `thorax` itself: Blender's BVH importer takes a bone with several children
+  // for zero-length when its offset equals their mean offset, as thorax's
+  // would with `withers`, both half of spine_to_withers_m.)
+  j.sternum = add("sternum", j.spine, BodySide::kCenter,
+                  {0.5 * p.spine_to_withers_m, -p.sternum_depth_m, 0});
   j.withers = add("withers", j.thorax, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
   // The shoulder joint lies below and in front of the withers, a scapula away.
   const double drop = p.withers_height_m - p.shoulder_height_m;
@@ -89,6 +102,11 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
   j.neck_mid = add("neck_mid", j.neck, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
   j.head = add("head", j.neck_mid, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
   j.muzzle = add("muzzle", j.head, BodySide::kCenter, {p.muzzle_m, 0, 0});
+  j.jaw = add("jaw", j.head, BodySide::kCenter, {p.jaw_m[0], -p.jaw_m[1], 0});
+  // Pricked ears leaning back from the top of the skull, a little outward.
+  const Vec3 ear{-0.55 * p.ear_m, 0.85 * p.ear_m, 0.5 * p.ear_m};
+  j.ear_l = add("ear_l", j.head, BodySide::kLeft, ear);
+  j.ear_r = add("ear_r", j.head, BodySide::kRight, {ear.x, ear.y, -ear.z});
   if (out) *out = j;
   return sk;
 }
@@ -107,8 +125,17 @@ std::vector<int> TraceJointOrder(const Skeleton& skeleton) {
     for (int k = 0; k < 4; ++k) take(fmt::format("{}_j{}", LegName(leg), k));
   }
   for (const char* n : {"pelvis", "withers", "head", "tail_tip"}) take(n);
+  const char* const landmarks[] = {"ilium", "ischium", "sternum", "jaw", "ear_l", "ear_r"};
+  for (const char* n : landmarks) {
+    const int i = skeleton.Find(n);
+    if (i >= 0) used[i] = true;  // taken below, last
+  }
   for (size_t i = 0; i < skeleton.joints.size(); ++i) {
-    if (!used[i]) order.push_back(static_cast<int>(i));
+    if (!used[i]) order.push_back(static_cast<int>(i)), used[i] = true;
+  }
+  for (const char* n : landmarks) {
+    const int i = skeleton.Find(n);
+    if (i >= 0) order.push_back(i);
   }
   return order;
 }

@@ -25,6 +25,9 @@ void ValidateSkeleton(const SkeletonProportions& p, const DogSourceMap& source,
 struct DogJoints {
   int pelvis = -1, lumbar = -1, spine = -1, thorax = -1, withers = -1;
   int neck = -1, neck_mid = -1, head = -1, muzzle = -1;
+  // Landmarks, rigid on their parents: ilium crest and ischium (pelvis),
+  // sternum (spine: under the thorax joint), lower jaw tip (head), ear tips (head).
+  int ilium = -1, ischium = -1, sternum = -1, jaw = -1, ear_l = -1, ear_r = -1;
   // The spine's bending joints between pelvis and withers, tail to head.
   std::array<int, 3> spine_bend() const { return {lumbar, spine, thorax}; }
   // tail_base, tail_1 .. tail_4, tail_tip: kTailSegments segments.
@@ -42,7 +45,8 @@ struct DogJoints {
 Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* joints = nullptr);
 
 // Trace/BVH reporting order: LF_j0..j3, RF, LH, RH, then pelvis, withers, head,
-// tail_tip, then every other joint in skeleton order.
+// tail_tip, then every other joint in skeleton order, the landmarks (ilium,
+// ischium, sternum, jaw, ear_l, ear_r) last so earlier columns keep their places.
 std::vector<int> TraceJointOrder(const Skeleton& skeleton);
 
 }  // namespace dogwalk
