@@ -12,9 +12,7 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfIntAttribute.h>
-#include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfFloatAttribute.h>
@@ -27,6 +25,7 @@
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/output/exr_chunk_writer.h"
 #include "dogwalk/output/png_encoder.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/script/script.h"  // kMinFps, kMaxFps
@@ -37,30 +36,11 @@ namespace {
 
 // PNG rows are converted into the encoder's image of filtered rows (a row
 // with nothing drawn is a copy of the background row converted once per
-// frame), compressed in one libdeflate call. EXR rows go in blocks of 256
-// (a multiple of every method's line block, 16 zip or 32 piz blocks), so
-// OpenEXR's thread pool has blocks to compress in parallel per call: with 32
-// rows an EXR frame took 1.6x as long as writing it whole. The encoded file
-// goes to disk as it is made (AtomicFile buffers 256 KB): docs/performance.md.
-constexpr int kExrRowsPerBlock = 256;
-
-// OpenEXR writing into an AtomicFile: every write is checked by the file and
-// a failure reported by AtomicFile::Commit() (OpenEXR seeks back to fill in
-// its offset table last).
-class AtomicFileStream final : public Imf::OStream {
- public:
-  explicit AtomicFileStream(AtomicFile& file) : Imf::OStream(file.path().c_str()), file_(file) {}
-  void write(const char c[], int n) override {
-    file_.WriteAt(c, static_cast<size_t>(n), pos_);
-    pos_ += static_cast<uint64_t>(n);
-  }
-  uint64_t tellp() override { return pos_; }
-  void seekp(uint64_t pos) override { pos_ = pos; }
-
- private:
-  AtomicFile& file_;
-  uint64_t pos_ = 0;
-};
+// frame), compressed in one libdeflate call. EXR rows are converted only for
+// the line blocks that hold drawing, 256 rows at most at a time, and
+// compressed by OpenEXR (output/exr_chunk_writer.h); blocks of background
+// come from a cache. The encoded file goes to disk as it is made (AtomicFile
+// buffers 256 KB): docs/performance.md.
 
 Imf::Compression ToImf(ExrCompression c) {
   switch (c) {
@@ -215,6 +195,7 @@ FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
   if (options_.format == ImageFormat::kPng) {
     png_ = std::make_unique<PngEncoder>(options_.png_compression);
   } else {
+    exr_ = std::make_unique<ExrChunkWriter>();
     // OpenEXR compresses line blocks on a pool of one thread per core (what
     // OpenImageIO set up when it wrote the frames: docs/performance.md). The
     // blocks are written in order whatever the pool does: same bytes.
@@ -269,25 +250,19 @@ void FrameWriter::EncodeExr(const Image& image, const FrameInfo& info, AtomicFil
   // OpenEXR reports failures as exceptions (Iex); a failed write never
   // throws here (the file keeps it for Commit()).
   try {
-    AtomicFileStream stream(file);
-    Imf::OutputFile out(stream, header, Imf::globalThreadCount());
-    for (int y0 = 0; y0 < h; y0 += kExrRowsPerBlock) {
-      const int y1 = std::min(h, y0 + kExrRowsPerBlock);
+    exr_->Write(header, image, [&](int y0, int y1, Imf::FrameBuffer& fb) {
       ToHalfRgbaFloatZ(image, y0, y1, half_, depth_, background_row_half_);
       // Slices address pixel (x, y) of the frame; only rows y0..y1 are read.
       const size_t half_row = static_cast<size_t>(w) * 4 * sizeof(uint16_t);
       const size_t float_row = static_cast<size_t>(w) * sizeof(float);
       char* rgba = reinterpret_cast<char*>(half_.data()) - static_cast<ptrdiff_t>(y0 * half_row);
       char* z = reinterpret_cast<char*>(depth_.data()) - static_cast<ptrdiff_t>(y0 * float_row);
-      Imf::FrameBuffer fb;
       const char* names[4] = {"R", "G", "B", "A"};
       for (int c = 0; c < 4; ++c) {
         fb.insert(names[c], Imf::Slice(Imf::HALF, rgba + c * sizeof(uint16_t), 4 * sizeof(uint16_t), half_row));
       }
       fb.insert("Z", Imf::Slice(Imf::FLOAT, z, sizeof(float), float_row));
-      out.setFrameBuffer(fb);
-      out.writePixels(y1 - y0);
-    }
+    }, file);
   } catch (const std::exception& e) {
     throw OutputError(fmt::format("cannot write {}: {}", file.path(), e.what()));
   }

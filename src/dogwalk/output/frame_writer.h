@@ -52,6 +52,7 @@ inline constexpr const char* kFixedDateTime = "2000:01:01 00:00:00";
 
 // One per thread: keeps its conversion buffers between frames.
 class PngEncoder;
+class ExrChunkWriter;
 
 class FrameWriter {
  public:
@@ -67,6 +68,7 @@ class FrameWriter {
   void EncodeExr(const Image& image, const FrameInfo& info, AtomicFile& file);
   EncodeOptions options_;
   std::unique_ptr<PngEncoder> png_;
+  std::unique_ptr<ExrChunkWriter> exr_;  // and its cache of background blocks
   std::vector<uint16_t> half_;   // half R, G, B, A, EXR: one block of rows
   std::vector<float> depth_;     // float Z, EXR: the same block
   // One row of the background, converted once per frame: rows are copied
