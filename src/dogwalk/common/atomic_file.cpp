@@ -294,6 +294,18 @@ void AtomicFile::WriteAt(const void* data, size_t size, uint64_t offset) {
     if (size == 0) return;
   }
   const size_t at = static_cast<size_t>(offset - flushed_);
+  if (at == buffer_.size() && at + size >= kBufferBytes) {
+    // An append that fills the buffer: what is buffered, then the data
+    // itself, without copying it (an uncompressed EXR's rows are megabytes).
+    if (!Flush()) return;
+    if (!WriteAll(fd_, temp_path_.empty(), p, size, flushed_)) {
+      error_ = errno;
+      return;
+    }
+    flushed_ += size;
+    size_ = flushed_;
+    return;
+  }
   if (at + size > buffer_.size()) {
     try {
       buffer_.resize(at + size);  // zeros in a gap (encoders leave none, or small ones)

@@ -18,23 +18,26 @@ namespace {
 // (with 32 rows a call an EXR frame took 1.6x as long: docs/performance.md).
 constexpr int kMaxRowsPerCall = 256;
 
-// An Imf::OStream into a growing buffer: OpenEXR seeks back to fill in its
-// offset table last, so writes may land before the end.
+// An Imf::OStream into a buffer that only grows (so it is not zero-filled
+// again for every file); OpenEXR seeks back to fill in its offset table
+// last, so writes may land before the end. size() is what was written.
 class MemoryStream final : public Imf::OStream {
  public:
   explicit MemoryStream(std::vector<char>& bytes) : Imf::OStream("memory"), bytes_(bytes) {}
   void write(const char c[], int n) override {
     const size_t end = pos_ + static_cast<size_t>(n);
-    if (end > bytes_.size()) bytes_.resize(end);
+    if (end > bytes_.size()) bytes_.resize(std::max(end, bytes_.size() * 2));
     std::memcpy(bytes_.data() + pos_, c, static_cast<size_t>(n));
     pos_ = end;
+    size_ = std::max(size_, end);
   }
   uint64_t tellp() override { return pos_; }
   void seekp(uint64_t pos) override { pos_ = pos; }
+  size_t size() const { return size_; }
 
  private:
   std::vector<char>& bytes_;
-  size_t pos_ = 0;
+  size_t pos_ = 0, size_ = 0;
 };
 
 // OpenEXR's files are little-endian (Imf::Xdr).
@@ -105,7 +108,6 @@ void ExrChunkWriter::Write(const Imf::Header& header, const Image& image, const 
 
   // Magic number, version and header, then the offset table (filled in last),
   // as Imf::OutputFile writes them.
-  mini_.clear();
   {
     MemoryStream stream(mini_);
     char field[8];
@@ -113,8 +115,8 @@ void ExrChunkWriter::Write(const Imf::Header& header, const Image& image, const 
     PutLe(field + 4, static_cast<uint32_t>(Imf::EXR_VERSION | (UsesLongNames(header) ? Imf::LONG_NAMES_FLAG : 0)), 4);
     stream.write(field, 8);
     header.writeTo(stream);
+    file.Append({reinterpret_cast<const uint8_t*>(mini_.data()), stream.size()});
   }
-  file.Append({reinterpret_cast<const uint8_t*>(mini_.data()), mini_.size()});
   const int lines = ExrLinesPerBlock(header.compression());
   const int blocks = (h + lines - 1) / lines;
   const uint64_t table_at = file.size();
@@ -164,7 +166,6 @@ void ExrChunkWriter::CompressRows(const Imf::Header& header, int y0, int y1, con
   // window's top, so with y0 on a block boundary its blocks are the frame's.
   Imf::Header part(header);
   part.dataWindow() = Imath::Box2i(Imath::V2i(0, y0), Imath::V2i(header.dataWindow().max.x, y1 - 1));
-  mini_.clear();
   MemoryStream stream(mini_);
   size_t at = 0;
   {
@@ -175,15 +176,18 @@ void ExrChunkWriter::CompressRows(const Imf::Header& header, int y0, int y1, con
     out.setFrameBuffer(fb);
     out.writePixels(y1 - y0);
   }
+  // Its blocks, in order and each as the frame's file holds it (y, size,
+  // bytes), go to the file in one piece.
   const int lines = ExrLinesPerBlock(header.compression());
+  const size_t begin = at;
+  const uint64_t file_at = file.size();
   for (size_t k = 0; k < store.size(); ++k) {
-    DOGWALK_CHECK_LE(at + 8, mini_.size());
+    DOGWALK_CHECK_LE(at + 8, stream.size());
     const int y = static_cast<int>(static_cast<int32_t>(GetLe(&mini_[at], 4)));
     const size_t size = static_cast<size_t>(GetLe(&mini_[at + 4], 4));
     DOGWALK_CHECK_EQ(y, y0 + static_cast<int>(k) * lines);
-    DOGWALK_CHECK_LE(at + 8 + size, mini_.size());
-    offsets_[first_block + k] = file.size();
-    file.Append({reinterpret_cast<const uint8_t*>(&mini_[at]), 8 + size});
+    DOGWALK_CHECK_LE(at + 8 + size, stream.size());
+    offsets_[first_block + k] = file_at + (at - begin);
     if (store[k]) {
       background_blocks_.try_emplace(std::min(lines, y1 - y), mini_.begin() + at + 8,
                                      mini_.begin() + at + 8 + size);
@@ -191,7 +195,8 @@ void ExrChunkWriter::CompressRows(const Imf::Header& header, int y0, int y1, con
     ++compressed_blocks_;
     at += 8 + size;
   }
-  DOGWALK_CHECK_EQ(at, mini_.size());
+  DOGWALK_CHECK_EQ(at, stream.size());
+  file.Append({reinterpret_cast<const uint8_t*>(mini_.data() + begin), at - begin});
 }
 
 void ExrChunkWriter::AppendChunk(int y, const char* data, size_t size, AtomicFile& file) {
