@@ -188,9 +188,18 @@ TEST_F(RenderJobTest, HudDrawsTextAndCancelStopsEarly) {
 }
 
 TEST(RenderThreads, AtMostOnePerFrameAndNoMoreThanMemoryHolds) {
-  // A frame buffer drawn everywhere: RGBA float, plus depth for EXR.
-  EXPECT_EQ(FrameBufferBytes(1280, 720, ImageFormat::kPng), 1280u * 720 * 16 + 1280 * 3 + (1u << 20));
-  EXPECT_EQ(FrameBufferBytes(100, 10, ImageFormat::kExr), 100u * 10 * 20 + 256 * 100 * 10 + (1u << 20));
+  // A frame buffer drawn everywhere (RGBA float, plus depth for EXR) and the
+  // writer's buffers: for PNG the whole frame as 8-bit rows and a file buffer
+  // of at least as much (libdeflate compresses in one call), and the
+  // compressor; for EXR six 256-row blocks of half RGBA + float Z (here the
+  // frame's 10 rows), the background row and OpenEXR's state.
+  const uint64_t rows = 720u * (1 + 1280 * 3);
+  EXPECT_EQ(FrameBufferBytes(1280, 720, ImageFormat::kPng),
+            1280u * 720 * 16 + WriterBufferBytes(1280, 720, ImageFormat::kPng));
+  EXPECT_GE(WriterBufferBytes(1280, 720, ImageFormat::kPng), 2 * rows + (1u << 20));
+  EXPECT_LE(WriterBufferBytes(1280, 720, ImageFormat::kPng), 2 * rows + (2u << 20));
+  EXPECT_EQ(FrameBufferBytes(100, 10, ImageFormat::kExr),
+            100u * 10 * 20 + 6 * 10 * 100 * 12 + 100 * 8 + (1u << 20));
   bool capped = true;
   EXPECT_EQ(RenderThreads(8, 1000, 100, 10000, &capped), 8);
   EXPECT_FALSE(capped);

@@ -41,7 +41,7 @@ TEST(CheckCliTest, DemoSummary) {
             "hud        off  (default)\n"
             "speed      0-6.5 m/s (0-23.4 km/h)\n"
             "keyframes  11\n"
-            "memory     at most 15.1 MiB a render thread (1280x720 PNG frames)\n",
+            "memory     at most 20.3 MiB a render thread (1280x720 PNG frames)\n",
             r.out.substr(0, r.out.find("gaits")));
   // The gait timeline follows: the demo's steady gaits in order, each a row
   // "START - END s  GAIT", with connecting states between them.
@@ -72,7 +72,7 @@ TEST(CheckCliTest, AllFormsSummary) {
             "hud        off  (line 12)\n"
             "speed      0-2.235 m/s (0-8.047 km/h)\n"
             "keyframes  9\n"
-            "memory     at most 8.9 MiB a render thread (960x540 PNG frames)\n",
+            "memory     at most 11.9 MiB a render thread (960x540 PNG frames)\n",
             r.out.substr(0, r.out.find("gaits")));
   // The script ends on its last key at 0 m/s; the dog has stopped just before.
   EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk stand");

@@ -76,6 +76,24 @@ TEST(PngEncoder, EveryLevelDecodesToThePixelsGiven) {
   EXPECT_LE(size_9, size_1);
 }
 
+// MaxBytes (what FrameBufferBytes counts for a PNG thread) holds the rows
+// and the largest file any level makes, noise that does not compress included.
+TEST(PngEncoder, MaxBytesHoldsTheRowsAndAnyFile) {
+  const int w = 200, h = 90;
+  std::vector<uint8_t> noise(static_cast<size_t>(w) * h * 3);
+  uint32_t state = 12345;
+  for (uint8_t& v : noise) v = static_cast<uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+  const uint64_t rows = static_cast<uint64_t>(h) * (1 + w * 3);
+  for (int level = 0; level <= 9; ++level) {
+    PngEncoder png(level);
+    png.Begin(w, h);
+    for (int y = 0; y < h; ++y) std::memcpy(png.Row(y), &noise[static_cast<size_t>(y) * w * 3], w * 3);
+    const size_t file = png.Finish().size();
+    EXPECT_GT(file, rows) << level;  // noise: every level stores or expands it
+    EXPECT_LE(rows + file, PngEncoder::MaxBytes(w, h)) << level;
+  }
+}
+
 TEST(PngEncoder, OnePixel) {
   testing::TempDir dir;
   for (int level : {0, 1, 6}) {

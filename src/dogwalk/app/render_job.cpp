@@ -42,11 +42,10 @@ std::string HudText(const GaitSample& s) {
 }
 
 uint64_t FrameBufferBytes(int width_px, int height_px, ImageFormat format) {
-  const uint64_t w = static_cast<uint64_t>(width_px), h = static_cast<uint64_t>(height_px);
-  const bool exr = format == ImageFormat::kExr;
-  // Frame: RGBA float (+ float depth). Rows for the encoder: 8-bit RGB for
-  // PNG; blocks of 256 rows of half RGBA+Z for EXR (frame_writer.cpp).
-  return w * h * (exr ? 20 : 16) + (exr ? 256 * w * 5 * 2 : w * 3) + (1u << 20);
+  const uint64_t pixels = static_cast<uint64_t>(width_px) * static_cast<uint64_t>(height_px);
+  // The frame drawn everywhere: RGBA float (+ float depth for EXR), then the
+  // writer's buffers (output/frame_writer.h).
+  return pixels * (format == ImageFormat::kExr ? 20 : 16) + WriterBufferBytes(width_px, height_px, format);
 }
 
 int RenderThreads(int requested, long long frames, uint64_t frame_buffer_bytes,

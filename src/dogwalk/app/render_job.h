@@ -71,8 +71,9 @@ struct RenderJobResult {
 
 // The most memory one render thread holds for a frame of this size and
 // format, bytes: its frame buffer drawn everywhere (16 bytes a pixel, 20 with
-// EXR's depth; frames are sparse, so most take far less) plus its encoder's
-// row buffers and 1 MiB for the encoder's own state. Peak memory of a render
+// EXR's depth; frames are sparse, so most take far less) plus its writer's
+// buffers (WriterBufferBytes, output/frame_writer.h: for PNG the whole frame
+// as rows and the compressed file, about 6 bytes a pixel, and the compressor). Peak memory of a render
 // is about the libraries' share (docs/performance.md) plus threads times this.
 uint64_t FrameBufferBytes(int width_px, int height_px, ImageFormat format);
 

@@ -190,6 +190,13 @@ TimeCodeFields FrameTimeCode(long long frame, double fps) {
   return t;
 }
 
+uint64_t WriterBufferBytes(int width_px, int height_px, ImageFormat format) {
+  const uint64_t w = static_cast<uint64_t>(width_px);
+  if (format == ImageFormat::kPng) return PngEncoder::MaxBytes(width_px, height_px) + w * 3;
+  const uint64_t block = std::min<uint64_t>(256, static_cast<uint64_t>(height_px)) * w * (4 * 2 + 4);
+  return 6 * block + w * 4 * 2 + (1u << 20);
+}
+
 FrameWriter::FrameWriter(EncodeOptions options) : options_(options) {
   DOGWALK_CHECK(options_.png_compression >= 0 && options_.png_compression <= 9);
   if (options_.format == ImageFormat::kPng) {

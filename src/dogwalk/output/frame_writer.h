@@ -94,6 +94,15 @@ TimeCodeFields FrameTimeCode(long long frame, double fps);
 // always positive (0.01 fps -> 10/1000); anything else is a programmer error.
 void FpsRational(double fps, int* numerator, int* denominator);
 
+// The most one FrameWriter holds for frames of this size, bytes, whatever is
+// drawn: PNG, the encoder's rows, file and compressor (PngEncoder::MaxBytes);
+// EXR, a 256-row block of half RGBA and float Z converted, the in-memory
+// file OpenEXR compresses a run of blocks into (up to twice the block as it
+// grows), OpenEXR's line buffers and compressed copies for one call (twice
+// the block), the cached background blocks (at most a block) and 1 MiB for
+// OpenEXR's own state.
+uint64_t WriterBufferBytes(int width_px, int height_px, ImageFormat format);
+
 // Makes sure the folder that will hold `path` exists (creating missing
 // folders) and is writable. Throws OutputError saying which folder and why.
 void PrepareOutputFolder(const std::string& path);

@@ -41,6 +41,16 @@ void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
 
 }  // namespace
 
+constexpr size_t kHead = 8 + 25 + 8;  // signature, IHDR chunk, IDAT length and type
+constexpr size_t kTail = 4 + 12;      // IDAT CRC, IEND chunk
+constexpr uint64_t kCompressorBytes = 1u << 20;
+
+uint64_t PngEncoder::MaxBytes(int width, int height) {
+  const uint64_t raw = (1 + static_cast<uint64_t>(width) * 3) * static_cast<uint64_t>(height);
+  const uint64_t file = kHead + std::max<uint64_t>(libdeflate_zlib_compress_bound(nullptr, raw), StoredZlibSize(raw)) + kTail;
+  return raw + file + kCompressorBytes;
+}
+
 PngEncoder::PngEncoder(int level) : level_(level) {
   DOGWALK_CHECK(level >= 0 && level <= 9);
   if (level_ > 0) {
@@ -64,8 +74,6 @@ void PngEncoder::Begin(int width, int height) {
 
 std::span<const uint8_t> PngEncoder::Finish() {
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  constexpr size_t kHead = 8 + 25 + 8;  // signature, IHDR chunk, IDAT length and type
-  constexpr size_t kTail = 4 + 12;      // IDAT CRC, IEND chunk
   if (compressor_) {
     const size_t need = kHead + libdeflate_zlib_compress_bound(compressor_, raw_.size()) + kTail;
     if (need > file_capacity_) {

@@ -30,6 +30,10 @@ class PngEncoder {
   uint8_t* Row(int y) { return raw_.data() + static_cast<size_t>(y) * stride_ + 1; }
   // The whole PNG file, signature to IEND; valid until the next Begin() or Finish().
   std::span<const uint8_t> Finish();
+  // The most an encoder holds for images of this size, bytes: the filtered
+  // rows, the file with libdeflate's compression bound (any level) and the
+  // compressor's own state (at most 0.7 MB for levels 1-9 with libdeflate 1.14).
+  static uint64_t MaxBytes(int width, int height);
 
  private:
   int level_;
