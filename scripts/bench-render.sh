@@ -12,13 +12,14 @@
 #                                         pixels) and build/exr_floor (OIIO writing them)
 # and start-up (hyperfine: --version, check, a 1-frame render), dogwalk's PNG
 # levels 1, 6, 9 against libpng's at the same level, every --exr-compression
-# (size and time against OpenEXR alone) at 720p and zip at 1080p and 4K,
+# (size and time against OpenEXR alone) at 720p, 1080p and 4K,
 # then 1 vs 2 threads, peak RSS of a 1-minute and a 60-minute script (same
 # 300 frames) at 1280x720 and 1920x1080, gait and pose evaluation speed, and
 # the PNG compression levels. Figures are printed, never asserted.
 #   scripts/bench-render.sh                 # everything, best of 3 runs each
 #   REPEAT=5 THREADS=2 scripts/bench-render.sh
 #   SECTIONS="png exr" scripts/bench-render.sh   # startup png pnglevels exr exrcomp scaling memory eval compression
+#   EXR_SIZES=1920x1080 EXR_METHODS="rle dwaa" SECTIONS=exrcomp scripts/bench-render.sh  # some EXR cases
 #   BENCH_FRAMES=150 scripts/bench-render.sh  # quick: the first 150 frames of every render
 #                                             # (memory and compression: at most 300 and 150 as always)
 #   FIGURES=FILE scripts/bench-render.sh      # also append each figure as a Markdown row to FILE
@@ -250,9 +251,19 @@ if [[ " $SECTIONS " == *" exrcomp "* ]]; then
     printf '%-10s %-6s %7s %12s %14s %8s %14s\n' "$size" "$method" "$n" "$dms" "$f" "$(ratio "$dms" "$f")" "$b"
     figure "exr-$method${4:-}" "$size --exr-compression $method, $n frames: whole render / OpenEXR alone, ms per frame; bytes per frame" "$dms / $f ms ($(ratio "$dms" "$f")); $b B" "<= 1 ($(verdict "$(ratio "$dms" "$f")" '<=' 1))" "$l"
   }
-  for method in none rle zips zip piz pxr24 b44 b44a dwaa dwab; do exr_case 1280x720 "$method" "$LEVEL_FRAMES"; done
-  exr_case 1920x1080 zip "$(( LEVEL_FRAMES < 60 ? LEVEL_FRAMES : 60 ))" -1080p
-  exr_case 3840x2160 zip "$(( LEVEL_FRAMES < 30 ? LEVEL_FRAMES : 30 ))" -4k
+  # Every method at each size (issue 18); fewer frames at the larger sizes,
+  # so each size takes about as long. EXR_SIZES and EXR_METHODS pick some.
+  for size in ${EXR_SIZES:-1280x720 1920x1080 3840x2160}; do
+    case $size in
+      1280x720) n=$LEVEL_FRAMES; id_suffix="" ;;
+      1920x1080) n=$(( LEVEL_FRAMES < 30 ? LEVEL_FRAMES : 30 )); id_suffix=-1080p ;;
+      3840x2160) n=$(( LEVEL_FRAMES < 10 ? LEVEL_FRAMES : 10 )); id_suffix=-4k ;;
+      *) n=$(( LEVEL_FRAMES < 10 ? LEVEL_FRAMES : 10 )); id_suffix=-$size ;;
+    esac
+    for method in ${EXR_METHODS:-none rle zips zip piz pxr24 b44 b44a dwaa dwab}; do
+      exr_case "$size" "$method" "$n" "$id_suffix"
+    done
+  done
 fi
 
 if [[ " $SECTIONS " == *" scaling "* ]]; then
@@ -275,7 +286,7 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
   rss_mb() {  # rss_mb NAME ARGS...: runs dogwalk render under /usr/bin/time -v, prints MB
     local name=$1; shift
     rm -rf "$OUT/mem-$name"
-    /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames "0-$((MEM_FRAMES - 1))" --quiet --threads "$THREADS" >/dev/null
+    /usr/bin/time -v -o "$OUT/mem-$name.time" "$DW" render "$@" --frames "0-$((${RSS_FRAMES:-$MEM_FRAMES} - 1))" --quiet --threads "$THREADS" >/dev/null
     awk '/Maximum resident set size/ { printf "%.1f", $NF / 1024 }' "$OUT/mem-$name.time"
   }
   /usr/bin/time -v -o "$OUT/mem-check.time" "$DW" check scenes/bench-60min.txt >/dev/null
@@ -298,6 +309,14 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
         figure "rss-peak-$fmt" "peak RSS at $size $fmt, $THREADS threads, the larger of both scripts" "**$peak MiB**" "< $cap_mb MB = $cap MiB ($(verdict "$peak" '<=' "$cap"))" "$l"
       fi
     done
+  done
+  # 4K: the frame's rows for libdeflate and the EXR blocks grow with the size
+  # (docs/performance.md, "Memory"); 30 frames of the 1-minute script.
+  for fmt in png exr; do
+    l=$(load)
+    v=$(RSS_FRAMES=$(( MEM_FRAMES < 30 ? MEM_FRAMES : 30 )) rss_mb "1min-4k-$fmt" scenes/bench-1min.txt --size 3840x2160 --format "$fmt" --output "$OUT/mem-1min-4k-$fmt/m.####.$fmt")
+    line "3840x2160 $fmt: peak, 30 frames" "$v MiB  (load $l)"
+    figure "rss-4k-$fmt" "peak RSS at 3840x2160 $fmt, $THREADS threads, 30 frames of the 1-minute script" "$v MiB" "" "$l"
   done
 fi
 
