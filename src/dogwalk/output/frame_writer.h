@@ -57,6 +57,7 @@ inline constexpr const char* kFixedDateTime = "2000:01:01 00:00:00";
 
 // One per thread: keeps its conversion buffers between frames.
 class PngEncoder;
+class ExrChunkWriter;
 
 class FrameWriter {
  public:
@@ -72,6 +73,7 @@ class FrameWriter {
   void EncodeExr(const Image& image, const FrameInfo& info, AtomicFile& file);
   EncodeOptions options_;
   std::unique_ptr<PngEncoder> png_;
+  std::unique_ptr<ExrChunkWriter> exr_;  // and its cache of background blocks
   std::vector<uint16_t> half_;   // half R, G, B, A, EXR: one block of rows
   std::vector<float> depth_;     // float Z, EXR: the same block
   // One row of the background, converted once per frame: rows are copied
@@ -97,6 +99,15 @@ TimeCodeFields FrameTimeCode(long long frame, double fps);
 // `fps` must be within kMinFps .. kMaxFps (script.h), so the rational is
 // always positive (0.01 fps -> 10/1000); anything else is a programmer error.
 void FpsRational(double fps, int* numerator, int* denominator);
+
+// The most one FrameWriter holds for frames of this size, bytes, whatever is
+// drawn: PNG, the encoder's rows, file and compressor (PngEncoder::MaxBytes);
+// EXR, a 256-row block of half RGBA and float Z converted, the in-memory
+// file OpenEXR compresses a run of blocks into (up to twice the block as it
+// grows), OpenEXR's line buffers and compressed copies for one call (twice
+// the block), the cached background blocks (at most a block) and 1 MiB for
+// OpenEXR's own state.
+uint64_t WriterBufferBytes(int width_px, int height_px, ImageFormat format);
 
 // Makes sure the folder that will hold `path` exists (creating missing
 // folders) and is writable. Throws OutputError saying which folder and why.
