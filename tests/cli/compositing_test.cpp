@@ -198,7 +198,10 @@ TEST_F(CompositingTest, ExrCameraMatricesPutJointsWhereTheyAreDrawn) {
       }
       EXPECT_LT(worst_px, 0.5);  // in fact float rounding: about 1e-4 px
       EXPECT_EQ(near_joints, 8);  // two legs of four joints
-      EXPECT_LT(worst_near_depth_m, 1e-3);
+      // Z is the nearest of what covers the pixel, sampled at its centre, up to
+      // 0.7 px from the joint: a bone sloping in depth there (three-quarter
+      // view) is nearer by its depth slope over that distance, about a millimetre.
+      EXPECT_LT(worst_near_depth_m, 1.5e-3);
     }
   }
 }
