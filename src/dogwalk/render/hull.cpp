@@ -309,4 +309,115 @@ void HullFrame::DrawLines(const HullLayout& layout, const HullLineStyle& style,
   }
 }
 
+HullMesh BuildHullMesh(const HullLayout& layout, const Skeleton& skeleton) {
+  HullMesh mesh;
+  if (layout.empty()) return mesh;
+  const size_t joint_count = skeleton.joints.size();
+  std::vector<Vec3> rest(joint_count);
+  for (size_t i = 0; i < joint_count; ++i) {
+    const Joint& j = skeleton.joints[i];
+    rest[i] = j.parent < 0 ? j.offset_m : rest[j.parent] + j.offset_m;
+  }
+  // The positions are Build's own, on an empty image so nothing is filled.
+  HullFrame frame;
+  frame.Build(layout, rest, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
+  mesh.positions_m.assign(frame.world().begin(), frame.world().end());
+
+  const int n = layout.ring_segments;
+  int first = 0;
+  for (const HullTube& tube : layout.tubes) {
+    const int m = static_cast<int>(tube.chain.size());
+    // Bone b runs from chain[b] to chain[b + 1] and moves with chain[b + 1]'s parent.
+    auto carrier = [&](int b) { return skeleton.joints[tube.chain[b + 1]].parent; };
+    auto bone_m = [&](int b) { return Length(rest[tube.chain[b + 1]] - rest[tube.chain[b]]); };
+    // Build's tangent at chain joint j spans its neighbours: the bones either
+    // side in proportion to their lengths (one bone at the ends).
+    struct Share {
+      int bone;
+      double weight;
+    };
+    auto tangent_bones = [&](int j, Share out[2]) {
+      if (j == 0) return out[0] = {0, 1}, 1;
+      if (j == m - 1) return out[0] = {m - 2, 1}, 1;
+      const double a = bone_m(j - 1), b = bone_m(j);
+      const double u = a + b > 0 ? a / (a + b) : 0.5;
+      out[0] = {j - 1, u}, out[1] = {j, 1 - u};
+      return 2;
+    };
+    const int stations = static_cast<int>(tube.stations.size());
+    for (int s = 0; s < stations; ++s) {
+      const HullStation& st = tube.stations[s];
+      std::array<int, 4> joints{};
+      std::array<double, 4> weights{};
+      int used = 0;  // at most 2: its bone, and the one beyond the joint it sits at
+      auto add = [&](int joint, double w) {
+        if (w <= 0) return;
+        for (int i = 0; i < used; ++i) {
+          if (joints[i] == joint) return void(weights[i] += w);
+        }
+        joints[used] = joint, weights[used] = w, ++used;
+      };
+      // At a joint, the ring turns as Build's tangent there, with the bones
+      // either side; between joints LBS would also drag the ring's centre off
+      // its bone, costing more than the ring's small turn, so it moves with its bone.
+      double others = 0;
+      for (int end = 0; end < 2; ++end) {
+        if (st.along != (end == 0 ? 0.0 : 1.0)) continue;
+        Share shares[2];
+        const int count = tangent_bones(st.segment + end, shares);
+        for (int i = 0; i < count; ++i) {
+          if (shares[i].bone == st.segment) continue;
+          add(carrier(shares[i].bone), shares[i].weight);
+          others += shares[i].weight;
+        }
+      }
+      add(carrier(st.segment), 1 - others);
+      // Heaviest first (ties by joint), then exactly 1 in sum.
+      for (int i = 1; i < used; ++i) {
+        for (int k = i; k > 0 && (weights[k] > weights[k - 1] ||
+                                  (weights[k] == weights[k - 1] && joints[k] < joints[k - 1]));
+             --k) {
+          std::swap(weights[k], weights[k - 1]);
+          std::swap(joints[k], joints[k - 1]);
+        }
+      }
+      double sum = 0;
+      for (int i = 1; i < used; ++i) sum += weights[i];
+      weights[0] = 1 - sum;
+      for (int k = 0; k < n; ++k) mesh.joints.push_back(joints), mesh.weights.push_back(weights);
+    }
+    // The cap tips after the rings, weighted as the first and the last ring.
+    for (int end : {0, stations - 1}) {
+      mesh.joints.push_back(mesh.joints[first + end * n]);
+      mesh.weights.push_back(mesh.weights[first + end * n]);
+    }
+    // Build's faces, turned to be counter-clockwise seen from outside.
+    auto v = [&](int s, int k) { return first + s * n + k % n; };
+    const int tip0 = first + stations * n, tip1 = tip0 + 1, last = stations - 1;
+    for (int s = 0; s + 1 < stations; ++s) {
+      for (int k = 0; k < n; ++k) {
+        const int a = v(s, k), b = v(s, k + 1), c = v(s + 1, k + 1), d = v(s + 1, k);
+        mesh.triangles.push_back({a, c, b});
+        mesh.triangles.push_back({a, d, c});
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      mesh.triangles.push_back({tip0, v(0, k), v(0, k + 1)});
+      mesh.triangles.push_back({tip1, v(last, k + 1), v(last, k)});
+    }
+    first = tip1 + 1;
+  }
+  // (Build's vertex order is the one counted here: tests/render/hull_test.cpp.)
+
+  // Smooth normals: each vertex's faces, weighted by area.
+  mesh.normals.assign(mesh.positions_m.size(), Vec3{});
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.positions_m[t[0]];
+    const Vec3 area2 = Cross(mesh.positions_m[t[1]] - a, mesh.positions_m[t[2]] - a);
+    for (int i : t) mesh.normals[i] = mesh.normals[i] + area2;
+  }
+  for (Vec3& nrm : mesh.normals) nrm = Normalized(nrm, {0, 1, 0});
+  return mesh;
+}
+
 }  // namespace dogwalk

@@ -99,4 +99,29 @@ class HullFrame {
   bool orthographic_ = true;
 };
 
+// The hull as a mesh for export (glTF, docs/interchange.md): the vertices
+// HullFrame::Build poses, in the skeleton's rest pose (every offset summed, no
+// rotation: the bind pose of the glTF skin), with outward triangles and skin
+// weights. Ears are lines only and are not part of it.
+struct HullMesh {
+  std::vector<Vec3> positions_m;                   // HullFrame::world()'s order
+  std::vector<Vec3> normals;                       // unit, outward (area-weighted)
+  std::vector<std::array<int, 3>> triangles;       // counter-clockwise seen from outside
+  // Per vertex up to 4 joints (skeleton indices) and weights summing to 1,
+  // heaviest first; unused slots joint 0, weight 0.
+  std::vector<std::array<int, 4>> joints;
+  std::vector<std::array<double, 4>> weights;
+  bool empty() const { return positions_m.empty(); }
+};
+
+// A ring turns with its tube's tangent, which Build blends at each chain joint
+// from the bones either side, so a ring at a joint is weighted on the joints
+// that carry those bones, in the same proportions (bone lengths); a ring
+// between joints moves with its bone; a cap tip is weighted as its ring.
+// Linear blend skinning then follows Build exactly except where a ring's
+// tangent leans between bones (tests/render/hull_mesh_test.cpp measures it).
+// An empty layout gives an empty mesh. The chain's bones must be parent to
+// child (BuildHullLayout's are).
+HullMesh BuildHullMesh(const HullLayout& layout, const Skeleton& skeleton);
+
 }  // namespace dogwalk
