@@ -20,6 +20,7 @@
 #include "dogwalk/motion/bvh_writer.h"
 #include "dogwalk/output/camera_export.h"
 #include "dogwalk/output/gltf_writer.h"
+#include "dogwalk/render/hull.h"
 #include "dogwalk/script/script.h"
 
 namespace dogwalk {
@@ -35,6 +36,7 @@ struct ExportOptions {
   std::optional<std::string> size;
   std::optional<std::string> camera;  // follow, fixed, three-quarter
   std::string camera_file;
+  bool no_mesh = false;  // glTF: the skeleton without the body mesh
 };
 
 std::string LowerExtension(const std::string& path) {
@@ -75,6 +77,10 @@ int RunExport(const ExportOptions& o) {
   }
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   const ExportFormat format = FormatOf(o);
+  if (o.no_mesh && format == ExportFormat::kBvh) {
+    throw InputError(FileLoc{"--no-mesh"},
+                     "a BVH holds no mesh; --no-mesh applies to glTF (.gltf, .glb) only");
+  }
   std::optional<CameraFileFormat> camera_format;
   if (!o.camera_file.empty()) camera_format = CameraFileFormatOf(o.camera_file);
   const Animation a = Animation::Load(script);
@@ -108,6 +114,10 @@ int RunExport(const ExportOptions& o) {
     in.frame_count = a.FrameCount();
     in.fps = a.Fps();
     in.motion = motion;
+    const HullMesh mesh = o.no_mesh ? HullMesh{}
+                                    : BuildHullMesh(BuildHullLayout(a.skeleton(), a.hull()),
+                                                    a.skeleton());
+    in.mesh = &mesh;
     in.camera = [&camera_at](long long k) {
       ThrowIfInterrupted();
       return camera_at(k);
@@ -149,6 +159,9 @@ void AddExportCommand(CLI::App& app, CommandRunner& run) {
                   "The exported camera: follow (default), fixed or three-quarter, as in render "
                   "(script: camera)")
       ->check(CLI::IsMember({"follow", "fixed", "three-quarter"}));
+  cmd->add_flag("--no-mesh", o->no_mesh,
+                "glTF: write the skeleton, animation and camera without the body mesh (for "
+                "retargeting the motion onto another character)");
   cmd->add_option("--size", o->size,
                   "Image size WIDTHxHEIGHT the exported camera frames (script: size; default "
                   "1280x720)");
@@ -162,7 +175,8 @@ void AddExportCommand(CLI::App& app, CommandRunner& run) {
       "Channels: root Xposition Yposition Zposition Zrotation Xrotation Yrotation, others\n"
       "Zrotation Xrotation Yrotation; metres and degrees; x forward, y up, z to the dog's left.\n"
       "glTF: one node per joint (same names), a skin, one animation sampled at every frame,\n"
-      "and the render camera 'dogwalk_camera' (docs/interchange.md).\n"
+      "the render camera 'dogwalk_camera' and the body hull 'dogwalk_body', a mesh skinned\n"
+      "to the joints (--no-mesh leaves it out) (docs/interchange.md).\n"
       "Files are written whole or not at all.\n"
       "\n"
       "Examples:\n"

@@ -1,5 +1,5 @@
 // Validates glTF files with the Khronos glTF Validator; exits 1 if any has an
-// error or a warning (infos, such as the skin no mesh uses yet, are printed).
+// error or a warning (infos, such as the unused skin of a --no-mesh export, are printed).
 //   NODE_PATH=.cache/gltf-validator/node_modules node validate.js FILE...
 const fs = require('fs');
 const validator = require('gltf-validator');

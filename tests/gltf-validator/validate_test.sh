@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every kind of glTF dogwalk exports (.gltf and .glb, orthographic and
-# perspective camera) passes the Khronos glTF Validator with no error and no
+# perspective camera, with the body mesh and without) passes the Khronos glTF Validator with no error and no
 # warning. scripts/setup.sh installs the validator (package.json here) into
 # SOURCE_DIR/.cache/gltf-validator.
 #   tests/gltf-validator/validate_test.sh DOGWALK SOURCE_DIR
@@ -13,4 +13,8 @@ trap 'rm -rf "$tmp"' EXIT
 printf 'duration 3\n0 0\n1 1.5\n3 5\n' > "$tmp/s.txt"
 "$dogwalk" export "$tmp/s.txt" -o "$tmp/follow.gltf" --camera follow
 "$dogwalk" export "$tmp/s.txt" -o "$tmp/three-quarter.glb" --camera three-quarter
-NODE_PATH="$modules" node "$src/tests/gltf-validator/validate.js" "$tmp/follow.gltf" "$tmp/three-quarter.glb"
+"$dogwalk" export "$tmp/s.txt" -o "$tmp/bones.gltf" --no-mesh
+# The mesh is there to be validated (and left out by --no-mesh).
+grep -q '"name": "dogwalk_body"' "$tmp/follow.gltf" || { echo "validate_test: no body mesh in follow.gltf" >&2; exit 1; }
+if grep -q '"dogwalk_body"' "$tmp/bones.gltf"; then echo "validate_test: --no-mesh wrote a mesh" >&2; exit 1; fi
+NODE_PATH="$modules" node "$src/tests/gltf-validator/validate.js" "$tmp/follow.gltf" "$tmp/three-quarter.glb" "$tmp/bones.gltf"

@@ -4,8 +4,11 @@
 // joints on the pixels where the renderer's camera puts them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -24,6 +27,7 @@
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/camera_export.h"
 #include "dogwalk/output/gltf_writer.h"
+#include "dogwalk/render/hull.h"
 #include "test_util.h"
 
 namespace dogwalk {
@@ -275,6 +279,116 @@ TEST_F(GltfExport, RefusesAnExistingFileAndAnUnwritablePath) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(missing));
+}
+
+// Skinning the body mesh follows the posed hull to this (tests/render/hull_mesh_test.cpp
+// measures the skinning itself; here float positions and weights add a little).
+constexpr double kHullSkinningBoundM = 0.025;
+
+// An accessor's values, of its component type.
+template <typename T>
+std::vector<T> Values(const tinygltf::Model& m, int accessor, int component_type) {
+  const tinygltf::Accessor& a = m.accessors.at(accessor);
+  EXPECT_EQ(a.componentType, component_type);
+  const tinygltf::BufferView& v = m.bufferViews.at(a.bufferView);
+  const size_t n = a.count * tinygltf::GetNumComponentsInType(a.type);
+  std::vector<T> out(n);
+  std::memcpy(out.data(), m.buffers.at(v.buffer).data.data() + v.byteOffset + a.byteOffset,
+              n * sizeof(T));
+  return out;
+}
+
+// The body mesh: BuildHullMesh's, in the file as a skinned primitive on a
+// root node; skinned with the file's own node transforms and inverse bind
+// matrices it lands on the hull the renderer poses; --no-mesh leaves it out.
+TEST_F(GltfExport, BodyMeshIsTheHullSkinnedToTheJoints) {
+  const Animation a = Animation::Load(ParseScript(kScript, "run.txt"));
+  const HullLayout layout = BuildHullLayout(a.skeleton(), a.hull());
+  const HullMesh want = BuildHullMesh(layout, a.skeleton());
+  ASSERT_FALSE(want.empty());
+  const std::string path = Path("body.glb");
+  ASSERT_EQ(RunDogwalk({"export", script_, "-o", path}).exit_code, 0);
+  const tinygltf::Model m = Load(path);
+  const int body = NodeNamed(m, "dogwalk_body");
+  ASSERT_GE(body, 0);
+  const tinygltf::Node& node = m.nodes[body];
+  EXPECT_EQ(node.skin, 0);
+  EXPECT_TRUE(node.translation.empty() && node.rotation.empty() && node.matrix.empty());
+  const auto& roots = m.scenes.at(0).nodes;
+  EXPECT_NE(std::find(roots.begin(), roots.end(), body), roots.end());
+  ASSERT_EQ(m.meshes.at(node.mesh).primitives.size(), 1u);
+  const tinygltf::Primitive& p = m.meshes[node.mesh].primitives[0];
+  EXPECT_EQ(p.mode, TINYGLTF_MODE_TRIANGLES);
+  ASSERT_GE(p.material, 0);
+  EXPECT_EQ(m.materials.at(p.material).pbrMetallicRoughness.metallicFactor, 0);
+  const std::vector<float> pos = Values<float>(m, p.attributes.at("POSITION"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<float> nrm = Values<float>(m, p.attributes.at("NORMAL"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<uint16_t> jnt =
+      Values<uint16_t>(m, p.attributes.at("JOINTS_0"), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  const std::vector<float> wgt = Values<float>(m, p.attributes.at("WEIGHTS_0"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<uint32_t> idx = Values<uint32_t>(m, p.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+  const size_t nv = want.positions_m.size();
+  ASSERT_EQ(pos.size(), 3 * nv);
+  ASSERT_EQ(nrm.size(), 3 * nv);
+  ASSERT_EQ(jnt.size(), 4 * nv);
+  ASSERT_EQ(wgt.size(), 4 * nv);
+  ASSERT_EQ(idx.size(), 3 * want.triangles.size());
+  for (size_t t = 0; t < want.triangles.size(); ++t) {
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(idx[3 * t + i], static_cast<uint32_t>(want.triangles[t][i]));
+  }
+  for (size_t v = 0; v < nv; ++v) {
+    EXPECT_EQ(pos[3 * v], static_cast<float>(want.positions_m[v].x));
+    EXPECT_EQ(pos[3 * v + 2], static_cast<float>(want.positions_m[v].z));
+    EXPECT_NEAR(wgt[4 * v] + wgt[4 * v + 1] + wgt[4 * v + 2] + wgt[4 * v + 3], 1, 2e-7);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(jnt[4 * v + i], want.joints[v][i]);
+      EXPECT_NEAR(wgt[4 * v + i], want.weights[v][i], 1e-7);
+    }
+  }
+
+  // Skin with the file's joints at a few frames: joint world TRS times its
+  // inverse bind matrix (column-major), blended by the weights.
+  const std::vector<float> ibm = Floats(m, m.skins[0].inverseBindMatrices);
+  const std::vector<int>& joints = m.skins[0].joints;
+  HullFrame hull;
+  double worst = 0;
+  for (long long k : {0LL, 40LL, 70LL, 110LL, a.FrameCount() - 1}) {
+    std::vector<Vec3> wp;
+    std::vector<std::array<double, 4>> wr;
+    WorldOf(m, NodesAt(m, k, a.Fps()), wp, wr);
+    hull.Build(layout, a.PoseAt(k).world_m, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
+    for (size_t v = 0; v < nv; ++v) {
+      const Vec3 rest{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
+      Vec3 got{};
+      for (int i = 0; i < 4; ++i) {
+        const int j = jnt[4 * v + i];
+        const float* b = &ibm[16 * j];
+        const Vec3 local{b[0] * rest.x + b[4] * rest.y + b[8] * rest.z + b[12],
+                         b[1] * rest.x + b[5] * rest.y + b[9] * rest.z + b[13],
+                         b[2] * rest.x + b[6] * rest.y + b[10] * rest.z + b[14]};
+        const int n = joints.at(j);
+        got = got + (wp[n] + Rotate(wr[n], local)) * wgt[4 * v + i];
+      }
+      worst = std::max(worst, Length(got - hull.world()[v]));
+    }
+  }
+  std::printf("glTF body mesh skinned by the file's joints: worst %.3f mm from the hull\n",
+              worst * 1e3);
+  EXPECT_LT(worst, kHullSkinningBoundM);
+
+  // --no-mesh: the skeleton only; BVH has no mesh to leave out.
+  ASSERT_EQ(RunDogwalk({"export", script_, "-o", Path("bones.gltf"), "--no-mesh"}).exit_code, 0);
+  const tinygltf::Model bones = Load(Path("bones.gltf"));
+  EXPECT_TRUE(bones.meshes.empty());
+  EXPECT_TRUE(bones.materials.empty());
+  EXPECT_EQ(NodeNamed(bones, "dogwalk_body"), -1);
+  EXPECT_EQ(bones.skins.size(), 1u);
+  const auto r = RunDogwalk({"export", script_, "-o", Path("m.bvh"), "--no-mesh"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--no-mesh: a BVH holds no mesh; --no-mesh applies to glTF (.gltf, .glb) only"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("m.bvh")));
 }
 
 // The camera CSV for BVH users: its pose and projection put joints on the

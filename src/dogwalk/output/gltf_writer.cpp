@@ -1,8 +1,11 @@
 #include "dogwalk/output/gltf_writer.h"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -21,19 +24,24 @@
 namespace dogwalk {
 namespace {
 
-// One buffer view and accessor per array of floats, appended to the buffer.
-class FloatArrays {
+// One buffer view and accessor per array (floats, or the mesh's unsigned
+// integers), appended to the buffer. Every element is a multiple of 4 bytes
+// long, so every view starts aligned for its components.
+class Arrays {
  public:
-  explicit FloatArrays(tinygltf::Model& model) : model_(model) { model_.buffers.emplace_back(); }
+  explicit Arrays(tinygltf::Model& model) : model_(model) { model_.buffers.emplace_back(); }
 
-  // `type` is TINYGLTF_TYPE_*, `components` its float count; min/max are
-  // written when asked (sampler inputs must have them).
-  int Add(const std::vector<float>& values, int type, int components, bool min_max) {
+  // `type` is TINYGLTF_TYPE_*, `components` its value count; min/max are
+  // written when asked (sampler inputs and POSITION must have them); `target`
+  // is the view's TINYGLTF_TARGET_* (0 for animation data, which has none).
+  template <typename T>
+  int Add(const std::vector<T>& values, int type, int components, bool min_max, int target = 0) {
     std::vector<unsigned char>& bytes = model_.buffers[0].data;
     tinygltf::BufferView view;
     view.buffer = 0;
     view.byteOffset = bytes.size();
-    view.byteLength = values.size() * sizeof(float);
+    view.byteLength = values.size() * sizeof(T);
+    view.target = target;
     bytes.resize(bytes.size() + view.byteLength);
     std::memcpy(bytes.data() + view.byteOffset, values.data(), view.byteLength);
     model_.bufferViews.push_back(view);
@@ -41,7 +49,11 @@ class FloatArrays {
     tinygltf::Accessor a;
     a.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
     a.byteOffset = 0;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.componentType = std::is_same_v<T, float>          ? TINYGLTF_COMPONENT_TYPE_FLOAT
+                      : std::is_same_v<T, uint16_t>     ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                                                        : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, uint16_t> ||
+                  std::is_same_v<T, uint32_t>);
     a.type = type;
     a.count = values.size() / components;
     if (min_max) {
@@ -93,11 +105,68 @@ void AddChannel(tinygltf::Animation& anim, int input, int output, int node, cons
   anim.channels.push_back(c);
 }
 
+// The hull as a skinned mesh in the skin's bind pose, with a plain material,
+// on a root node of its own (glTF ignores a skinned mesh node's transform).
+void AddBodyMesh(const HullMesh& hull, Arrays& arrays, tinygltf::Model& model,
+                 tinygltf::Scene& scene) {
+  std::vector<float> positions, normals, weights;
+  std::vector<uint16_t> joints;
+  std::vector<uint32_t> indices;
+  for (size_t v = 0; v < hull.positions_m.size(); ++v) {
+    Append(positions, hull.positions_m[v]);
+    Append(normals, hull.normals[v]);
+    // Weights in float that still sum to 1: the heaviest takes the rounding.
+    std::array<float, 4> w{};
+    for (int i = 1; i < 4; ++i) w[i] = static_cast<float>(hull.weights[v][i]);
+    w[0] = 1.0f - (w[1] + w[2] + w[3]);
+    weights.insert(weights.end(), w.begin(), w.end());
+    for (int j : hull.joints[v]) joints.push_back(static_cast<uint16_t>(j));
+  }
+  for (const auto& t : hull.triangles) {
+    for (int i : t) indices.push_back(static_cast<uint32_t>(i));
+  }
+  tinygltf::Primitive prim;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  prim.attributes["POSITION"] =
+      arrays.Add(positions, TINYGLTF_TYPE_VEC3, 3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["NORMAL"] =
+      arrays.Add(normals, TINYGLTF_TYPE_VEC3, 3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["JOINTS_0"] =
+      arrays.Add(joints, TINYGLTF_TYPE_VEC4, 4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["WEIGHTS_0"] =
+      arrays.Add(weights, TINYGLTF_TYPE_VEC4, 4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.indices =
+      arrays.Add(indices, TINYGLTF_TYPE_SCALAR, 1, false, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  prim.material = static_cast<int>(model.materials.size());
+
+  tinygltf::Material coat;
+  coat.name = "dogwalk_coat";
+  coat.pbrMetallicRoughness.baseColorFactor = {0.55, 0.42, 0.30, 1.0};  // a tan coat
+  coat.pbrMetallicRoughness.metallicFactor = 0;
+  coat.pbrMetallicRoughness.roughnessFactor = 0.8;
+  model.materials.push_back(coat);
+
+  tinygltf::Mesh mesh;
+  mesh.name = "dogwalk_body";
+  mesh.primitives.push_back(prim);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = "dogwalk_body";
+  node.mesh = static_cast<int>(model.meshes.size()) - 1;
+  node.skin = 0;
+  scene.nodes.push_back(static_cast<int>(model.nodes.size()));
+  model.nodes.push_back(node);
+}
+
 }  // namespace
 
-uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera) {
+uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera,
+                         const HullMesh* mesh) {
   const uint64_t per_frame = 4 + 12 + 16ull * joint_count + (with_camera ? 12 + 16 : 0);
-  return per_frame * static_cast<uint64_t>(frame_count) + 64ull * joint_count;
+  // Per vertex a position, a normal, 4 joints (uint16) and 4 weights; per triangle 3 uint32.
+  const uint64_t mesh_bytes =
+      mesh == nullptr ? 0 : (12 + 12 + 8 + 16) * mesh->positions_m.size() + 12 * mesh->triangles.size();
+  return per_frame * static_cast<uint64_t>(frame_count) + 64ull * joint_count + mesh_bytes;
 }
 
 void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostream& out) {
@@ -106,7 +175,8 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
   const int n = static_cast<int>(sk.joints.size());
   DOGWALK_CHECK(n > 0 && sk.joints[0].parent < 0);
   const bool with_camera = static_cast<bool>(input.camera);
-  const uint64_t bytes = GltfBufferBytes(n, input.frame_count, with_camera);
+  const HullMesh* mesh = input.mesh != nullptr && !input.mesh->empty() ? input.mesh : nullptr;
+  const uint64_t bytes = GltfBufferBytes(n, input.frame_count, with_camera, mesh);
   if (bytes > kMaxGltfBufferBytes) {
     throw InputError(FileLoc{"--output"},
                      fmt::format("a glTF of {} frames needs a {} MiB buffer in memory, more than "
@@ -119,7 +189,7 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "dogwalk " DOGWALK_VERSION;
-  FloatArrays arrays(model);
+  Arrays arrays(model);
 
   // Nodes 0..n-1: the joints at rest (offsets, no rotation), as the BVH OFFSETs.
   std::vector<Vec3> rest_world(n);
@@ -226,6 +296,7 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
     model.nodes.push_back(node);
     scene.nodes.push_back(n);
   }
+  if (mesh != nullptr) AddBodyMesh(*mesh, arrays, model, scene);
   if (!anim.channels.empty()) model.animations.push_back(anim);
   model.scenes.push_back(scene);
   model.defaultScene = 0;

@@ -2,7 +2,8 @@
 // (one node per joint, named as in the trace and the BVH, node i = joint i)
 // with a skin over those joints, one animation sampled at every frame
 // (rotation of every joint, translation of the root, LINEAR), and the
-// renderer's camera as an animated camera node. Written with tinygltf;
+// renderer's camera as an animated camera node, and the body hull as a mesh
+// skinned to those joints (render/hull.h's BuildHullMesh). Written with tinygltf;
 // .gltf embeds its buffer as a data URI, .glb holds it in the binary chunk.
 // The same input gives the same bytes.
 #pragma once
@@ -14,6 +15,7 @@
 
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/output/camera_export.h"
+#include "dogwalk/render/hull.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {
@@ -28,12 +30,16 @@ struct GltfExportInput {
   std::function<void(long long frame, MotionFrame& motion)> motion;
   // Frame k's camera; empty: no camera in the file.
   std::function<CameraPose(long long frame)> camera;
+  // The body, bound at the skeleton's rest pose (BuildHullMesh over this
+  // skeleton); null or empty: the skeleton only.
+  const HullMesh* mesh = nullptr;
 };
 
 // The glTF holds the whole animation in memory: its binary buffer is this
 // many bytes (float times, root translations, joint and camera rotations,
-// camera translations, inverse bind matrices).
-uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera);
+// camera translations, inverse bind matrices, and the mesh's vertices and triangles).
+uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera,
+                         const HullMesh* mesh = nullptr);
 // Exports refuse an animation whose buffer would pass this (a 4 h script at
 // 30 fps fits for up to 36 joints); BVH streams any length.
 inline constexpr uint64_t kMaxGltfBufferBytes = 256ull << 20;
