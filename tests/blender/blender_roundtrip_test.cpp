@@ -13,6 +13,7 @@
 #include "cli/run_binary.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/app/camera_track.h"
+#include "dogwalk/render/hull.h"
 #include "test_util.h"
 
 namespace dogwalk {
@@ -69,9 +70,11 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
       "expected.json",
       fmt::format("{{\"fps\":{},\"frames\":{},\"width\":640,\"height\":360,\"check_frames\":[{}],"
                   "\"joints\":[{}],\"branching\":[{}],\"gltf_pixels\":[{}],"
-                  "\"script_pixels\":[{}]}}",
+                  "\"script_pixels\":[{}],\"mesh_vertices\":{}}}",
                   a.Fps(), a.FrameCount(), check_frames, joints, branching, gltf_pixels,
-                  script_pixels));
+                  script_pixels,
+                  BuildHullMesh(BuildHullLayout(a.skeleton(), a.hull()), a.skeleton())
+                      .positions_m.size()));
 
   // Debian's Blender runs its Python against the first python3 on PATH
   // (../shared/notes/blender-in-tests.md): put /usr/bin first.

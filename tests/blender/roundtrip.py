@@ -67,13 +67,32 @@ scene = bpy.context.scene
 scene.render.fps, scene.render.fps_base = round(fps), round(fps) / fps
 scene.render.resolution_x, scene.render.resolution_y = width, height
 scene.render.resolution_percentage = 100
+# Blender 3.4's mesh import uses np.bool, which Debian 12's numpy 1.24 removed.
+import numpy
+if not hasattr(numpy, 'bool'):
+    numpy.bool = bool
 bpy.ops.import_scene.gltf(filepath=glb)
 arm = armature()
+# The body: one mesh, deformed by the armature through vertex groups named as
+# the joints, every vertex in a group; skinned, its paws stay at the paws.
+body = bpy.data.objects['dogwalk_body']
+assert body.type == 'MESH' and body.find_armature() == arm, (body.type, body.find_armature())
+assert len(body.data.vertices) == expected['mesh_vertices'], len(body.data.vertices)
+assert {g.name for g in body.vertex_groups} <= set(expected['joints'])
+assert all(any(g.weight > 0 for g in v.groups) for v in body.data.vertices)
 action = arm.animation_data.action
 first, last = action.frame_range
 gltf_offset = round(first)
 assert round(last) - round(first) == frames - 1, (first, last, frames)
 gltf_error = worst_joint_error(arm, gltf_offset)
+paw_gap = 0.0
+for k in check_frames:
+    scene.frame_set(k + gltf_offset)
+    posed = body.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+    points = [body.matrix_world @ v.co for v in posed.vertices]
+    for leg in ('LF', 'RF', 'LH', 'RH'):
+        paw = blender_point(trace[k], leg + '_j3')
+        paw_gap = max(paw_gap, min((p - paw).length for p in points))
 cam = bpy.data.objects['dogwalk_camera']
 offset_for_camera = gltf_offset
 assert cam.data.type == 'PERSP', cam.data.type
@@ -114,8 +133,9 @@ cam = bpy.data.objects['dogwalk_camera']
 assert cam.data.type == 'ORTHO', cam.data.type
 script_px = worst_pixel_error(cam, expected['script_pixels'])
 
-print('ROUNDTRIP gltf_m=%.3g gltf_px=%.3g bvh_m=%.3g camera_script_px=%.3g gltf_first_frame=%d'
-      % (gltf_error, gltf_px, bvh_error, script_px, gltf_offset))
+print('ROUNDTRIP gltf_m=%.3g gltf_px=%.3g bvh_m=%.3g camera_script_px=%.3g gltf_first_frame=%d '
+      'mesh_paw_gap_m=%.3g' % (gltf_error, gltf_px, bvh_error, script_px, gltf_offset, paw_gap))
+assert paw_gap < 0.03, paw_gap  # a paw's cap is a paw radius (15 mm) from its joint
 assert gltf_error < 1e-4, gltf_error
 assert bvh_error < 1e-4, bvh_error
 assert gltf_px < 0.05, gltf_px
