@@ -341,7 +341,7 @@ TEST_F(GltfExport, BodyMeshIsTheHullSkinnedToTheJoints) {
     EXPECT_EQ(pos[3 * v + 2], static_cast<float>(want.positions_m[v].z));
     EXPECT_NEAR(wgt[4 * v] + wgt[4 * v + 1] + wgt[4 * v + 2] + wgt[4 * v + 3], 1, 2e-7);
     for (int i = 0; i < 4; ++i) {
-      EXPECT_EQ(jnt[4 * v + i], want.joints[v][i]);
+      EXPECT_EQ(static_cast<int>(jnt[4 * v + i]), want.joints[v][i]);
       EXPECT_NEAR(wgt[4 * v + i], want.weights[v][i], 1e-7);
     }
   }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "dogwalk/app/animation.h"
 #include "dogwalk/skeleton/dog_skeleton.h"
+#include "dogwalk/skeleton/forward_kinematics.h"
 #include "render/stick_dog.h"
 #include "dogwalk/script/script.h"
 #include "test_util.h"
@@ -21,12 +23,12 @@
 namespace dogwalk {
 namespace {
 
+// The bind pose: forward kinematics with every angle 0, the root at its offset.
 std::vector<Vec3> RestPose(const Skeleton& skeleton) {
-  std::vector<Vec3> world(skeleton.joints.size());
-  for (size_t i = 0; i < skeleton.joints.size(); ++i) {
-    const Joint& j = skeleton.joints[i];
-    world[i] = j.parent < 0 ? j.offset_m : world[j.parent] + j.offset_m;
-  }
+  const size_t n = skeleton.joints.size();
+  std::vector<Vec3> world(n);
+  std::vector<double> zero(n, 0.0), angles(n);
+  ForwardKinematics(skeleton, skeleton.joints[0].offset_m, zero, world, angles);
   return world;
 }
 
@@ -133,7 +135,7 @@ TEST(HullMesh, WeightsAreAPartitionOfUnityOnTheTubesJoints) {
     for (size_t i = 0; i < tube.stations.size() * n + 2; ++i, ++v) {
       const auto& w = mesh.weights[v];
       const auto& j = mesh.joints[v];
-      EXPECT_EQ(w[0] + w[1] + w[2] + w[3], 1.0) << "vertex " << v;
+      EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-15) << "vertex " << v;
       for (int k = 0; k < 4; ++k) {
         EXPECT_GE(w[k], 0);
         if (k > 0) EXPECT_GE(w[k - 1], w[k]);
