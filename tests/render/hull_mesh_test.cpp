@@ -138,7 +138,9 @@ TEST(HullMesh, WeightsAreAPartitionOfUnityOnTheTubesJoints) {
       EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-15) << "vertex " << v;
       for (int k = 0; k < 4; ++k) {
         EXPECT_GE(w[k], 0);
-        if (k > 0) EXPECT_GE(w[k - 1], w[k]);
+        if (k > 0) {
+          EXPECT_GE(w[k - 1], w[k]);
+        }
         if (w[k] == 0) {
           EXPECT_EQ(j[k], 0);
         } else {
