@@ -55,7 +55,8 @@ TEST(HullMesh, PositionsAreHullFrameBuildsAtTheRestPose) {
     EXPECT_LE(Length(mesh.positions_m[i] - frame.world()[i]), 1e-9) << "vertex " << i;
   }
   size_t faces = 0;
-  for (const HullTube& t : layout.tubes) faces += 2 * (t.stations.size() + 1) * layout.ring_segments;
+  // Two triangles a quad between rings, one a cap spoke at each end.
+  for (const HullTube& t : layout.tubes) faces += 2 * t.stations.size() * layout.ring_segments;
   EXPECT_EQ(mesh.triangles.size(), faces);
   EXPECT_EQ(mesh.normals.size(), mesh.positions_m.size());
   EXPECT_EQ(mesh.joints.size(), mesh.positions_m.size());
@@ -97,7 +98,7 @@ TEST(HullMesh, SurfaceIsClosedConsistentlyWoundAndFacesOutward) {
         axis.push_back(c * (1.0 / n));
       }
       axis.push_back(mesh.positions_m[first + stations * n + 1]);
-      const size_t tube_faces = 2 * (stations + 1) * n;
+      const size_t tube_faces = 2 * stations * n;
       for (size_t f = 0; f < tube_faces; ++f, ++face) {
         const auto& t = mesh.triangles[face];
         const Vec3 a = mesh.positions_m[t[0]], b = mesh.positions_m[t[1]], c = mesh.positions_m[t[2]];
