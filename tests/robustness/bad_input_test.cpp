@@ -36,6 +36,7 @@ std::vector<BadInput> Catalogue() {
   const std::string bad_range = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m -0.1");
   const std::string unknown_key = Replace(dog, "\n[body]\n", "\n[body]\nwings 2\n");
   const std::string elbow_range = Replace(dog, "\nmax_elbow_deg 150", "\nmax_elbow_deg 190");
+  const std::string flat_chest = Replace(dog, "\nchest_m 0.075 0.1 0.0", "\nchest_m 0 0.1 0");
   const std::string old_body_key = Replace(dog, "\n[body]\n", "\n[body]\nrest_weight 0.15\n");
   const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
   std::string missing_key = dog;
@@ -93,6 +94,8 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt:1:8: format must be png or exr, got 'jpg'\n"},
       {"BadHud", {{"s.txt", "hud maybe\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:5: hud must be on or off, got 'maybe'\n"},
+      {"BadStyleInScript", {{"s.txt", "style wire\n" + kOk}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:7: style must be hull, skeleton or both, got 'wire'\n"},
       {"BadBackgroundInScript", {{"s.txt", "background blue\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:12: background must be #rrggbb (an sRGB colour in hex, e.g. #336699), "
        "transparent or default, got 'blue'\n"},
@@ -179,6 +182,10 @@ std::vector<BadInput> Catalogue() {
       {"DogUnknownKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", unknown_key}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(unknown_key, "\nwings", 1) + ": unknown key 'wings' in section '[body]'\n"},
+      {"DogHullSectionWithoutSize", {{"s.txt", dog_script("d.dog")}, {"d.dog", flat_chest}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(flat_chest, "\nchest_m 0 0.1 0", 1) +
+           ": 'chest_m' needs a positive half width and half height, got 0 0.1\n"},
       {"DogElbowLimitOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", elbow_range}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(elbow_range, "\nmax_elbow_deg 190", 15) +
