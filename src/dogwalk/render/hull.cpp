@@ -6,7 +6,6 @@
 #include <string>
 #include <utility>
 
-#include <fmt/format.h>
 
 namespace dogwalk {
 namespace {
