@@ -178,17 +178,37 @@ if(DOGWALK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE DOGWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
-  # The tests draw diagrams and compare images with OpenImageIO, linked in.
-  add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES} ${DOGWALK_OIIO_SOURCES})
-  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenImageIO::OpenImageIO
-                                              OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
-  target_include_directories(dogwalk_tests SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-  target_include_directories(dogwalk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(dogwalk_tests PRIVATE
-    DOGWALK_BINARY="$<TARGET_FILE:dogwalk>"
-    DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
-  add_dependencies(dogwalk_tests dogwalk)
-  gtest_discover_tests(dogwalk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Two test programs. Tests that read images back with OpenImageIO (as an
+  # independent decoder), compare goldens or draw diagrams in-process go to
+  # dogwalk_image_tests; every other test to dogwalk_tests, which links only
+  # the core. CTest starts one process per test, and Debian's OpenImageIO
+  # loads about 260 shared libraries at each start (0.3-0.5 s, more under
+  # ASan), which was most of the suite's time. A file is an image test when
+  # it includes an OpenImageIO header, the golden helpers or the diagram.
+  set(DOGWALK_IMAGE_TEST_SOURCES "")
+  foreach(src ${DOGWALK_TEST_SOURCES})
+    file(STRINGS ${src} _image_includes
+         REGEX "#include [<\"](OpenImageIO/|golden/golden\\.h|dogwalk/output/footfall_diagram\\.h)")
+    if(_image_includes)
+      list(APPEND DOGWALK_IMAGE_TEST_SOURCES ${src})
+    endif()
+  endforeach()
+  list(REMOVE_ITEM DOGWALK_TEST_SOURCES ${DOGWALK_IMAGE_TEST_SOURCES})
+  add_executable(dogwalk_tests ${DOGWALK_TEST_SOURCES})
+  target_link_libraries(dogwalk_tests PRIVATE dogwalk_core GTest::gtest_main OpenEXR::OpenEXR
+                                              nlohmann_json::nlohmann_json)
+  add_executable(dogwalk_image_tests ${DOGWALK_IMAGE_TEST_SOURCES} ${DOGWALK_OIIO_SOURCES})
+  target_link_libraries(dogwalk_image_tests PRIVATE dogwalk_core GTest::gtest_main
+                                                    OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
+  foreach(t dogwalk_tests dogwalk_image_tests)
+    target_include_directories(${t} SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_definitions(${t} PRIVATE
+      DOGWALK_BINARY="$<TARGET_FILE:dogwalk>"
+      DOGWALK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
+    add_dependencies(${t} dogwalk dogwalk_oiio)
+    gtest_discover_tests(${t} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endforeach()
   # No stage includes a header of a later one (README.md, "Layout").
   add_test(NAME layering
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P

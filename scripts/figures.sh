@@ -99,20 +99,21 @@ FIGURES=$body scripts/bench-google.sh
 
 # Test counts: what the test binary itself lists (parameterised cases of a suite).
 # A missing binary leaves the rows, saying so, rather than lose the run.
-count_cases() {
-  if [ -x "$BUILD/dogwalk_tests" ]; then
-    "$BUILD/dogwalk_tests" --gtest_list_tests --gtest_filter="$1" | grep -c '^  '
+count_cases() {  # count_cases PROGRAM FILTER
+  if [ -x "$BUILD/$1" ]; then
+    "$BUILD/$1" --gtest_list_tests --gtest_filter="$2" | grep -c '^  '
   else
-    echo "figures: $BUILD/dogwalk_tests missing; test counts not taken" >&2
-    echo "not counted ($BUILD/dogwalk_tests was not built)"
+    echo "figures: $BUILD/$1 missing; test counts not taken" >&2
+    echo "not counted ($BUILD/$1 was not built)"
   fi
 }
 {
   printf '\n### Test cases\n\n| id | what | count | command |\n|---|---|---|---|\n'
   printf '| <a id="catalogue"></a>`catalogue` | bad-input catalogue cases (tests/robustness/bad_input_test.cpp, `Catalogue/BadInputTest`) | %s | `%s --gtest_list_tests --gtest_filter='\''Catalogue/*'\''` |\n' \
-    "$(count_cases 'Catalogue/*')" "$BUILD/dogwalk_tests"
+    "$(count_cases dogwalk_tests 'Catalogue/*')" "$BUILD/dogwalk_tests"
+  # bounds_test.cpp reads a frame back with OpenImageIO: it is in the image tests' program.
   printf '| <a id="bounds"></a>`bounds` | bounds cases refused (tests/robustness/bounds_test.cpp, `Bounds/BoundsTest`) | %s | `%s --gtest_list_tests --gtest_filter='\''Bounds/*'\''` |\n' \
-    "$(count_cases 'Bounds/*')" "$BUILD/dogwalk_tests"
+    "$(count_cases dogwalk_image_tests 'Bounds/*')" "$BUILD/dogwalk_image_tests"
 } >> "$body"
 
 nproc=$(nproc)

@@ -8,9 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
-cmake --build "$build" -j2 --target dogwalk dogwalk_tests
-DOGWALK_UPDATE_GOLDENS=1 "$build/dogwalk_tests" --gtest_filter='*Golden*:-GoldenCompare.*' --gtest_brief=1
+cmake --build "$build" -j2 --target dogwalk dogwalk_image_tests
+DOGWALK_UPDATE_GOLDENS=1 "$build/dogwalk_image_tests" --gtest_filter='*Golden*:-GoldenCompare.*' --gtest_brief=1
 # Check that the new references pass as references.
-"$build/dogwalk_tests" --gtest_filter='*Golden*' --gtest_brief=1
+"$build/dogwalk_image_tests" --gtest_filter='*Golden*' --gtest_brief=1
 git status --short tests/golden/ref
 echo "update-goldens.sh: references regenerated; review the changed files above before committing" >&2
