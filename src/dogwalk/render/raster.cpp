@@ -36,7 +36,10 @@ void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float d
   const double reach = r + 0.5;  // beyond this distance coverage is 0
   const int y0 = ClampInt(std::floor(std::min(a.y, b.y) - reach), 0, image.height());
   const int y1 = ClampInt(std::ceil(std::max(a.y, b.y) + reach), 0, image.height());
-  const double dy = b.y - a.y;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double inv_len2 = len2 > 0 ? 1 / len2 : 0;
+  const double reach2 = reach * reach;
   for (int y = y0; y < y1; ++y) {
     const double cy = y + 0.5;
     // The part of the segment within `reach` of this row bounds the row's span.
@@ -48,20 +51,25 @@ void DrawLine(Image& image, Vec2 a, Vec2 b, double width_px, Rgba color, float d
     } else if (std::abs(cy - a.y) > reach) {
       continue;
     }
-    const double xa = a.x + t0 * (b.x - a.x), xb = a.x + t1 * (b.x - a.x);
+    const double xa = a.x + t0 * dx, xb = a.x + t1 * dx;
     const int x0 = ClampInt(std::floor(std::min(xa, xb) - reach), 0, image.width());
     const int x1 = ClampInt(std::ceil(std::max(xa, xb) + reach), 0, image.width());
+    // The square root is taken only where the squared distance is within reach.
+    const double py = cy - a.y;
     for (int x = x0; x < x1; ++x) {
-      double t;
-      const double d = SegmentDistance({x + 0.5, cy}, a, b, &t);
-      const double coverage = r + 0.5 - d;
+      const double px = x + 0.5 - a.x;
+      const double t = len2 > 0 ? std::clamp((px * dx + py * dy) * inv_len2, 0.0, 1.0) : 0.0;
+      const double ex = px - t * dx, ey = py - t * dy;
+      const double d2 = ex * ex + ey * ey;
+      if (d2 >= reach2) continue;
+      const double coverage = reach - std::sqrt(d2);
       if (coverage <= 0) continue;
       const float depth = depth_a_m + static_cast<float>(t) * (depth_b_m - depth_a_m);
       float c = static_cast<float>(std::min(coverage, 1.0));
       // Visibility is decided on the line's centre, so a line is cut cleanly
       // across its width where it passes behind a surface.
       if (test != nullptr) {
-        c *= test->Visibility(static_cast<int>(std::floor(a.x + t * (b.x - a.x))),
+        c *= test->Visibility(static_cast<int>(std::floor(a.x + t * dx)),
                               static_cast<int>(std::floor(a.y + t * dy)), depth);
       }
       image.Blend(x, y, color, c, depth);
@@ -107,15 +115,15 @@ void FillDepthTriangle(Vec2 a, Vec2 b, Vec2 c, float depth_a_m, float depth_b_m,
     // Pixel x has its centre at x + 0.5.
     const int xl = std::max(px0, static_cast<int>(std::ceil(lo - 0.5)));
     const int xr = std::min(px1 - 1, static_cast<int>(std::floor(hi - 0.5)));
-    float* drow = depth + static_cast<size_t>(y - y0) * width - x0;
-    float* srow = slope + static_cast<size_t>(y - y0) * width - x0;
+    float* __restrict drow = depth + static_cast<size_t>(y - y0) * width - x0;
+    float* __restrict srow = slope + static_cast<size_t>(y - y0) * width - x0;
     const double row_z = depth_a_m + gy * (cy - a.y) - gx * a.x;
+    // Branch-free, so the compiler vectorises the span.
     for (int x = xl; x <= xr; ++x) {
       const float z = static_cast<float>(row_z + gx * (x + 0.5));
-      if (z < drow[x]) {
-        drow[x] = z;
-        srow[x] = s;
-      }
+      const bool nearer = z < drow[x];
+      drow[x] = nearer ? z : drow[x];
+      srow[x] = nearer ? s : srow[x];
     }
   }
 }
