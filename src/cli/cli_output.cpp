@@ -5,8 +5,10 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <vector>
 
 #include "dogwalk/app/animation.h"
+#include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 
 namespace dogwalk {
@@ -42,6 +44,20 @@ OutputRules RulesFor(const OutputArgs& args, const Animation& animation) {
                      "the path is empty; expected a file name, or '-' for standard output");
   }
   return OutputRules{.overwrite = args.overwrite, .streams = true, .inputs = animation.InputPaths()};
+}
+
+void AddCameraOption(CLI::App* cmd, std::optional<std::string>& camera, const std::string& help) {
+  std::vector<std::string> names;
+  for (int k = 0; k < kCameraKindCount; ++k) {
+    names.emplace_back(CameraName(static_cast<CameraKind>(k)));
+  }
+  cmd->add_option("--camera", camera, help)->check(CLI::IsMember(names));
+}
+
+CameraKind CameraOf(const std::string& name) {
+  CameraKind kind;
+  DOGWALK_CHECK(CameraKindFromName(name, &kind));
+  return kind;
 }
 
 }  // namespace dogwalk

@@ -2,6 +2,7 @@
 // --overwrite options and their rules, and stderr that never fails the work.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/vocabulary.h"
 
 namespace dogwalk {
 
@@ -42,5 +44,10 @@ void AddOutputOptions(CLI::App* cmd, OutputArgs& args, const std::string& what);
 // file only with --overwrite, devices and FIFOs and "-" written directly, the
 // animation's inputs never. Throws InputError at --output for an empty path.
 OutputRules RulesFor(const OutputArgs& args, const Animation& animation);
+
+// The --camera option of render and export: one of CameraName's names.
+void AddCameraOption(CLI::App* cmd, std::optional<std::string>& camera, const std::string& help);
+// The kind --camera named (the option admits only CameraName's names).
+CameraKind CameraOf(const std::string& name);
 
 }  // namespace dogwalk

@@ -34,7 +34,7 @@ struct ExportOptions {
   OutputArgs output;
   std::optional<std::string> format;  // bvh, gltf, glb; default from the -o extension
   std::optional<std::string> size;
-  std::optional<std::string> camera;  // follow, fixed, three-quarter
+  std::optional<std::string> camera;  // follow, fixed, three-quarter, front
   std::string camera_file;
   bool no_mesh = false;  // glTF: the skeleton without the body mesh
 };
@@ -70,11 +70,7 @@ int RunExport(const ExportOptions& o) {
   // The camera is the one `render` would use with the same --size and --camera.
   RenderOverrides overrides;
   overrides.size = o.size;
-  if (o.camera) {
-    overrides.camera = *o.camera == "fixed"           ? CameraKind::kFixed
-                       : *o.camera == "three-quarter" ? CameraKind::kThreeQuarter
-                                                      : CameraKind::kFollow;
-  }
+  if (o.camera) overrides.camera = CameraOf(*o.camera);
   const RenderSettings settings = ResolveRenderSettings(script, overrides);
   const ExportFormat format = FormatOf(o);
   if (o.no_mesh && format == ExportFormat::kBvh) {
@@ -155,10 +151,9 @@ void AddExportCommand(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--format", o->format,
                   "bvh, gltf or glb; default from the --output extension (.gltf, .glb), else bvh")
       ->check(CLI::IsMember({"bvh", "gltf", "glb"}));
-  cmd->add_option("--camera", o->camera,
-                  "The exported camera: follow (default), fixed or three-quarter, as in render "
-                  "(script: camera)")
-      ->check(CLI::IsMember({"follow", "fixed", "three-quarter"}));
+  AddCameraOption(cmd, o->camera,
+                  "The exported camera: follow (default), fixed, three-quarter or front, as in "
+                  "render (script: camera)");
   cmd->add_flag("--no-mesh", o->no_mesh,
                 "glTF: write the skeleton, animation and camera without the body mesh (for "
                 "retargeting the motion onto another character)");

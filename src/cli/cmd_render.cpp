@@ -51,12 +51,6 @@ ImageFormat FormatFromName(const std::string& name) {
   return name == "exr" ? ImageFormat::kExr : ImageFormat::kPng;
 }
 
-CameraKind CameraFromName(const std::string& name) {
-  if (name == "fixed") return CameraKind::kFixed;
-  if (name == "three-quarter") return CameraKind::kThreeQuarter;
-  return CameraKind::kFollow;
-}
-
 std::string Clock(double seconds) {
   const long long s = static_cast<long long>(seconds + 0.5);
   return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, s / 60 % 60, s % 60)
@@ -167,7 +161,7 @@ int RunRender(const RenderArgs& args) {
   overrides.size = args.size;
   overrides.output = args.output;
   if (args.format) overrides.format = FormatFromName(*args.format);
-  if (args.camera) overrides.camera = CameraFromName(*args.camera);
+  if (args.camera) overrides.camera = CameraOf(*args.camera);
   overrides.hud = args.hud;
   if (!args.style.empty()) {
     DrawStyle style;
@@ -264,9 +258,10 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--format", a->format, "png (8-bit sRGB) or exr (half float linear RGBA + Z); "
                                          "default from the script, then the --output extension, then png")
       ->check(CLI::IsMember({"png", "exr"}));
-  cmd->add_option("--camera", a->camera, "follow (side view tracking the dog, default), fixed "
-                                         "(side view the dog crosses) or three-quarter (perspective)")
-      ->check(CLI::IsMember({"follow", "fixed", "three-quarter"}));
+  AddCameraOption(cmd, a->camera,
+                  "follow (side view tracking the dog, default), fixed (side view the dog "
+                  "crosses), three-quarter (perspective from front-left, above) or front "
+                  "(perspective, nearly head-on) (script: camera)");
   cmd->add_option("--output", a->output,
                   "Path pattern with #### or %04d for the frame number; default "
                   "out/<script name>/<script name>.####.<png|exr>; missing folders are created");
@@ -322,6 +317,7 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       "Examples:\n"
       "  dogwalk render scenes/demo.txt\n"
       "  dogwalk render scenes/demo.txt --frames 0-89 --size 640x360 --camera three-quarter\n"
+      "  dogwalk render scenes/demo.txt --frames 225 --camera front --style both\n"
       "  dogwalk render scenes/demo.txt --format exr --output out/exr/demo.%04d.exr --overwrite\n"
       "  dogwalk render scenes/demo.txt --format exr --background transparent --frames 0-29\n"
       "  scripts/make-video.sh out/demo out/demo.mp4");

@@ -157,6 +157,7 @@ TEST_F(CompositingTest, ExrCameraMatricesPutJointsWhereTheyAreDrawn) {
   for (const auto& [name, kind, frames] :
        {std::tuple{"follow", CameraKind::kFollow, std::vector<long long>{0, 23, 59}},
         std::tuple{"three-quarter", CameraKind::kThreeQuarter, std::vector<long long>{0, 23, 59}},
+        std::tuple{"front", CameraKind::kFront, std::vector<long long>{0, 23, 59}},
         std::tuple{"fixed", CameraKind::kFixed, std::vector<long long>{30}}}) {
     SCOPED_TRACE(name);
     std::string list;
@@ -193,15 +194,28 @@ TEST_F(CompositingTest, ExrCameraMatricesPutJointsWhereTheyAreDrawn) {
         EXPECT_LE(e.At("Z", x, y), z_cam + 1e-3f) << sk.joints[j].name;
         if (sk.joints[j].side == camera.NearSide(0) && sk.joints[j].name.find("_j") != std::string::npos) {
           ++near_joints;
-          worst_near_depth_m = std::max(worst_near_depth_m, double(std::abs(e.At("Z", x, y) - z_cam)));
+          // Z is sampled at the pixel's centre, up to 0.71 px from the joint,
+          // where a bone meeting the joint may be nearer by its depth slope
+          // (depth change per pixel along it): allow that for the steepest one.
+          double slope_m_per_px = 0;
+          for (size_t k = 0; k < sk.joints.size(); ++k) {
+            if (static_cast<int>(k) != sk.joints[j].parent && sk.joints[k].parent != static_cast<int>(j)) continue;
+            const Vec2 a = camera.ToPixel(w), b = camera.ToPixel(pose.world_m[k]);
+            const double len_px = std::hypot(b.x - a.x, b.y - a.y);
+            if (len_px > 0) {
+              slope_m_per_px = std::max(slope_m_per_px,
+                                        std::abs(camera.DepthM(pose.world_m[k]) - camera.DepthM(w)) / len_px);
+            }
+          }
+          const double excess = std::abs(e.At("Z", x, y) - z_cam) - 0.71 * slope_m_per_px;
+          worst_near_depth_m = std::max(worst_near_depth_m, excess);
         }
       }
       EXPECT_LT(worst_px, 0.5);  // in fact float rounding: about 1e-4 px
       EXPECT_EQ(near_joints, 8);  // two legs of four joints
-      // Z is the nearest of what covers the pixel, sampled at its centre, up to
-      // 0.7 px from the joint: a bone sloping in depth there (three-quarter
-      // view) is nearer by its depth slope over that distance, about a millimetre.
-      EXPECT_LT(worst_near_depth_m, 1.5e-3);
+      // Beyond the bones' slope over the distance to the pixel's centre, Z is
+      // the joint's depth within float rounding and the dot's own extent.
+      EXPECT_LT(worst_near_depth_m, 0.5e-3);
     }
   }
 }

@@ -52,7 +52,7 @@ TEST(RenderCliTest, OptionErrorsSayWhatIsExpectedAndWriteNothing) {
       {{"--overwrite", "--skip-existing"}, 1,
        "--skip-existing excludes --overwrite\nRun with --help for more information.\n"},
       {{"--camera", "top"}, 1,
-       "--camera: top not in {follow,fixed,three-quarter}\nRun with --help for more "
+       "--camera: top not in {follow,fixed,three-quarter,front}\nRun with --help for more "
        "information.\n"},
       {{"--png-compression", "12"}, 1,
        "--png-compression: Value 12 not in range 0 to 9\nRun with --help for more "

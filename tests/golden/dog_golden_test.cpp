@@ -62,7 +62,11 @@ INSTANTIATE_TEST_SUITE_P(
                               "skeleton"},
                       DogCase{"dog_three_quarter_both.png", "330", "three-quarter", false,
                               "both"},
-                      DogCase{"dog_fixed_skeleton.png", "240", "fixed", false, "skeleton"}),
+                      DogCase{"dog_fixed_skeleton.png", "240", "fixed", false, "skeleton"},
+                      // The front camera in each style, at a trot.
+                      DogCase{"dog_front.png", "225", "front", false},
+                      DogCase{"dog_front_skeleton.png", "225", "front", false, "skeleton"},
+                      DogCase{"dog_front_both.png", "225", "front", false, "both"}),
     [](const auto& info) {
       std::string name = info.param.name;
       for (char& ch : name) if (ch == '.') ch = '_';

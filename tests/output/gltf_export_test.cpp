@@ -213,7 +213,8 @@ TEST_F(GltfExport, CameraPutsJointsOnTheRenderersPixels) {
   for (const auto& [kind_name, kind] :
        std::vector<std::pair<std::string, CameraKind>>{{"follow", CameraKind::kFollow},
                                                        {"fixed", CameraKind::kFixed},
-                                                       {"three-quarter", CameraKind::kThreeQuarter}}) {
+                                                       {"three-quarter", CameraKind::kThreeQuarter},
+                                                       {"front", CameraKind::kFront}}) {
     SCOPED_TRACE(kind_name);
     const std::string path = Path(kind_name + ".glb");
     const auto r = RunDogwalk({"export", script_, "-o", path, "--camera", kind_name});
@@ -223,7 +224,8 @@ TEST_F(GltfExport, CameraPutsJointsOnTheRenderersPixels) {
     const int cam_node = NodeNamed(m, "dogwalk_camera");
     ASSERT_GE(cam_node, 0);
     const tinygltf::Camera& cam = m.cameras.at(m.nodes[cam_node].camera);
-    EXPECT_EQ(cam.type, kind == CameraKind::kThreeQuarter ? "perspective" : "orthographic");
+    const bool perspective = kind == CameraKind::kThreeQuarter || kind == CameraKind::kFront;
+    EXPECT_EQ(cam.type, perspective ? "perspective" : "orthographic");
     double worst_px = 0;
     for (long long k : {0LL, 33LL, 90LL, a.FrameCount() - 1}) {
       std::vector<Vec3> pos;
@@ -474,14 +476,15 @@ TEST(GltfWriter, RefusesAnAnimationTooLargeToHoldInMemory) {
 }
 
 TEST(CameraPose, OrthographicAndPerspectiveCamerasMatchToPixel) {
-  for (CameraKind kind : {CameraKind::kFollow, CameraKind::kFixed, CameraKind::kThreeQuarter}) {
+  for (CameraKind kind : {CameraKind::kFollow, CameraKind::kFixed, CameraKind::kThreeQuarter,
+                          CameraKind::kFront}) {
     Framing f;
     f.length_m = 1.2;
     f.height_m = 0.7;
     f.center_z_m = 0.05;
     const Camera cam = MakeCamera(kind, f, 3.5, 10, 1000, 500);
     const CameraPose pose = PoseOfCamera(cam, 1000, 500);
-    EXPECT_EQ(pose.orthographic, kind != CameraKind::kThreeQuarter);
+    EXPECT_EQ(pose.orthographic, kind == CameraKind::kFollow || kind == CameraKind::kFixed);
     for (const Vec3& p : {Vec3{3, 0, 0}, Vec3{4.1, 0.6, -0.2}, Vec3{2.9, 0.3, 0.25}}) {
       const Vec2 got = ProjectWithPose(pose, 1000, 500, p), want = cam.ToPixel(p);
       EXPECT_NEAR(got.x, want.x, 1e-9);

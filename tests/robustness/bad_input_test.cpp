@@ -89,7 +89,7 @@ std::vector<BadInput> Catalogue() {
       {"SizeHugeInScript", {{"s.txt", "size 100000x100000\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:6: size must be 1 to 16384 pixels on each side, got '100000x100000'\n"},
       {"UnknownCamera", {{"s.txt", "camera top\n" + kOk}}, {"render", "@/s.txt"}, 2,
-       "@/s.txt:1:8: camera must be follow, fixed or three-quarter, got 'top'\n"},
+       "@/s.txt:1:8: camera must be follow, fixed, three-quarter or front, got 'top'\n"},
       {"UnknownFormat", {{"s.txt", "format jpg\n" + kOk}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:8: format must be png or exr, got 'jpg'\n"},
       {"BadHud", {{"s.txt", "hud maybe\n" + kOk}}, {"render", "@/s.txt"}, 2,

@@ -290,7 +290,7 @@ TEST(ParserErrorTest, Settings) {
             "walk.txt:2:5: fps must be a number of frames per second, got '30fps'");
   EXPECT_EQ(Errors("duration 1\nfps 1000\n"), "");
   EXPECT_EQ(Errors("duration 1\ncamera side\n"),
-            "walk.txt:2:8: camera must be follow, fixed or three-quarter, got 'side'");
+            "walk.txt:2:8: camera must be follow, fixed, three-quarter or front, got 'side'");
   EXPECT_EQ(Errors("duration 1\nformat jpg\n"),
             "walk.txt:2:8: format must be png or exr, got 'jpg'");
   EXPECT_EQ(Errors("duration 1\nhud yes\n"), "walk.txt:2:5: hud must be on or off, got 'yes'");
@@ -449,7 +449,7 @@ TEST(ParserErrorTest, ColumnsCountCodePoints) {
 
 TEST(ParserErrorTest, LongWordsAreShortenedInMessages) {
   EXPECT_EQ(Errors("duration 1\ncamera " + std::string(50, 'a') + "\n"),
-            "walk.txt:2:8: camera must be follow, fixed or three-quarter, got '" +
+            "walk.txt:2:8: camera must be follow, fixed, three-quarter or front, got '" +
                 std::string(40, 'a') + "...'");
 }
 

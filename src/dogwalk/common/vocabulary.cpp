@@ -22,6 +22,27 @@ std::string_view LegName(Leg leg) {
   return "?";
 }
 
+std::string_view CameraName(CameraKind camera) {
+  switch (camera) {
+    case CameraKind::kFollow: return "follow";
+    case CameraKind::kFixed: return "fixed";
+    case CameraKind::kThreeQuarter: return "three-quarter";
+    case CameraKind::kFront: return "front";
+  }
+  return "?";
+}
+
+bool CameraKindFromName(std::string_view name, CameraKind* camera) {
+  for (int k = 0; k < kCameraKindCount; ++k) {
+    const auto kind = static_cast<CameraKind>(k);
+    if (name == CameraName(kind)) {
+      *camera = kind;
+      return true;
+    }
+  }
+  return false;
+}
+
 bool DrawStyleFromName(std::string_view name, DrawStyle* style) {
   if (name == "hull") {
     *style = DrawStyle::kHull;

@@ -23,7 +23,14 @@ inline bool IsFore(Leg leg) { return leg == Leg::kLF || leg == Leg::kRF; }
 inline bool IsLeft(Leg leg) { return leg == Leg::kLF || leg == Leg::kLH; }
 
 // How the camera frames the dog (docs/render.md, "Cameras").
-enum class CameraKind { kFollow, kFixed, kThreeQuarter };
+enum class CameraKind { kFollow, kFixed, kThreeQuarter, kFront };
+inline constexpr int kCameraKindCount = 4;
+// "follow", "fixed", "three-quarter", "front": the names scripts and options use.
+std::string_view CameraName(CameraKind camera);
+// The kind named `name`; false for any other name.
+bool CameraKindFromName(std::string_view name, CameraKind* camera);
+// "follow, fixed, three-quarter or front", for error messages.
+inline constexpr const char* kCameraNameList = "follow, fixed, three-quarter or front";
 // What a frame draws of the dog (docs/render.md, "Styles"): the body hull
 // with hidden lines, the skeleton (the paper's view), or both.
 enum class DrawStyle { kHull, kSkeleton, kBoth };

@@ -28,6 +28,7 @@ Framing FramingOf(const Pose& pose) {
   f.height_m = std::max(hi.y, 0.1);
   f.center_x_m = (lo.x + hi.x) / 2;
   f.center_z_m = (lo.z + hi.z) / 2;
+  f.width_m = std::max(hi.z - lo.z, 0.1);
   return f;
 }
 
@@ -105,6 +106,23 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       const double radius_m = 0.5 * std::hypot(framing.length_m, framing.height_m);
       const double fit = std::min(1.0, w / h);
       const double distance_m = radius_m / (std::tan(vfov / 2) * fit);
+      const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+      return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+    }
+    case CameraKind::kFront: {
+      const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
+      const double az = Radians(settings.front_azimuth_deg);
+      const double el = Radians(settings.front_elevation_deg);
+      const double vfov = Radians(settings.front_vfov_deg);
+      // The dog seen from ahead is its height by its width; its front (the
+      // head) is half a length nearer than the target. At that depth the
+      // front view's bounding circle spans front_fill of the height (or of the
+      // width, on tall narrow images), so the head never leaves the frame and
+      // the hind legs, a length farther, still read.
+      const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
+      const double fit = std::min(1.0, w / h);
+      const double distance_m =
+          0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
       const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
       return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
     }

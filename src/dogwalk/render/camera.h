@@ -4,6 +4,9 @@
 //   follow        orthographic side view from the dog's left, tracking its travel
 //   fixed         the same side view, not moving, twice as wide; the dog crosses it
 //   three-quarter perspective from front-left and above, tracking the travel
+//   front         perspective from ahead of the dog, slightly to its left and
+//                 above, tracking the travel: the legs' track widths and the
+//                 hull's cross-sections
 #pragma once
 
 #include "dogwalk/common/vec3.h"
@@ -19,6 +22,7 @@ struct Framing {
   double height_m = 0.6;  // top of the highest joint above the ground
   double center_x_m = 0;  // middle of the x extent, at the reference frame
   double center_z_m = 0;  // middle of the z extent
+  double width_m = 0.3;   // z extent of the joints (side to side)
 };
 // Framing of a pose; a degenerate pose (no joints, zero size) gets at least 0.1 m.
 Framing FramingOf(const Pose& pose);
@@ -60,10 +64,14 @@ struct CameraSettings {
   double three_quarter_azimuth_deg = 40; // from the dog's left side towards its head
   double three_quarter_elevation_deg = 18;
   double three_quarter_vfov_deg = 30;
+  double front_azimuth_deg = 75;         // from the dog's left side towards its head: 90 is head-on
+  double front_elevation_deg = 12;
+  double front_vfov_deg = 30;
+  double front_fill = 0.75;              // the dog's front view spans this much of the height
 };
 
 // The camera of `kind` for one frame. track_x_m is how far the dog has
-// travelled (follow and three-quarter centre on it); fixed_x_m is where the
+// travelled (follow, three-quarter and front centre on it); fixed_x_m is where the
 // fixed camera looks.
 Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, double fixed_x_m,
                   int width_px, int height_px, const CameraSettings& settings = {});

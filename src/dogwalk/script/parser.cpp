@@ -419,15 +419,8 @@ class Parser {
       }
       case SettingId::kCamera: {
         CameraKind camera;
-        if (value.text == "follow") {
-          camera = CameraKind::kFollow;
-        } else if (value.text == "fixed") {
-          camera = CameraKind::kFixed;
-        } else if (value.text == "three-quarter") {
-          camera = CameraKind::kThreeQuarter;
-        } else {
-          Error(value.column, "camera must be follow, fixed or three-quarter, got '{}'",
-                Shown(value.text));
+        if (!CameraKindFromName(value.text, &camera)) {
+          Error(value.column, "camera must be {}, got '{}'", kCameraNameList, Shown(value.text));
           return;
         }
         script_.camera = {camera, loc, true};

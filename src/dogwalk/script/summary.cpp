@@ -9,15 +9,6 @@ namespace {
 
 constexpr double kKmhPerMps = 3.6;
 
-const char* CameraName(CameraKind camera) {
-  switch (camera) {
-    case CameraKind::kFollow: return "follow";
-    case CameraKind::kFixed: return "fixed";
-    case CameraKind::kThreeQuarter: return "three-quarter";
-  }
-  return "?";
-}
-
 // Marks values that came from the script rather than the defaults.
 std::string Origin(const FileLoc& loc, bool set) {
   return set ? fmt::format("  (line {})", loc.line) : "  (default)";
