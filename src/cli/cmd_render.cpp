@@ -41,7 +41,7 @@ struct RenderArgs {
   int png_compression = kDefaultPngCompression;
   std::string progress = "auto";
   std::string exr_compression{ExrCompressionName(kDefaultExrCompression)};
-  bool skip_existing = false, overwrite = false, quiet = false, hud = false;
+  bool skip_existing = false, overwrite = false, quiet = false, hud = false, labels = false;
   std::string style;                 // empty: the script's
   std::string hidden_lines = "hide";
 };
@@ -195,6 +195,7 @@ int RunRender(const RenderArgs& args) {
                  : args.skip_existing  ? ExistingFrames::kSkip
                                        : ExistingFrames::kRefuse;
   job.hud = settings.hud;
+  job.labels = args.labels;
   job.style = settings.style;
   job.hidden_opacity = args.hidden_lines == "dim" ? kDimmedHiddenOpacity : 0.0f;
   job.line_width_px = settings.line_width_px;
@@ -281,6 +282,9 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       ->check(CLI::IsMember({"auto", "bar", "lines", "openjd", "none"}))
       ->excludes(quiet);
   cmd->add_flag("--hud", a->hud, "Draw time, speed and gait in the top-left corner");
+  cmd->add_flag("--labels", a->labels,
+                "Draw each joint's name beside it (the skeleton's names, as in trace and "
+                "BVH): an anatomy figure");
   cmd->add_option("--style", a->style,
                   "hull (the body as a wireframe with hidden lines, default), skeleton (bones "
                   "and joints, the paper's view) or both (script: style)")
@@ -318,6 +322,7 @@ void AddRenderCommand(CLI::App& app, CommandRunner& run) {
       "  dogwalk render scenes/demo.txt\n"
       "  dogwalk render scenes/demo.txt --frames 0-89 --size 640x360 --camera three-quarter\n"
       "  dogwalk render scenes/demo.txt --frames 225 --camera front --style both\n"
+      "  dogwalk render scenes/demo.txt --frames 0 --style skeleton --labels --size 1920x1080\n"
       "  dogwalk render scenes/demo.txt --format exr --output out/exr/demo.%04d.exr --overwrite\n"
       "  dogwalk render scenes/demo.txt --format exr --background transparent --frames 0-29\n"
       "  scripts/make-video.sh out/demo out/demo.mp4");

@@ -2,6 +2,8 @@
 // into the sparse frame; the result must be what OpenImageIO's render_text
 // gives on the whole frame, including text running off an edge.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cstdlib>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -42,6 +44,41 @@ TEST(HudText, MatchesRenderTextOnTheWholeFrame) {
     }
     EXPECT_GT(changed, 100u) << c.x << "," << c.y;  // some text was drawn
     EXPECT_EQ(differ, 0u) << c.x << "," << c.y;
+  }
+}
+
+// MeasureText is OpenImageIO's text_size box; aligned text ends (kRight) or
+// is centred (kCenter) on the pen position, measured on the drawn ink.
+TEST(HudText, MeasureAndAlignMatchTheDrawnText) {
+  const std::string text = "LF_j2 withers";
+  const TextBox box = MeasureText(text, 14);
+  const OIIO::ROI roi = OIIO::ImageBufAlgo::text_size(text, 14, kHudFontPath);
+  EXPECT_EQ(box.x0, roi.xbegin);
+  EXPECT_EQ(box.x1, roi.xend);
+  EXPECT_EQ(box.y0, roi.ybegin);
+  EXPECT_EQ(box.y1, roi.yend);
+  EXPECT_EQ(MeasureText("", 14).width(), 0);
+  for (TextAlign align : {TextAlign::kLeft, TextAlign::kCenter, TextAlign::kRight}) {
+    Image image(300, 60);
+    image.Clear({0, 0, 0, 0});
+    const int x = AlignedTextX(text, 14, 150, align);
+    DrawText(image, x, 40, text, 14, {1, 1, 1, 1});
+    int ink0 = 300, ink1 = 0;
+    for (int py = 0; py < 60; ++py) {
+      for (int px = 0; px < 300; ++px) {
+        if (image.Pixel(px, py).a <= 0) continue;
+        ink0 = std::min(ink0, px), ink1 = std::max(ink1, px + 1);
+        EXPECT_GE(px, x + box.x0);
+        EXPECT_LT(px, x + box.x1);
+        EXPECT_GE(py, 40 + box.y0);
+        EXPECT_LT(py, 40 + box.y1);
+      }
+    }
+    ASSERT_LT(ink0, ink1);
+    // The box is one pixel wider than the bitmaps on the right (text_size's rule).
+    if (align == TextAlign::kLeft) EXPECT_LE(std::abs(ink0 - (150 + box.x0)), 1);
+    if (align == TextAlign::kRight) EXPECT_LE(std::abs(ink1 - 150), 2);
+    if (align == TextAlign::kCenter) EXPECT_LE(std::abs((ink0 + ink1) / 2 - 150), 2);
   }
 }
 

@@ -20,6 +20,7 @@
 #include "dogwalk/common/check.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/frame_check.h"
+#include "dogwalk/output/joint_labels.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/output/text.h"
 #include "dogwalk/render/frame_painter.h"
@@ -163,6 +164,7 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
                         static_cast<float>(SrgbToLinear(c[2] / 255.0)), 1};
   }
   const int hud_size_px = std::max(9, options.height_px / 22);
+  const int label_size_px = JointLabelSizePx(options.height_px);
 
   std::mutex progress_mutex;
   long long done = result.skipped;
@@ -180,6 +182,13 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
     const Camera camera = cameras.At(source.TravelM(frame));
     if (!w.painter) w.painter.emplace(source.skeleton(), source.hull());
     w.painter->Paint(pose.world_m, camera, style, w.image);
+    if (options.labels) {
+      const std::vector<JointLabel> labels =
+          PlaceJointLabels(source.skeleton(), pose.world_m, camera, options.width_px,
+                           options.height_px, label_size_px);
+      DrawJointLabels(w.image, labels, label_size_px, style.center,
+                      std::max(1.0, style.line_width_px * 0.35));
+    }
     const GaitSample sample = source.GaitAt(frame);
     if (options.hud) {
       DrawText(w.image, hud_size_px / 2, hud_size_px * 3 / 2, HudText(sample), hud_size_px,

@@ -61,6 +61,7 @@ struct RenderJobOptions {
   int threads = 0;                // 0: all cores
   ExistingFrames existing = ExistingFrames::kRefuse;
   bool hud = false;               // time, speed and gait in the top-left corner
+  bool labels = false;            // each joint's name beside it (output/joint_labels.h)
   DrawStyle style = DrawStyle::kHull;  // what is drawn of the dog
   float hidden_opacity = 0;       // hull lines behind the body: 0 hidden, else this opacity
   double line_width_px = 0;       // 0: DefaultStyle(height_px)

@@ -113,19 +113,19 @@ std::vector<uint32_t> CodePoints(std::string_view text) {
   return out;
 }
 
-}  // namespace
-
-void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rgba color,
-              const char* font_path) {
-  if (text.empty()) return;
+// The thread's font, open at font_path; throws OutputError when it cannot be.
+Font& OpenFont(const char* font_path) {
   thread_local Font font;
   if (std::string why = font.Open(font_path); !why.empty()) {
     throw OutputError(
         fmt::format("cannot draw the HUD text: cannot load the font {}: {}", font_path, why));
   }
-  const std::vector<uint32_t> codes = CodePoints(text);
-  // The text's box relative to the pen's start, as OpenImageIO's text_size
-  // measures it (one pixel more to the right and below than the bitmaps).
+  return font;
+}
+
+// The text's box relative to the pen's start, as OpenImageIO's text_size
+// measures it (one pixel more to the right and below than the bitmaps).
+TextBox BoxOf(Font& font, const std::vector<uint32_t>& codes, int size_px) {
   int bx0 = INT_MAX, bx1 = INT_MIN, by0 = INT_MAX, by1 = INT_MIN;
   int pen = 0;
   for (uint32_t code : codes) {
@@ -137,12 +137,37 @@ void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rg
     bx1 = std::max(bx1, pen + g.width + g.left + 1);
     pen += g.advance_px;
   }
-  if (bx1 <= bx0 || by1 <= by0) return;  // nothing that renders
+  if (bx1 <= bx0 || by1 <= by0) return {};  // nothing that renders
+  return {bx0, bx1, by0, by1};
+}
+
+}  // namespace
+
+TextBox MeasureText(std::string_view text, int size_px, const char* font_path) {
+  if (text.empty()) return {};
+  return BoxOf(OpenFont(font_path), CodePoints(text), size_px);
+}
+
+int AlignedTextX(std::string_view text, int size_px, int pen_x, TextAlign align,
+                 const char* font_path) {
+  if (align == TextAlign::kLeft) return pen_x;
+  const TextBox box = MeasureText(text, size_px, font_path);
+  return align == TextAlign::kRight ? pen_x - box.x1 : pen_x - (box.x0 + box.x1) / 2;
+}
+
+void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rgba color,
+              const char* font_path) {
+  if (text.empty()) return;
+  Font& font = OpenFont(font_path);
+  const std::vector<uint32_t> codes = CodePoints(text);
+  const TextBox box = BoxOf(font, codes, size_px);
+  if (box.width() <= 0) return;
+  const int bx0 = box.x0, bx1 = box.x1, by0 = box.y0, by1 = box.y1;
   // Coverage over the box, each glyph's bitmap written over what the glyphs
   // before it left (not added), as render_text does.
   const int w = bx1 - bx0, h = by1 - by0;
   std::vector<float> coverage(static_cast<size_t>(w) * h, 0.0f);
-  pen = 0;
+  int pen = 0;
   for (uint32_t code : codes) {
     const Glyph& g = font.Get(code, size_px);
     if (!g.loaded) continue;

@@ -18,4 +18,20 @@ inline constexpr const char* kHudFontPath = "/usr/share/fonts/truetype/dejavu/De
 void DrawText(Image& image, int x, int y, std::string_view text, int size_px, Rgba color,
               const char* font_path = kHudFontPath);
 
+// The pixels DrawText(image, x, y, text, ...) may touch, relative to (x, y):
+// columns [x0, x1) and rows [y0, y1) (y0 < 0 above the baseline). All zero
+// for text with nothing to draw. Throws OutputError like DrawText.
+struct TextBox {
+  int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+TextBox MeasureText(std::string_view text, int size_px, const char* font_path = kHudFontPath);
+
+// Where DrawText starts a text so that it is aligned at pen_x: kLeft starts
+// there, kCenter centres its box on it, kRight ends its box there.
+enum class TextAlign { kLeft, kCenter, kRight };
+int AlignedTextX(std::string_view text, int size_px, int pen_x, TextAlign align,
+                 const char* font_path = kHudFontPath);
+
 }  // namespace dogwalk
