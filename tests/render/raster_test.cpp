@@ -34,6 +34,40 @@ TEST(Raster, LongLineCoverageSumsToLengthTimesWidthPlusCaps) {
   }
 }
 
+TEST(Raster, FillBoxOnPixelBoundariesFillsItsPixelsExactly) {
+  Image image(12, 8);
+  image.Clear(kBlack);
+  const Rgba tint{0.3f, 0.6f, 0.9f, 1};
+  FillBox(image, 2, 3, 5, 6, tint);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 12; ++x) {
+      const bool inside = x >= 2 && x < 5 && y >= 3 && y < 6;
+      EXPECT_EQ(image.Pixel(x, y), inside ? tint : kBlack) << x << "," << y;
+      EXPECT_EQ(image.Depth(x, y), kNoDepth);
+    }
+  }
+}
+
+TEST(Raster, FillBoxCoverageIsTheAreaCovered) {
+  Image image(12, 8);
+  image.Clear(kBlack);
+  // Columns 1..3 covered 0.75, 1, 0.5; rows 2..4 covered 0.5, 1, 0.25.
+  FillBox(image, 1.25, 2.5, 3.5, 4.25, kWhite);
+  const double cx[3] = {0.75, 1, 0.5}, cy[3] = {0.5, 1, 0.25};
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(image.Pixel(1 + i, 2 + j).r, cx[i] * cy[j], 1e-6) << i << "," << j;
+    }
+  }
+  EXPECT_NEAR(CoverageSum(image), 2.25 * 1.75, 1e-5);
+  // Clipped to the image, and an empty box draws nothing.
+  image.Clear(kBlack);
+  FillBox(image, -3, -2, 2, 1, kWhite);
+  EXPECT_NEAR(CoverageSum(image), 2, 1e-6);
+  FillBox(image, 5, 5, 5, 7, kWhite);
+  EXPECT_NEAR(CoverageSum(image), 2, 1e-6);
+}
+
 TEST(Raster, AxisAlignedLineCoverageIsExact) {
   Image image(100, 20);
   image.Clear(kBlack);

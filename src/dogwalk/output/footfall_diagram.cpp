@@ -4,9 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include "dogwalk/common/atomic_file.h"
@@ -15,11 +13,14 @@
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/output/atomic_file_proxy.h"
+#include "dogwalk/output/srgb.h"
+#include "dogwalk/output/text.h"
+#include "dogwalk/render/image.h"
+#include "dogwalk/render/raster.h"
 
 namespace dogwalk {
 namespace {
 
-namespace IBA = OIIO::ImageBufAlgo;
 using Color = std::array<float, 3>;
 
 // Layout, pixels.
@@ -53,83 +54,74 @@ Color Tint(Gait gait) {
   return kWhite;
 }
 
+enum class Align { kLeft, kCenter, kRight };
+
+// The diagram's drawing surface: a frame Image drawn with the renderer's own
+// primitives (render/raster.h) and the HUD's text (output/text.h), so the
+// frames and the diagram share one rasterizer. Colours are given as sRGB
+// values (what the image shows) and drawn in linear light like a frame.
 class Canvas {
  public:
-  Canvas(int width, int height, std::string font)
-      : buf_(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)), font_(std::move(font)) {
-    IBA::fill(buf_, kWhite);
-  }
-  OIIO::ImageBuf& buf() { return buf_; }
-
-  void Fill(int x0, int x1, int y0, int y1, const Color& c) {
-    x0 = std::max(x0, 0);
-    x1 = std::min(x1, buf_.spec().width);
-    if (x1 <= x0 || y1 <= y0) return;
-    IBA::fill(buf_, c, OIIO::ROI(x0, x1, y0, y1));
+  Canvas(int width, int height, std::string font) : image_(width, height, false), font_(std::move(font)) {
+    image_.Clear(Linear(kWhite));
   }
 
+  // Fills columns [x0, x1) of rows [y0, y1).
+  void Fill(int x0, int x1, int y0, int y1, const Color& c) { FillBox(image_, x0, y0, x1, y1, Linear(c)); }
   // Fills [x0, x1) with fractional ends: edge columns get their coverage.
   void FillSpan(double x0, double x1, int y0, int y1, const Color& c) {
-    if (x1 <= x0) return;
-    const int first = static_cast<int>(std::floor(x0));  // pixels touched: first..last
-    const int last = static_cast<int>(std::ceil(x1)) - 1;
-    if (first == last) {
-      Blend(first, y0, y1, c, static_cast<float>(x1 - x0));
-      return;
-    }
-    int full0 = first;
-    int full1 = last + 1;
-    const double first_cover = first + 1.0 - x0;
-    const double last_cover = x1 - last;
-    if (first_cover < 1.0) {
-      Blend(first, y0, y1, c, static_cast<float>(first_cover));
-      full0 = first + 1;
-    }
-    if (last_cover < 1.0) {
-      Blend(last, y0, y1, c, static_cast<float>(last_cover));
-      full1 = last;
-    }
-    Fill(full0, full1, y0, y1, c);
-  }
-
-  void Blend(int x, int y0, int y1, const Color& c, float alpha) {
-    if (x < 0 || x >= buf_.spec().width) return;
-    for (int y = y0; y < y1; ++y) {
-      float px[3];
-      buf_.getpixel(x, y, px, 3);
-      for (int k = 0; k < 3; ++k) px[k] = px[k] * (1 - alpha) + c[k] * alpha;
-      buf_.setpixel(x, y, px, 3);
-    }
+    FillBox(image_, x0, y0, x1, y1, Linear(c));
   }
 
   // Diagonal stripes of two colours, 6 px wide: a connecting state.
   void Hatch(int x0, int x1, int y0, int y1, const Color& a, const Color& b) {
     x0 = std::max(x0, 0);
-    x1 = std::min(x1, buf_.spec().width);
+    x1 = std::min(x1, image_.width());
+    y0 = std::max(y0, 0);
+    y1 = std::min(y1, image_.height());
+    const Rgba la = Linear(a), lb = Linear(b);
     for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) {
-        const Color& c = ((x + y) / 6) % 2 == 0 ? a : b;
-        buf_.setpixel(x, y, c.data(), 3);
-      }
+      for (int x = x0; x < x1; ++x) image_.Store(x, y, ((x + y) / 6) % 2 == 0 ? la : lb);
     }
   }
 
-  void Line(int x0, int y0, int x1, int y1, const Color& c) {
-    IBA::render_line(buf_, x0, y0, x1, y1, c);
+  // An anti-aliased line between pixel centres, width_px wide.
+  void Line(int x0, int y0, int x1, int y1, const Color& c, double width_px) {
+    DrawLine(image_, {x0 + 0.5, y0 + 0.5}, {x1 + 0.5, y1 + 0.5}, width_px, Linear(c), kNoDepth,
+             kNoDepth);
   }
 
   // Text with `align` around x; y is the baseline. Returns the text width.
   int Text(int x, int y, std::string_view text, int size_px, const Color& c,
-           OIIO::ImageBufAlgo::TextAlignX align = OIIO::ImageBufAlgo::TextAlignX::Left) {
-    IBA::render_text(buf_, x, y, text, size_px, font_, c, align);
+           Align align = Align::kLeft) {
+    const TextAlign a = align == Align::kLeft     ? TextAlign::kLeft
+                        : align == Align::kCenter ? TextAlign::kCenter
+                                                  : TextAlign::kRight;
+    DrawText(image_, AlignedTextX(text, size_px, x, a, font_.c_str()), y, text, size_px,
+             Linear(c), font_.c_str());
     return TextWidth(text, size_px);
   }
   int TextWidth(std::string_view text, int size_px) const {
-    return IBA::text_size(text, size_px, font_).width();
+    return MeasureText(text, size_px, font_.c_str()).width();
+  }
+
+  // The image as packed 8-bit sRGB.
+  RgbImage Pixels() const {
+    RgbImage out;
+    out.width = image_.width();
+    out.height = image_.height();
+    out.rgb.resize(static_cast<size_t>(out.width) * out.height * 3);
+    const std::vector<float> rgba = image_.DenseRgba();
+    LinearToSrgb8(rgba, out.rgb, 3);
+    return out;
   }
 
  private:
-  OIIO::ImageBuf buf_;
+  static Rgba Linear(const Color& c) {
+    return {static_cast<float>(SrgbToLinear(c[0])), static_cast<float>(SrgbToLinear(c[1])),
+            static_cast<float>(SrgbToLinear(c[2])), 1};
+  }
+  Image image_;
   std::string font_;
 };
 
@@ -215,7 +207,7 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
       canvas.FillSpan(clip_x(s.start_s), clip_x(s.end_s), l.bar_top_px[i], l.bar_bottom_px[i], kInk);
     }
     canvas.Text(l.plot_left_px - 12, mid + 6, LegName(static_cast<Leg>(i)), 16, kInk,
-                IBA::TextAlignX::Right);
+                Align::kRight);
   }
   // Gait names under the bars.
   for (const GaitInterval& g : timeline.intervals()) {
@@ -227,16 +219,16 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
     if (!g.connecting) {
       const std::string name(GaitName(g.gait));
       if (canvas.TextWidth(name, 15) <= room) {
-        canvas.Text(centre, l.names_top_px + 19, name, 15, kInk, IBA::TextAlignX::Center);
+        canvas.Text(centre, l.names_top_px + 19, name, 15, kInk, Align::kCenter);
       }
     } else {
       const int y = l.names_top_px + kNamesHeight + 15;
       const std::string full = fmt::format("{}->{}", GaitName(g.from_gait), GaitName(g.gait));
       const std::string brief = fmt::format("->{}", GaitName(g.gait));
       if (canvas.TextWidth(full, 12) <= room) {
-        canvas.Text(centre, y, full, 12, kMuted, IBA::TextAlignX::Center);
+        canvas.Text(centre, y, full, 12, kMuted, Align::kCenter);
       } else if (canvas.TextWidth(brief, 12) <= room) {
-        canvas.Text(centre, y, brief, 12, kMuted, IBA::TextAlignX::Center);
+        canvas.Text(centre, y, brief, 12, kMuted, Align::kCenter);
       }
     }
   }
@@ -257,7 +249,7 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
     const int y = l.speed_bottom_px - static_cast<int>(std::lround(v * speed_px_per_mps));
     canvas.Fill(l.plot_left_px, l.plot_right_px, y, y + 1, v == 0 ? kBoundary : kGrid);
     canvas.Text(l.plot_left_px - 8, y + 4, fmt::format("{:g}", v), 11, kMuted,
-                IBA::TextAlignX::Right);
+                Align::kRight);
   }
   canvas.Text(6, l.speed_top_px - 4, "speed (m/s)", 12, kMuted);
   auto speed_y = [&](double v) {
@@ -265,7 +257,7 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
   };
   for (int x = 1; x <= plot_w; ++x) {
     canvas.Line(l.plot_left_px + x - 1, speed_y(speed[x - 1]), l.plot_left_px + x,
-                speed_y(speed[x]), kSpeedLine);
+                speed_y(speed[x]), kSpeedLine, 1.5);
   }
 
   // Time axis with labelled ticks.
@@ -278,10 +270,10 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
     canvas.Fill(x, x + 1, band_top, band_top + 4, kMuted);
     const double label = std::round(t * 1000) / 1000 + 0.0;  // + 0.0: no "-0"
     canvas.Text(x, l.axis_y_px + 21, fmt::format("{:g}", label == 0 ? 0.0 : label), 13, kInk,
-                IBA::TextAlignX::Center);
+                Align::kCenter);
   }
   canvas.Text((l.plot_left_px + l.plot_right_px) / 2, l.axis_y_px + 44, "time (s)", 14, kInk,
-              IBA::TextAlignX::Center);
+              Align::kCenter);
 
   // Title and legend.
   canvas.Text(l.plot_left_px, 28, options.title.empty() ? "Footfall diagram"
@@ -298,15 +290,7 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
   canvas.Hatch(x + 6, x + 28, legend_y - 10, legend_y, Tint(Gait::kWalk), Tint(Gait::kTrot));
   canvas.Text(x + 34, legend_y, "connecting state (old -> new gait)", 13, kInk);
 
-  OIIO::ImageBuf& buf = canvas.buf();
-  if (buf.has_error()) throw OutputError(fmt::format("drawing the diagram failed: {}", buf.geterror()));
-  RgbImage image;
-  image.width = l.width_px;
-  image.height = l.height_px;
-  image.rgb.resize(static_cast<size_t>(image.width) * image.height * 3);
-  buf.get_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-                 image.rgb.data());
-  return image;
+  return canvas.Pixels();
 }
 
 void WriteFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagramOptions& options,

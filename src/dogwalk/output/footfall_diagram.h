@@ -1,8 +1,11 @@
 // A footfall (Hildebrand) diagram of a gait timeline: one bar per leg (LF, RF,
 // LH, RH) over time with each stance filled, the gait intervals as coloured
 // columns (connecting states hatched) and named under the bars, the speed
-// curve, and a labelled time axis. Drawn and written through OpenImageIO, so
-// built into the module dogwalk-oiio.so (image_module.h), not the core.
+// curve, and a labelled time axis. Drawn with the frames' own rasterizer
+// (render/raster.h, render/image.h) and the HUD's text (output/text.h), in
+// linear light and encoded to 8-bit sRGB like a PNG frame; written through
+// OpenImageIO (any format it writes, from the extension), so built into the
+// module dogwalk-oiio.so (image_module.h), not the core.
 #pragma once
 
 #include <array>

@@ -163,4 +163,25 @@ void DrawSoftEllipse(Image& image, Vec2 center, double radius_x_px, double radiu
   }
 }
 
+void FillBox(Image& image, double x0, double y0, double x1, double y1, Rgba color) {
+  const int px0 = ClampInt(std::floor(x0), 0, image.width());
+  const int px1 = ClampInt(std::ceil(x1), 0, image.width());
+  const int py0 = ClampInt(std::floor(y0), 0, image.height());
+  const int py1 = ClampInt(std::ceil(y1), 0, image.height());
+  for (int y = py0; y < py1; ++y) {
+    const double cover_y = std::min<double>(y + 1, y1) - std::max<double>(y, y0);
+    if (cover_y <= 0) continue;
+    for (int x = px0; x < px1; ++x) {
+      const double cover_x = std::min<double>(x + 1, x1) - std::max<double>(x, x0);
+      if (cover_x <= 0) continue;
+      const double c = cover_x * cover_y;
+      if (c >= 1 && color.a >= 1) {
+        image.Store(x, y, color);  // exactly the colour, not p + (colour - p)
+      } else {
+        image.Blend(x, y, color, static_cast<float>(c), kNoDepth);
+      }
+    }
+  }
+}
+
 }  // namespace dogwalk

@@ -57,6 +57,12 @@ void FillDepthTriangle(Vec2 a, Vec2 b, Vec2 c, float depth_a_m, float depth_b_m,
 // A filled disc of radius_px.
 void DrawDot(Image& image, Vec2 center, double radius_px, Rgba color, float depth_m);
 
+// An axis-aligned box [x0, x1) x [y0, y1) in pixel coordinates, edges
+// anywhere: a pixel's coverage is the area of it the box covers, so a box on
+// pixel boundaries fills its pixels exactly and a fractional edge blends its
+// column or row. No depth.
+void FillBox(Image& image, double x0, double y0, double x1, double y1, Rgba color);
+
 // A soft elliptical shadow: opacity * (1 - q)^2 inside the ellipse, q the
 // squared normalised radius; it never writes depth.
 void DrawSoftEllipse(Image& image, Vec2 center, double radius_x_px, double radius_y_px,
