@@ -147,7 +147,19 @@ TEST(JointLabels, CrowdedJointsGetSeparateLabelsAndLeaders) {
     EXPECT_LE(a.box_x1, kW);
     EXPECT_GE(a.box_y0, 0);
     EXPECT_LE(a.box_y1, kH);
-    // No label covers a joint, nor another label.
+    // No label covers a bone (points every half pixel along it)...
+    for (size_t j = 0; j < sk.joints.size(); ++j) {
+      const int parent = sk.joints[j].parent;
+      if (parent < 0) continue;
+      const Vec2 p = labels[parent].anchor_px, q = labels[j].anchor_px;
+      const int steps = 1 + static_cast<int>(2 * std::hypot(q.x - p.x, q.y - p.y));
+      for (int k = 0; k <= steps; ++k) {
+        const double x = p.x + (q.x - p.x) * k / steps, y = p.y + (q.y - p.y) * k / steps;
+        EXPECT_FALSE(x > a.box_x0 && x < a.box_x1 && y > a.box_y0 && y < a.box_y1)
+            << "bone to " << sk.joints[j].name;
+      }
+    }
+    // ... nor a joint, nor another label.
     for (const JointLabel& j : labels) {
       const bool inside = j.anchor_px.x > a.box_x0 && j.anchor_px.x < a.box_x1 &&
                           j.anchor_px.y > a.box_y0 && j.anchor_px.y < a.box_y1;

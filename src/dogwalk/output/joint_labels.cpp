@@ -20,6 +20,24 @@ struct Box {
   bool Contains(Vec2 p, double pad) const {
     return p.x > x0 - pad && p.x < x1 + pad && p.y > y0 - pad && p.y < y1 + pad;
   }
+  // Whether segment a-b passes through the box grown by pad (Liang-Barsky clipping).
+  bool Crosses(Vec2 a, Vec2 b, double pad) const {
+    double t0 = 0, t1 = 1;
+    const double d[2] = {b.x - a.x, b.y - a.y};
+    const double lo[2] = {x0 - pad - a.x, y0 - pad - a.y}, hi[2] = {x1 + pad - a.x, y1 + pad - a.y};
+    for (int k = 0; k < 2; ++k) {
+      if (d[k] == 0) {
+        if (lo[k] > 0 || hi[k] < 0) return false;
+        continue;
+      }
+      double ta = lo[k] / d[k], tb = hi[k] / d[k];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
   // The point of the box nearest p.
   Vec2 Nearest(Vec2 p) const { return {std::clamp(p.x, x0, x1), std::clamp(p.y, y0, y1)}; }
 };
@@ -78,6 +96,10 @@ std::vector<JointLabel> PlaceJointLabels(const Skeleton& skeleton,
         for (const Box& o : placed) free = free && !b.Overlaps(o, pad);
         for (size_t j = 0; j < anchors.size() && free; ++j) {
           free = !visible[j] || !b.Contains(anchors[j], pad);
+          const int parent = skeleton.joints[j].parent;
+          if (free && visible[j] && parent >= 0 && visible[parent]) {
+            free = !b.Crosses(anchors[parent], anchors[j], pad);
+          }
         }
         if (free) chosen = b;
       }

@@ -1,9 +1,9 @@
 // Joint labels (`dogwalk render --labels`): each joint's name, from the
 // skeleton, drawn beside the joint in the HUD's font, for anatomy figures.
 // A label goes in the first free spot around its joint - nearest first,
-// tried clockwise from the right - that stays in the image and overlaps no
-// other label and no joint; a label set off from its joint gets a thin leader
-// line to it. Every joint is labelled: when no spot is free the nearest one
+// tried from the right, below and above in turn - that stays in the image
+// and overlaps no other label, no joint and no bone; a label set off from its
+// joint gets a thin leader line to it. Every joint is labelled: when no spot is free the nearest one
 // is taken anyway.
 #pragma once
 
