@@ -108,6 +108,15 @@ TEST(ParserTest, SegmentWords) {
   EXPECT_EQ(Parse("0 1.0m/s ease\n1 2\n").keys[0].to_next, Segment::kEase);
 }
 
+TEST(ParserTest, EveryCameraName) {
+  for (int k = 0; k < kCameraKindCount; ++k) {
+    const auto kind = static_cast<CameraKind>(k);
+    const Script s = ParseScript("camera " + std::string(CameraName(kind)) + "\n0 1\n2 1\n", "c.txt");
+    EXPECT_EQ(s.camera.value, kind) << CameraName(kind);
+    EXPECT_TRUE(s.camera.set);
+  }
+}
+
 TEST(ParserTest, EverySetting) {
   const Script s = ParseScript(
       "duration 10s\n"
