@@ -83,7 +83,7 @@ std::vector<JointLabel> PlaceJointLabels(const Skeleton& skeleton,
     const TextBox text = MeasureText(label.text, size_px);
     const double w = text.width(), h = text.height();
     std::optional<Box> chosen;
-    Box fallback = BoxAround(anchors[i], w, h, gap, 0);
+    const Box fallback = BoxAround(anchors[i], w, h, gap, 0);
     for (int ring = 0; ring < kRings && !chosen; ++ring) {
       const double r = gap + ring * step;
       for (int d = 0; d < kDirections && !chosen; ++d) {
@@ -112,7 +112,10 @@ std::vector<JointLabel> PlaceJointLabels(const Skeleton& skeleton,
     label.box_y1 = label.box_y0 + text.height();
     label.x_px = label.box_x0 - text.x0;
     label.y_px = label.box_y0 - text.y0;
-    const Vec2 near = b.Nearest(anchors[i]);
+    // From the box as drawn (whole pixels), which DrawJointLabels also uses.
+    const Box drawn{static_cast<double>(label.box_x0), static_cast<double>(label.box_x1),
+                    static_cast<double>(label.box_y0), static_cast<double>(label.box_y1)};
+    const Vec2 near = drawn.Nearest(anchors[i]);
     label.leader = std::hypot(near.x - anchors[i].x, near.y - anchors[i].y) > gap * 1.5;
     labels.push_back(std::move(label));
   }

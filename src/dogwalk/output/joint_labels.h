@@ -7,6 +7,7 @@
 // is taken anyway.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,7 +30,7 @@ struct JointLabel {
 };
 
 // The labels' text size for an image height: 12 px at 720, at least 9.
-inline int JointLabelSizePx(int height_px) { return height_px / 60 > 9 ? height_px / 60 : 9; }
+inline int JointLabelSizePx(int height_px) { return std::max(9, height_px / 60); }
 
 // Labels in skeleton order; joints behind a perspective camera get none.
 // Throws OutputError if the font cannot be loaded.
