@@ -1,7 +1,7 @@
-// Text drawn onto a frame (the HUD) with the DejaVu Sans font, rasterized by
-// FreeType. The pixels are those OpenImageIO's render_text gives (the
-// renderer the HUD used before; tests/output/text_test.cpp compares the two),
-// without loading OpenImageIO.
+// Text drawn onto a frame (the HUD, joint labels) or the footfall diagram with
+// the DejaVu Sans font, rasterized by FreeType. The pixels are those
+// OpenImageIO's render_text gives (the renderer the HUD used before;
+// tests/output/text_test.cpp compares the two), without loading OpenImageIO.
 #pragma once
 
 #include <string_view>
