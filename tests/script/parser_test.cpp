@@ -108,6 +108,15 @@ TEST(ParserTest, SegmentWords) {
   EXPECT_EQ(Parse("0 1.0m/s ease\n1 2\n").keys[0].to_next, Segment::kEase);
 }
 
+TEST(ParserTest, EveryCameraName) {
+  for (int k = 0; k < kCameraKindCount; ++k) {
+    const auto kind = static_cast<CameraKind>(k);
+    const Script s = ParseScript("camera " + std::string(CameraName(kind)) + "\n0 1\n2 1\n", "c.txt");
+    EXPECT_EQ(s.camera.value, kind) << CameraName(kind);
+    EXPECT_TRUE(s.camera.set);
+  }
+}
+
 TEST(ParserTest, EverySetting) {
   const Script s = ParseScript(
       "duration 10s\n"
@@ -290,7 +299,7 @@ TEST(ParserErrorTest, Settings) {
             "walk.txt:2:5: fps must be a number of frames per second, got '30fps'");
   EXPECT_EQ(Errors("duration 1\nfps 1000\n"), "");
   EXPECT_EQ(Errors("duration 1\ncamera side\n"),
-            "walk.txt:2:8: camera must be follow, fixed or three-quarter, got 'side'");
+            "walk.txt:2:8: camera must be follow, fixed, three-quarter or front, got 'side'");
   EXPECT_EQ(Errors("duration 1\nformat jpg\n"),
             "walk.txt:2:8: format must be png or exr, got 'jpg'");
   EXPECT_EQ(Errors("duration 1\nhud yes\n"), "walk.txt:2:5: hud must be on or off, got 'yes'");
@@ -449,7 +458,7 @@ TEST(ParserErrorTest, ColumnsCountCodePoints) {
 
 TEST(ParserErrorTest, LongWordsAreShortenedInMessages) {
   EXPECT_EQ(Errors("duration 1\ncamera " + std::string(50, 'a') + "\n"),
-            "walk.txt:2:8: camera must be follow, fixed or three-quarter, got '" +
+            "walk.txt:2:8: camera must be follow, fixed, three-quarter or front, got '" +
                 std::string(40, 'a') + "...'");
 }
 
