@@ -28,10 +28,19 @@ TEST(BodyParamsTest, ProblemsAreReportedWithTheirPositions) {
             (std::vector<std::string>{
                 "scenes/dogs/x.dog:4:17: 'head_steadiness' must be between 0 and 1, got 2",
                 "scenes/dogs/x.dog:5:1: unknown key 'tail_lag' in section '[body]'"}));
-  EXPECT_EQ(LoadErrors("[skeleton]\nscapula_m 0.04\n[curves]\nfile leg-cycles.txt\n"),
+  EXPECT_EQ(LoadErrors("[skeleton]\nscapula_m 0.05\n[curves]\nfile leg-cycles.txt\n"),
             std::vector<std::string>{
                 "scenes/dogs/x.dog:2:1: the shoulder joints must lie below the withers by less "
-                "than the scapula (0.040 m), got 0.050 m below"});
+                "than the scapula's height (scapula_m x cos scapula_deg, 0.047 m), got 0.050 m "
+                "below"});
+  EXPECT_EQ(LoadErrors("[skeleton]\nscapula_deg 80\n[curves]\nfile leg-cycles.txt\n"),
+            std::vector<std::string>{
+                "scenes/dogs/x.dog:2:1: the shoulder joints must lie below the withers by less "
+                "than the scapula's height (scapula_m x cos scapula_deg, 0.023 m), got 0.050 m "
+                "below"});
+  EXPECT_EQ(LoadErrors("[curves]\nfile leg-cycles.txt\n[body]\nscapula_follow 1.5\n"),
+            std::vector<std::string>{
+                "scenes/dogs/x.dog:4:16: 'scapula_follow' must be between 0 and 1, got 1.5"});
   EXPECT_EQ(LoadErrors("[curves]\nfile nowhere.txt\n"),
             std::vector<std::string>{"scenes/dogs/nowhere.txt: no such file"});
   EXPECT_EQ(LoadErrors("[stand]\nfore_deg 1 2\n[curves]\nfile leg-cycles.txt\n"),

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -266,16 +267,17 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
 
 TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   // The mocap's speeds, cycles and duty factors (fore legs), steady.
-  // Bound: the measured figure (docs/motion.md: 6.6, 7.1, 11.2 deg; the trunk now
-  // rides the legs instead of the filmed heights) plus about 0.4 deg.
+  // Bound: the measured figure (docs/motion.md: 5.8, 6.9, 12.4 deg; the trunk
+  // rides the legs instead of the filmed heights, the fore legs hang from
+  // turning scapulae) plus about 0.4 deg.
   struct Filmed {
     SteadyGait gait;
     double speed_mps;
     double bound_deg;
   };
-  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62, 7.0},
-                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96, 7.5},
-                           {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96, 11.6}};
+  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62, 6.3},
+                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96, 7.4},
+                           {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96, 12.8}};
   for (const Filmed& f : filmed) {
     const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});
     const BodyTrack track = Dog().model.Simulate(f.gait, speed, 5.5);
@@ -300,6 +302,68 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
                GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg);
     EXPECT_LT(rms_deg, f.bound_deg);
   }
+}
+
+// docs/motion.md, "Scapula": in stance the blade turns with scapula_follow of
+// the humerus's swing against the trunk from the stand's angle (least-squares
+// slope 0.75, within 0.08 of it, 1 deg rms: one step toward that fixed point,
+// eased near the reach), the shoulder joint stays on the blade's end, and in each
+// stance it moves back against the thorax as the paw passes under it.
+TEST(DogModelTest, TheScapulaTurnsWithTheHumerusAndCarriesTheShoulderJointBackInStance) {
+  const double v = 2.0;
+  const MotionRun run(Dog(), {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
+                              {3, v, Segment::kLinear, {}}, {10, v, Segment::kLinear, {}}},
+                      10);
+  const DogModel& m = Dog().model;
+  const DogJoints& J = m.joints();
+  const double follow = m.body().scapula_follow, deg = std::numbers::pi / 180;
+  const SkeletonProportions& p = m.proportions();
+  const double rest_pitch = std::asin((p.withers_height_m - p.hip_height_m) /
+                                      (p.pelvis_to_spine_m + p.spine_to_withers_m));
+  const double ref = m.body().stand_deg[0][0] * deg - rest_pitch;
+  for (int side = 0; side < 2; ++side) {
+    double worst_blade = 0, lo = 1e9, hi = -1e9;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    int stance = 0;
+    for (double t = 4; t < 8; t += 1.0 / 240) {
+      const MotionFrame f = run.At(t);
+      const auto& idx = J.leg[side];
+      const double humerus = f.world_angle_rad[idx[0]];
+      const double turn = f.local_angle_rad[J.scapula[side]];
+      lo = std::min(lo, turn), hi = std::max(hi, turn);
+      worst_blade = std::max(
+          worst_blade, std::fabs(Length(f.world_m[idx[0]] - f.world_m[J.scapula[side]]) - p.scapula_m));
+      if (!run.timeline.At(t).legs[side].stance) continue;
+      const double x = humerus - f.world_angle_rad[J.withers] - ref;
+      ++stance;
+      sx += x, sy += turn, sxx += x * x, sxy += x * turn, syy += turn * turn;
+    }
+    // The model's line through the origin, turn = follow * x: its rms misfit,
+    // and the least-squares slope of turn on x.
+    const double n = stance;
+    const double rms = std::sqrt((syy - 2 * follow * sxy + follow * follow * sxx) / n);
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    fmt::print("{}: in {} stance frames the blade turns {:.3f} x the humerus's swing (follow {}), "
+               "{:.2f} deg rms off follow x it; the blade swings {:.1f} deg\n",
+               side == 0 ? "LF" : "RF", stance, slope, follow, rms / deg, (hi - lo) / deg);
+    EXPECT_GT(stance, 200);
+    EXPECT_NEAR(slope, follow, 0.08);
+    EXPECT_LT(rms / deg, 2.0);
+    EXPECT_GT((hi - lo) / deg, 20);
+    EXPECT_LT(worst_blade, 1e-9);
+  }
+  // Each LF stance: the shoulder joint's place ahead of the withers at
+  // touch-down less at lift-off.
+  int stances = 0;
+  for (const LegSegment& s : run.timeline.segments(Leg::kLF)) {
+    if (!s.stance || s.start_s < 4 || s.end_s > 8) continue;
+    const MotionFrame td = run.At(s.start_s + 1e-6), lo = run.At(s.end_s - 1e-6);
+    const double ahead_td = td.world_m[J.leg[0][0]].x - td.world_m[J.withers].x;
+    const double ahead_lo = lo.world_m[J.leg[0][0]].x - lo.world_m[J.withers].x;
+    EXPECT_GT(ahead_td - ahead_lo, 0.04) << s.start_s;
+    ++stances;
+  }
+  EXPECT_GE(stances, 5);
 }
 
 TEST(DogModelTest, PosesAreAPureFunctionOfTime) {

@@ -44,7 +44,7 @@ TEST(ForwardKinematicsTest, DogRestPoseHasTheDefinedHeightsAndLengths) {
   const SkeletonProportions p;
   DogJoints j;
   const Skeleton sk = BuildDogSkeleton(p, &j);
-  ASSERT_EQ(sk.joints.size(), 37u);
+  ASSERT_EQ(sk.joints.size(), 39u);
   for (size_t i = 0; i < sk.joints.size(); ++i) EXPECT_LT(sk.joints[i].parent, static_cast<int>(i));
   std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
   std::vector<Vec3> world(sk.joints.size());
@@ -79,7 +79,48 @@ TEST(DogSkeletonTest, TraceOrderListsLegsThenNamedTrunkJointsThenTheRest) {
   EXPECT_EQ(std::vector<std::string>(names.begin() + 20, names.end()),
             (std::vector<std::string>{"tail_base", "tail_1", "tail_2", "tail_3", "tail_4", "lumbar",
                                       "spine", "thorax", "neck", "neck_mid", "muzzle", "ilium",
-                                      "ischium", "sternum", "jaw", "ear_l", "ear_r"}));
+                                      "ischium", "sternum", "jaw", "ear_l", "ear_r", "LF_scapula",
+                                      "RF_scapula"}));
+}
+
+// The blade stands on the thorax above the withers, scapula_m long at
+// scapula_deg from the vertical, and ends at the shoulder joint's height; its
+// local angle turns the whole leg about the blade's top.
+TEST(DogSkeletonTest, TheScapulaStandsAboveTheWithersAndTurnsTheLegAboutItsTop) {
+  SkeletonProportions p;
+  p.scapula_m = 0.14;
+  p.scapula_deg = 30;
+  DogJoints j;
+  const Skeleton sk = BuildDogSkeleton(p, &j);
+  ASSERT_EQ(sk.joints[j.leg[0][0]].parent, j.scapula[0]);
+  ASSERT_EQ(sk.joints[j.leg[1][0]].parent, j.scapula[1]);
+  EXPECT_EQ(sk.joints[j.scapula[0]].name, "LF_scapula");
+  EXPECT_EQ(sk.joints[j.scapula[1]].parent, j.withers);
+  std::vector<double> local(sk.joints.size(), 0.0), angle(sk.joints.size());
+  std::vector<Vec3> world(sk.joints.size());
+  const double y0 = 0.5;  // trunk level: the withers at the root's height
+  ForwardKinematics(sk, {0, y0, 0}, local, world, angle);
+  const Vec3 top = world[j.scapula[0]], joint = world[j.leg[0][0]];
+  const double slope = 30 * kPi / 180;
+  EXPECT_NEAR(top.x, world[j.withers].x, 1e-12);
+  EXPECT_NEAR(top.y - world[j.withers].y,
+              0.14 * std::cos(slope) - (p.withers_height_m - p.shoulder_height_m), 1e-12);
+  EXPECT_NEAR(top.z, p.shoulder_half_width_m, 1e-12);
+  EXPECT_NEAR(world[j.withers].y - joint.y, p.withers_height_m - p.shoulder_height_m, 1e-12);
+  EXPECT_NEAR(Length(joint - top), 0.14, 1e-12);
+  EXPECT_NEAR(std::atan2(joint.x - top.x, -(joint.y - top.y)), slope, 1e-12);
+  // Turn the left blade 0.4 rad forward: the shoulder joint swings on the
+  // circle about the top, the leg below turns with it, the right leg stays.
+  const Vec3 right = world[j.leg[1][0]], elbow = world[j.leg[0][1]];
+  local[j.scapula[0]] = 0.4;
+  ForwardKinematics(sk, {0, y0, 0}, local, world, angle);
+  const Vec3 moved = world[j.leg[0][0]];
+  EXPECT_NEAR(Length(moved - top), 0.14, 1e-12);
+  EXPECT_NEAR(std::atan2(moved.x - top.x, -(moved.y - top.y)), slope + 0.4, 1e-12);
+  EXPECT_NEAR(moved.x - joint.x, 0.14 * (std::sin(slope + 0.4) - std::sin(slope)), 1e-12);  // forward
+  EXPECT_NEAR(angle[j.leg[0][0]], 0.4, 1e-12);  // the humerus turned with the blade
+  EXPECT_NEAR(Length(world[j.leg[0][1]] - moved), Length(elbow - joint), 1e-12);
+  ExpectNear(world[j.leg[1][0]], right);
 }
 
 TEST(DogSkeletonTest, LandmarksSitWhereTheProportionsPutThem) {

@@ -34,7 +34,7 @@ const Schema& DogSchema() {
                         "top_speed_mps", "min_stance_s", "steady_travel_fraction",
                         "travel_height_fraction"};
     s["skeleton"] = {"humerus_m", "radius_m", "metacarpus_m", "femur_m", "tibia_m",
-                     "metatarsus_m", "scapula_m", "pelvis_to_spine_m", "spine_to_withers_m",
+                     "metatarsus_m", "scapula_m", "scapula_deg", "pelvis_to_spine_m", "spine_to_withers_m",
                      "neck_m", "muzzle_m", "withers_height_m", "shoulder_height_m",
                      "hip_height_m", "shoulder_half_width_m", "hip_half_width_m",
                      "tail_base_back_m", "tail_base_up_m", "tail_segment_m",
@@ -42,7 +42,7 @@ const Schema& DogSchema() {
     s["curves"] = {"file"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
-                 "max_elbow_deg", "max_stifle_deg", "arch_per_gather_deg_per_m",
+                 "max_elbow_deg", "max_stifle_deg", "scapula_follow", "arch_per_gather_deg_per_m",
                  "max_arch_deg", "spine_bend_share", "neck_deg", "skull_deg",
                  "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
                  "tail_carriage_deg", "tail_curl_deg", "tail_hz", "tail_damping",
@@ -160,6 +160,7 @@ void ReadSkeleton(const DogFile& file, SkeletonProportions& p, DiagnosticList& e
   len("tibia_m", p.leg_m[1][1]);
   len("metatarsus_m", p.leg_m[1][2]);
   len("scapula_m", p.scapula_m);
+  p.scapula_deg = file.NumberOr(s, "scapula_deg", p.scapula_deg, 0, 80, errors);
   len("pelvis_to_spine_m", p.pelvis_to_spine_m);
   len("spine_to_withers_m", p.spine_to_withers_m);
   len("neck_m", p.neck_m);
@@ -207,6 +208,7 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
   b.height_hold_hz = file.NumberOr(s, "height_hold_hz", b.height_hold_hz, 0, 20, errors);
   b.max_elbow_deg = file.NumberOr(s, "max_elbow_deg", b.max_elbow_deg, 100, 179, errors);
   b.max_stifle_deg = file.NumberOr(s, "max_stifle_deg", b.max_stifle_deg, 100, 179, errors);
+  b.scapula_follow = file.NumberOr(s, "scapula_follow", b.scapula_follow, 0, 1, errors);
   b.arch_per_gather_deg_per_m =
       file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
   b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);

@@ -85,7 +85,12 @@ struct SkeletonProportions {
   // Legs, body outward: [0] = fore (humerus, radius/ulna, metacarpus+paw),
   // [1] = hind (femur, tibia, metatarsus+paw).
   std::array<std::array<double, 3>, 2> leg_m{{{0.152, 0.178, 0.072}, {0.160, 0.180, 0.108}}};
-  double scapula_m = 0.080;           // withers (top of scapula) to shoulder joint
+  // The scapula (shoulder blade): its length from the dorsal border, where it
+  // turns on the thorax (`LF_scapula`, `RF_scapula`, above the withers), to
+  // the shoulder joint, and its rest slope from the vertical (the top behind
+  // the joint). It turns with the humerus (BodyParams::scapula_follow).
+  double scapula_m = 0.13;
+  double scapula_deg = 20;
   double pelvis_to_spine_m = 0.19;    // hip joints to mid-back
   double spine_to_withers_m = 0.225;  // mid-back to withers (base of the neck)
   double neck_m = 0.14;               // base of the neck to the poll (`head`)
@@ -131,6 +136,9 @@ struct BodyParams {
   // Legs: largest included elbow / stifle angle, degrees (never fully straight).
   double max_elbow_deg = 150;
   double max_stifle_deg = 140;
+  // Share of the humerus's swing against the trunk the scapula turns with
+  // (0: fixed to the trunk, 1: the shoulder angle never changes).
+  double scapula_follow = 0.8;
   // Spine: arch per metre the paws gather under the body, its limit, and how
   // the bend is shared by the lumbar, mid-back and thoracic joints.
   double arch_per_gather_deg_per_m = 60;

@@ -45,6 +45,9 @@ constexpr double kSettleS = 6.0;
 constexpr double kTailFollow = 0.6;
 // The neck's crest: its first segment rises this much more than the second.
 constexpr double kNeckCrestRad = 10 * std::numbers::pi / 180.0;
+// Share of the leg's reach within which the scapula turns freely with the
+// humerus; beyond it the turn eases off, to none at the reach itself.
+constexpr double kScapulaFreeReach = 0.95;
 
 double SoftMin(double a, double b) {
   return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
@@ -134,6 +137,9 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
     }
   }
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
+  // The scapula stands at its rest slope when the humerus is at the stand
+  // pose's angle to the trunk.
+  m.scapula_ref_rad_ = body.stand_deg[0][0] * kDeg - m.rest_pitch_rad_;
   // The trunk's chord: hip joints to shoulder joints at the stand heights.
   const double dx = m.j0_rest_m_[0].x - m.j0_rest_m_[2].x;
   m.chord_rest_rad_ = std::atan2(m.rest_shoulder_y_m_ - m.rest_hip_y_m_, dx);
@@ -150,11 +156,12 @@ std::array<double, 3> DogModel::SpineBends(double arch_rad) const {
 
 double DogModel::PelvisAngle(double rise_m, const std::array<double, 3>& bend_rad) const {
   // Shoulder joint relative to the hips with the pelvis level: the spine's
-  // four offsets, each turned by the bends before it, then the scapula's.
+  // four offsets, each turned by the bends before it, then the scapula's
+  // (its top, then the blade at its rest slope).
   const DogJoints& J = joints_;
-  const int chain[] = {J.lumbar, J.spine, J.thorax, J.withers, J.leg[0][0]};
+  const int chain[] = {J.lumbar, J.spine, J.thorax, J.withers, J.scapula[0], J.leg[0][0]};
   double angle = 0, vx = 0, vy = 0;
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < 6; ++k) {
     const Vec3& o = skeleton_.joints[chain[k]].offset_m;
     vx += std::cos(angle) * o.x - std::sin(angle) * o.y;
     vy += std::sin(angle) * o.x + std::cos(angle) * o.y;
@@ -351,26 +358,61 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
   return trunk;
 }
 
+double DogModel::ScapulaTurn(double humerus_rad, double withers_rad) const {
+  return body_.scapula_follow * (humerus_rad - withers_rad - scapula_ref_rad_);
+}
+
 void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
                       MotionFrame& out) const {
   auto& local = out.local_angle_rad;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& idx = joints_.leg[leg];
-    const Vec3& j0 = out.world_m[idx[0]];
     LegIkInput in;
-    in.j0_x = j0.x;
-    in.j0_y = j0.y;
+    in.j0_x = out.world_m[idx[0]].x;
+    in.j0_y = out.world_m[idx[0]].y;
     in.target_x = targets.x[leg];
     in.target_y = targets.y[leg];
     in.length_m = proportions_.leg_m[fore ? 0 : 1];
     in.curve_rad = legs[leg].angle;
     in.bend = fore ? 1 : -1;
     in.max_included_rad = max_middle_rad_[fore ? 0 : 1];
-    const LegIkResult r = SolveLegIk(in);
-    out.ik_reached[leg] = r.reached;
+    LegIkResult r = SolveLegIk(in);
     const int parent = skeleton_.joints[idx[0]].parent;
-    local[idx[0]] = r.angle_rad[0] - out.world_angle_rad[parent];
+    double parent_rad = out.world_angle_rad[parent];
+    if (fore) {
+      // The shoulder joint swings with the scapula about the blade's top
+      // (docs/motion.md, "Scapula").
+      const int sc = joints_.scapula[leg];
+      const double withers_rad = out.world_angle_rad[skeleton_.joints[sc].parent];
+      const Vec3& top = out.world_m[sc];
+      const Vec3& blade = skeleton_.joints[idx[0]].offset_m;
+      auto solve_at = [&](double turn_rad) {
+        const double c = std::cos(withers_rad + turn_rad), sn = std::sin(withers_rad + turn_rad);
+        in.j0_x = top.x + c * blade.x - sn * blade.y;
+        in.j0_y = top.y + sn * blade.x + c * blade.y;
+        return SolveLegIk(in);
+      };
+      // The blade steps toward turning with the humerus the IK posed from
+      // the joint the curve's turn put (toward the fixed point s =
+      // ScapulaTurn(humerus posed from s)), as far as the paw stays in reach
+      // from the joint it moves to: the whole step while the paw is within
+      // kScapulaFreeReach of the reach the trunk keeps, none at the reach.
+      const auto& len = in.length_m;
+      const double reach = kReachSlack * (LimitedSpan(len[0], len[1], in.max_included_rad) + len[2]);
+      const double free = kScapulaFreeReach * reach;
+      const double want = ScapulaTurn(r.angle_rad[0], withers_rad);
+      const double cw = std::cos(withers_rad + want), sw = std::sin(withers_rad + want);
+      const double paw_m = std::hypot(in.target_x - (top.x + cw * blade.x - sw * blade.y),
+                                      in.target_y - (top.y + sw * blade.x + cw * blade.y));
+      const double turn =
+          local[sc] + (want - local[sc]) * (1 - Smoother((paw_m - free) / (reach - free)));
+      r = solve_at(turn);
+      local[sc] = turn;
+      parent_rad = withers_rad + turn;
+    }
+    out.ik_reached[leg] = r.reached;
+    local[idx[0]] = r.angle_rad[0] - parent_rad;
     local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];
     local[idx[2]] = r.angle_rad[2] - r.angle_rad[1];
   }
@@ -419,7 +461,10 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   local.fill(0);
   local[J.pelvis] = PelvisAngle(trunk.shoulder_y - trunk.hip_y, trunk.bend_rad);
   const auto spine = J.spine_bend();
-  for (int k = 0; k < 3; ++k) local[spine[k]] = trunk.bend_rad[k];
+  double withers_rad = local[J.pelvis];
+  for (int k = 0; k < 3; ++k) local[spine[k]] = trunk.bend_rad[k], withers_rad += trunk.bend_rad[k];
+  // The scapulae turn with the curves' humerus until the IK poses it (LegsIk).
+  for (int f = 0; f < 2; ++f) local[J.scapula[f]] = ScapulaTurn(legs[f].angle[0], withers_rad);
   out.root_m = {dist, trunk.hip_y, 0};
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
   // The reach limit above places the joints at rest; pitch and spine bend move
@@ -434,18 +479,35 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
       const Vec3& j0 = out.world_m[joints_.leg[leg][0]];
       auto room = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
+      // A fore leg's joint swings with its blade: at the step's other ends it
+      // sits where the blade's turn then (with the curve's humerus) puts it,
+      // this much ahead of and above where it is now (docs/motion.md, "Scapula").
+      auto moved = [&](bool stance, double u) -> Vec3 {
+        if (!fore) return {};
+        const int sc = J.scapula[leg];
+        const double w = out.world_angle_rad[J.withers];
+        const double turn = ScapulaTurn(curves_.AnglesRad(s.curve_gait, true, stance, u)[0], w);
+        const Vec3& b = skeleton_.joints[joints_.leg[leg][0]].offset_m;
+        const double c1 = std::cos(w + turn), s1 = std::sin(w + turn);
+        const double c0 = std::cos(w + local[sc]), s0 = std::sin(w + local[sc]);
+        return {(c1 - c0) * b.x - (s1 - s0) * b.y, (s1 - s0) * b.x + (c1 - c0) * b.y, 0};
+      };
       const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
       double allowed = 0;
       if (s.stance) {
-        allowed = std::min(room(j0.x - targets.x[leg]), room(j0.x + ahead_end - targets.x[leg]));
+        const Vec3 lo = moved(true, 1.0);
+        allowed = std::min(room(j0.x - targets.x[leg]),
+                           room(j0.x + lo.x + ahead_end - targets.x[leg]) - lo.y);
       } else {
         // A swing leg eases from the limit of the plant it left to that of
         // the plant it is heading for, as in TrunkPose: no jump at either end.
         const double sg = Smoother(s.u);
-        const double dx_lo = j0.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
-        const double dx_td = j0.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
-        allowed = std::min(room(dx_lo) + sg * kLimitEaseM,
-                           std::min(room(dx_td), room(j0.x + ahead_end - targets.swing_end_x[leg])) +
+        const Vec3 lo = moved(false, 0.0), td = moved(false, 1.0), end = moved(true, 1.0);
+        const double dx_lo = j0.x + lo.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
+        const double dx_td = j0.x + td.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
+        allowed = std::min(room(dx_lo) - lo.y + sg * kLimitEaseM,
+                           std::min(room(dx_td) - td.y,
+                                    room(j0.x + end.x + ahead_end - targets.swing_end_x[leg]) - end.y) +
                                (1 - sg) * kLimitEaseM);
       }
       double& drop = fore ? shoulder_drop : hip_drop;

@@ -157,6 +157,9 @@ class DogModel {
                   const LegTargets& targets) const;
   void LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
               MotionFrame& out) const;
+  // The scapula's turn from its rest slope (its local angle) for a humerus at
+  // humerus_rad (world segment angle) on a thorax at withers_rad.
+  double ScapulaTurn(double humerus_rad, double withers_rad) const;
   void HeadAndTail(const BodyState& state, MotionFrame& out) const;
   // Chord pitch of the hip -> shoulder joints and the spine's bends ->
   // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
@@ -177,6 +180,7 @@ class DogModel {
   // joints at rest (length, angle), and the centre of mass along it.
   double chord_m_ = 0, chord_rest_rad_ = 0, com_from_hip_m_ = 0;
   std::array<double, 2> max_middle_rad_{};       // elbow, stifle limits
+  double scapula_ref_rad_ = 0;  // humerus against the trunk at which the scapula is at rest
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};

@@ -16,15 +16,18 @@ void ValidateSkeleton(const SkeletonProportions& p, const DogSourceMap& source,
                       DiagnosticList& errors) {
   const std::string s = "skeleton";
   const double drop = p.withers_height_m - p.shoulder_height_m;
-  if (errors.empty() && !(drop > 0 && drop < p.scapula_m)) {
-    // Point at whichever of the three keys the file sets.
+  const double blade_m = p.scapula_m * std::cos(p.scapula_deg * std::numbers::pi / 180);
+  if (errors.empty() && !(drop > 0 && drop < blade_m)) {
+    // Point at whichever of the keys the file sets.
     const DogSourceMap::Key* e = source.Find(s, "shoulder_height_m");
     if (e == nullptr) e = source.Find(s, "scapula_m");
+    if (e == nullptr) e = source.Find(s, "scapula_deg");
     if (e == nullptr) e = source.Find(s, "withers_height_m");
     errors.Add(e ? e->loc : FileLoc{source.path, 0, 0},
                fmt::format("the shoulder joints must lie below the withers by less than the "
-                           "scapula ({:.3f} m), got {:.3f} m below",
-                           p.scapula_m, drop));
+                           "scapula's height (scapula_m x cos scapula_deg, {:.3f} m), got "
+                           "{:.3f} m below",
+                           blade_m, drop));
   }
   // A leg must reach the ground from the joint it hangs from, with the slack
   // the motion keeps (planted paws stay within kLegReachFraction of the leg: dog_model.cpp).
@@ -93,11 +96,22 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
   j.sternum = add("sternum", j.spine, BodySide::kCenter,
                   {0.5 * p.spine_to_withers_m, -p.sternum_depth_m, 0});
   j.withers = add("withers", j.thorax, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
-  // The shoulder joint lies below and in front of the withers, a scapula away.
-  const double drop = p.withers_height_m - p.shoulder_height_m;
-  const double ahead = std::sqrt(std::max(0.0, p.scapula_m * p.scapula_m - drop * drop));
-  add_leg(Leg::kLF, j.withers, {ahead, -drop, p.shoulder_half_width_m});
-  add_leg(Leg::kRF, j.withers, {ahead, -drop, -p.shoulder_half_width_m});
+  // The scapulae: each blade's dorsal border (its pivot on the thorax) stands
+  // above the withers in its leg's plane, high enough that the blade, sloping
+  // down and forward scapula_deg from the vertical, ends at the shoulder
+  // joint shoulder_height_m above the ground. The motion turns the blade
+  // about its top (DogModel::LegsIk).
+  const double slope = p.scapula_deg * std::numbers::pi / 180;
+  const Vec3 blade{p.scapula_m * std::sin(slope), -p.scapula_m * std::cos(slope), 0};
+  const double top = -blade.y - (p.withers_height_m - p.shoulder_height_m);
+  for (Leg leg : {Leg::kLF, Leg::kRF}) {
+    const bool left = IsLeft(leg);
+    const int i = add(std::string(LegName(leg)) + "_scapula", j.withers,
+                      left ? BodySide::kLeft : BodySide::kRight,
+                      {0, top, left ? p.shoulder_half_width_m : -p.shoulder_half_width_m});
+    j.scapula[left ? 0 : 1] = i;
+    add_leg(leg, i, blade);
+  }
   j.neck = add("neck", j.withers, BodySide::kCenter, {0.02, 0, 0});
   j.neck_mid = add("neck_mid", j.neck, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
   j.head = add("head", j.neck_mid, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
@@ -125,7 +139,8 @@ std::vector<int> TraceJointOrder(const Skeleton& skeleton) {
     for (int k = 0; k < 4; ++k) take(fmt::format("{}_j{}", LegName(leg), k));
   }
   for (const char* n : {"pelvis", "withers", "head", "tail_tip"}) take(n);
-  const char* const landmarks[] = {"ilium", "ischium", "sternum", "jaw", "ear_l", "ear_r"};
+  const char* const landmarks[] = {"ilium",   "ischium",    "sternum",   "jaw",
+                                   "ear_l",   "ear_r",      "LF_scapula", "RF_scapula"};
   for (const char* n : landmarks) {
     const int i = skeleton.Find(n);
     if (i >= 0) used[i] = true;  // taken below, last

@@ -14,7 +14,8 @@
 namespace dogwalk {
 
 // Checks proportions across keys, each problem at the key to fix: the
-// shoulder joints below the withers by less than the scapula; the shoulder
+// shoulder joints below the withers by less than the scapula's height
+// (scapula_m cos scapula_deg, so its top stands above the withers); the shoulder
 // and hip heights within kLegReachFraction of their legs' length (the paws
 // reach the ground), only when the first passes. Adds nothing when `errors`
 // already holds problems (the values may then be stand-ins).
@@ -34,10 +35,13 @@ struct DogJoints {
   std::array<int, kTailSegments + 1> tail{};
   // [leg in Leg order][0..3] = j0 shoulder/hip, j1 elbow/stifle, j2 carpus/hock, j3 paw
   std::array<std::array<int, 4>, kLegCount> leg{};
+  // The fore legs' scapulae [LF, RF]: the blade's top, where it turns on the
+  // thorax; the leg's j0 (shoulder joint) hangs from it.
+  std::array<int, 2> scapula{{-1, -1}};
 };
 
 // The skeleton: pelvis (root) - hind legs - tail (5 segments) - lumbar - spine
-// - thorax - withers - fore legs - neck - neck_mid - head - muzzle,
+// - thorax - withers - scapula and fore leg each side - neck - neck_mid - head - muzzle,
 // depth-first. The spine bends at lumbar, spine (mid-back) and thorax, each
 // halfway along its half of the back. Rest pose: trunk on the line from the
 // hip joints to the withers, legs hanging straight down, neck level forward,
@@ -46,7 +50,8 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* joints = null
 
 // Trace/BVH reporting order: LF_j0..j3, RF, LH, RH, then pelvis, withers, head,
 // tail_tip, then every other joint in skeleton order, the landmarks (ilium,
-// ischium, sternum, jaw, ear_l, ear_r) last so earlier columns keep their places.
+// ischium, sternum, jaw, ear_l, ear_r) and then the scapulae (LF_scapula,
+// RF_scapula) last so earlier columns keep their places.
 std::vector<int> TraceJointOrder(const Skeleton& skeleton);
 
 }  // namespace dogwalk
