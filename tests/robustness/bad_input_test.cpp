@@ -36,7 +36,7 @@ std::vector<BadInput> Catalogue() {
   const std::string bad_range = Replace(dog, "\nhumerus_m 0.152", "\nhumerus_m -0.1");
   const std::string unknown_key = Replace(dog, "\n[body]\n", "\n[body]\nwings 2\n");
   const std::string elbow_range = Replace(dog, "\nmax_elbow_deg 150", "\nmax_elbow_deg 190");
-  const std::string flat_chest = Replace(dog, "\nchest_m 0.075 0.1 0.0", "\nchest_m 0 0.1 0");
+  const std::string flat_chest = Replace(dog, "\nchest_m 0.075 0.115 0.03", "\nchest_m 0 0.1 0");
   const std::string old_body_key = Replace(dog, "\n[body]\n", "\n[body]\nrest_weight 0.15\n");
   const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
   std::string missing_key = dog;

@@ -183,8 +183,10 @@ struct HullParams {
   HullSection croup{0.065, 0.075, 0.015};
   HullSection loin{0.055, 0.055, 0.0};
   HullSection ribs{0.07, 0.085, 0.0};
-  HullSection chest{0.075, 0.1, 0.0};
-  HullSection withers{0.062, 0.1, 0.0};
+  // The chest and withers rise over the scapulae's tops, which stand above
+  // the spine line (SkeletonProportions::scapula_m).
+  HullSection chest{0.075, 0.115, 0.03};
+  HullSection withers{0.062, 0.135, 0.07};
   HullSection breast{0.05, 0.07, -0.035};
   double rump_behind_m = 0.06;   // the rump section behind the hip joints
   double breast_ahead_m = 0.08;  // the breast section ahead of the withers
