@@ -151,6 +151,53 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
   }
 }
 
+// The landing figure at the six speeds of the motion-realism issue, with the
+// default dog's turning scapula and with the same dog's scapula held fixed
+// (scapula_follow 0, the old model): the turning blade carries the shoulder
+// joint forward to meet the landing paw, by at least 2.5 cm at every speed,
+// and the figure is in the real dog's range at all but the fast walk
+// (docs/motion.md, "Motion report", says why that one is not). The shoulder
+// angle swings less than half as much as with the blade fixed.
+TEST(MotionReport, TheTurningScapulaBringsTheForePawsLandingNearTheShoulder) {
+  TempDir dir;
+  std::string fixed = ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+  const size_t at = fixed.find("\nscapula_follow ");
+  ASSERT_NE(at, std::string::npos);
+  fixed.replace(at, fixed.find('\n', at + 1) - at, "\nscapula_follow 0");
+  dir.Write("fixed.dog", fixed);
+  dir.Write("leg-cycles.txt", ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"));
+  auto steady = [&](double v, bool fixed_blade) {
+    Script script;
+    script.path = "test.txt";
+    script.keys = {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
+                   {3, v, Segment::kLinear, {}}, {10, v, Segment::kLinear, {}}};
+    script.duration_s.value = 10;
+    script.duration_s.set = true;
+    if (fixed_blade) {
+      script.dog_path.value = (dir.path() / "fixed.dog").string();
+      script.dog_path.set = true;
+    }
+    const std::vector<GaitMotionReport> reports = MeasureMotion(Animation::Load(std::move(script)));
+    EXPECT_FALSE(reports.empty());
+    return reports.empty() ? GaitMotionReport{} : reports.back();
+  };
+  for (double v : {0.6, 0.9, 2.0, 2.4, 3.5, 6.0}) {
+    const GaitMotionReport turning = steady(v, false), held = steady(v, true);
+    const MotionFigure* land = turning.Find("fore paw lands ahead of the shoulder");
+    const MotionFigure* land_held = held.Find("fore paw lands ahead of the shoulder");
+    const MotionFigure* swing = turning.Find("shoulder angle swing");
+    const MotionFigure* swing_held = held.Find("shoulder angle swing");
+    ASSERT_TRUE(land && land_held && swing && swing_held) << v;
+    fmt::print("{} m/s: lands {:.3f} m ahead (fixed blade {:.3f}; real {:g} - {:g}), shoulder "
+               "swings {:.1f} deg (fixed blade {:.1f}; real {:g} - {:g})\n",
+               v, land->value, land_held->value, land->low, land->high, swing->value,
+               swing_held->value, swing->low, swing->high);
+    EXPECT_LT(land->value, land_held->value - 0.025) << v;
+    if (v != 0.9) EXPECT_TRUE(land->InRange()) << v << ": " << land->value;
+    EXPECT_LT(swing->value, 0.5 * swing_held->value) << v;
+  }
+}
+
 TEST(MotionReport, FormatsEachStretchWithItsReferenceAndVerdict) {
   const Animation a = Load({{0, 0, Segment::kLinear, {}},
                             {0.5, 0, Segment::kEase, {}},

@@ -38,6 +38,9 @@ const Reference kReferences[] = {
     {"largest share of the bend at one joint", "ratio", {{{0, 0.6}, {0, 0.6}, {0, 0.6}}}},
     {"largest elbow angle", "deg", {{{110, 150}, {120, 150}, {120, 150}}}},
     {"largest stifle angle", "deg", {{{100, 140}, {105, 140}, {100, 140}}}},
+    // From the mean curve's peak-to-peak (dog-leg-cycles.md, shoulder 3D) to
+    // the per-stride min-max span (dog-locomotion.md).
+    {"shoulder angle swing", "deg", {{{18, 22}, {10, 15}, {28.5, 32}}}},
     {"fore stance travel", "m", {{{0.25, 0.45}, {0.20, 0.35}, {0.15, 0.35}}}},
     {"hind stance travel", "m", {{{0.25, 0.45}, {0.18, 0.35}, {0.13, 0.35}}}},
     {"fore paw lands ahead of the shoulder", "m", {{{0.04, 0.12}, {0.04, 0.12}, {0.04, 0.14}}}},
@@ -88,12 +91,12 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
   for (const LegSegment& s : lf) {
     if (!s.stance && s.start_s >= c0 - 1e-9 && s.start_s <= c1 + 1e-9) cuts.push_back(s.start_s);
   }
-  Mean withers, pelvis, pitch, head_ratio, nod, tail, flex;
+  Mean withers, pelvis, pitch, head_ratio, nod, tail, flex, shoulder;
   double largest_share = 0, elbow = 0, stifle = 0, flight = 0, samples = 0;
   double planes = kInf;
   MotionFrame f;
   for (size_t c = 0; c + 1 < cuts.size(); ++c) {
-    Range w, p, pt, h, sk, tl, fx;
+    Range w, p, pt, h, sk, tl, fx, sh;
     const int n = std::max(8, static_cast<int>((cuts[c + 1] - cuts[c]) * kSampleHz));
     for (int i = 0; i < n; ++i) {
       const double t = cuts[c] + (cuts[c + 1] - cuts[c]) * i / n;
@@ -113,6 +116,11 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
         big = std::max(big, std::fabs(f.local_angle_rad[b]));
       }
       fx.Add(sum * kRad);
+      // LF's shoulder angle: scapula (joint -> blade top) against the humerus.
+      const Vec3& j0 = f.world_m[J.leg[0][0]];
+      const Vec3 blade = f.world_m[J.scapula[0]] - j0, humerus = f.world_m[J.leg[0][1]] - j0;
+      sh.Add(std::acos(std::clamp(Dot(blade, humerus) / (Length(blade) * Length(humerus)), -1.0, 1.0)) *
+             kRad);
       if (abs_sum * kRad > 2) largest_share = std::max(largest_share, big / abs_sum);
       for (int leg = 0; leg < kLegCount; ++leg) {
         const auto& idx = J.leg[leg];
@@ -140,6 +148,7 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
     nod.Add(sk.Span());
     tail.Add(tl.Span());
     flex.Add(fx.Span());
+    shoulder.Add(sh.Span());
   }
 
   // Per stance and swing of every leg inside the span.
@@ -184,7 +193,8 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
   const double values[] = {withers.Value(),   pelvis.Value(),   pitch.Value(),
                            head_ratio.Value(), nod.Value(),     tail.Value(),
                            flex.Value(),       largest_share,   elbow,
-                           stifle,             travel[0].Value(), travel[1].Value(),
+                           stifle,             shoulder.Value(),
+                           travel[0].Value(),  travel[1].Value(),
                            landing.Value(),    clearance[0].Value(), clearance[1].Value(),
                            duty.Value(),       samples > 0 ? flight / samples : 0,
                            stride.Value(),     planes,          slide,
