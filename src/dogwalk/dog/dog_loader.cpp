@@ -42,7 +42,8 @@ const Schema& DogSchema() {
     s["curves"] = {"file"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
-                 "max_elbow_deg", "max_stifle_deg", "arch_per_gather_deg_per_m",
+                 "max_elbow_deg", "max_stifle_deg", "fore_clearance_m", "hind_clearance_m",
+                 "arch_per_gather_deg_per_m",
                  "max_arch_deg", "spine_bend_share", "neck_deg", "skull_deg",
                  "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
                  "tail_carriage_deg", "tail_curl_deg", "tail_hz", "tail_damping",
@@ -207,6 +208,8 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
   b.height_hold_hz = file.NumberOr(s, "height_hold_hz", b.height_hold_hz, 0, 20, errors);
   b.max_elbow_deg = file.NumberOr(s, "max_elbow_deg", b.max_elbow_deg, 100, 179, errors);
   b.max_stifle_deg = file.NumberOr(s, "max_stifle_deg", b.max_stifle_deg, 100, 179, errors);
+  three("fore_clearance_m", b.fore_clearance_m, 0.005, 0.5);
+  three("hind_clearance_m", b.hind_clearance_m, 0.005, 0.5);
   b.arch_per_gather_deg_per_m =
       file.NumberOr(s, "arch_per_gather_deg_per_m", b.arch_per_gather_deg_per_m, -500, 500, errors);
   b.max_arch_deg = file.NumberOr(s, "max_arch_deg", b.max_arch_deg, 0, 45, errors);

@@ -131,6 +131,12 @@ struct BodyParams {
   // Legs: largest included elbow / stifle angle, degrees (never fully straight).
   double max_elbow_deg = 150;
   double max_stifle_deg = 140;
+  // Swing: the paw's highest point above the ground in a swing, per gait
+  // (walk, trot, gallop), metres, fore and hind. The fitted swing's lift above
+  // its plant-to-plant chord is scaled to it; the leg IK flexes the joints to
+  // carry the paw there (docs/motion.md, "Swing").
+  std::array<double, 3> fore_clearance_m{{0.08, 0.104, 0.195}};
+  std::array<double, 3> hind_clearance_m{{0.063, 0.079, 0.17}};
   // Spine: arch per metre the paws gather under the body, its limit, and how
   // the bend is shared by the lumbar, mid-back and thoracic joints.
   double arch_per_gather_deg_per_m = 60;

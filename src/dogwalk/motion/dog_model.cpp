@@ -22,6 +22,10 @@ constexpr double kLookBackS = 1e-7;
 constexpr double kLimitEaseM = 0.3;
 // Least fraction of the curve's swing bulge kept on a long stride.
 constexpr double kMinBulge = 0.3;
+// Samples of a fitted swing searched for its highest lift, and the least lift
+// a swing curve is taken to have (so a flat curve does not scale without bound).
+constexpr int kLiftSamples = 200;
+constexpr double kMinLiftM = 0.01;
 // Width of the smooth minimum between the legs' height and the reach limit.
 constexpr double kSoftMinM = 0.01;
 constexpr double kGravity = 9.81;  // m/s^2
@@ -131,6 +135,26 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.0), x0, y);
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
+    }
+  }
+  // Swing clearance: the fitted swing's highest lift above its own chord
+  // (lift-off to touch-down, eased as PawTargets eases it), scaled to the
+  // dog's clearance for the gait.
+  for (int side = 0; side < 2; ++side) {
+    const bool fore = side == 0;
+    const auto& len = proportions.leg_m[side];
+    const auto& want = fore ? body.fore_clearance_m : body.hind_clearance_m;
+    for (int g = 0; g < kMovingGaits; ++g) {
+      const Gait gait = static_cast<Gait>(g + 1);
+      double x = 0, y0 = 0, y1 = 0, y = 0, peak = 0;
+      LegEnd(len, m.curves_.AnglesRad(gait, fore, false, 0.0), x, y0);
+      LegEnd(len, m.curves_.AnglesRad(gait, fore, false, 1.0), x, y1);
+      for (int i = 1; i < kLiftSamples; ++i) {
+        const double u = static_cast<double>(i) / kLiftSamples, sg = Smoother(u);
+        LegEnd(len, m.curves_.AnglesRad(gait, fore, false, u), x, y);
+        peak = std::max(peak, y - (1 - sg) * y0 - sg * y1);
+      }
+      m.swing_lift_scale_[side][g] = want[g] / std::max(kMinLiftM, peak);
     }
   }
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
@@ -288,7 +312,13 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     const double bulge_scale = chord > curve_chord ? std::max(kMinBulge, curve_chord / chord) : 1.0;
     const double bulge = p.rx - (r0x + (r1x - r0x) * sg);
     out.x[leg] = dist + j0x + start_rel + (end_rel - start_rel) * sg + bulge_scale * bulge;
-    out.y[leg] = std::max(0.0, p.ry - (1 - sg) * r0y - sg * r1y);
+    // Height: the curve's lift above its own chord, scaled so the swing's
+    // highest point is the dog's clearance for the gait (BodyParams
+    // fore/hind_clearance_m); the IK flexes the leg to carry the paw there.
+    const double lift_scale =
+        s.curve_gait == Gait::kStand ? 1.0
+                                     : swing_lift_scale_[fore ? 0 : 1][static_cast<int>(s.curve_gait) - 1];
+    out.y[leg] = std::max(0.0, lift_scale * (p.ry - (1 - sg) * r0y - sg * r1y));
   }
 
 }
