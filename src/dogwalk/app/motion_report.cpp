@@ -17,6 +17,9 @@ namespace {
 constexpr double kRad = 180.0 / std::numbers::pi;
 constexpr double kSampleHz = 600;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A cycle counts as steady once LF's stance is within this share of the
+// stretch's last stance length.
+constexpr double kSteadyStance = 0.03;
 
 // The real dog's ranges (docs/motion.md, "Motion report"): dog-body-cycles.md
 // (per-cycle peak-to-peak, clearance mean ± SD), dog-leg-cycles.md and
@@ -214,14 +217,26 @@ std::vector<GaitMotionReport> MeasureMotion(const Animation& animation) {
   for (const GaitInterval& in : animation.timeline().intervals()) {
     if (in.connecting || in.gait == Gait::kStand) continue;
     const double end = std::min(in.end_s, duration);
-    // LF lift-offs inside the stretch; the first cycle settles, the rest count.
-    std::vector<double> lifts;
-    for (const LegSegment& s : lf) {
-      if (!s.stance && s.start_s >= in.start_s && s.start_s <= end) lifts.push_back(s.start_s);
+    // LF lift-offs inside the stretch, each with the LF stance that ends at
+    // it. The first cycle settles; so do the cycles before LF's stance has
+    // reached its steady length (within kSteadyStance of the stretch's last),
+    // while the speed still changes or the legs still enter the gait.
+    std::vector<double> lifts, stance;
+    for (size_t k = 1; k < lf.size(); ++k) {
+      const LegSegment& s = lf[k];
+      if (!s.stance && s.start_s >= in.start_s && s.start_s <= end && lf[k - 1].stance) {
+        lifts.push_back(s.start_s);
+        stance.push_back(lf[k - 1].end_s - lf[k - 1].start_s);
+      }
     }
     if (lifts.size() < 4) continue;
-    const int cycles = static_cast<int>(lifts.size()) - 2;
-    out.push_back(MeasureStretch(animation, in.gait, lifts[1], lifts.back(), cycles));
+    size_t first = lifts.size() - 1;
+    while (first > 1 && std::fabs(stance[first - 1] - stance.back()) <= kSteadyStance * stance.back()) {
+      --first;
+    }
+    if (lifts.size() - first < 3) continue;
+    const int cycles = static_cast<int>(lifts.size() - first) - 1;
+    out.push_back(MeasureStretch(animation, in.gait, lifts[first], lifts.back(), cycles));
   }
   return out;
 }

@@ -27,7 +27,7 @@ struct MotionFigure {
 // Figures of one steady stretch of a gait.
 struct GaitMotionReport {
   Gait gait = Gait::kWalk;
-  double start_s = 0, end_s = 0;  // the measured span (the stretch less its first cycle)
+  double start_s = 0, end_s = 0;  // the measured span (the stretch less its settling cycles)
   double speed_mps = 0;           // mean over the span
   int cycles = 0;                 // whole LF cycles measured
   std::vector<MotionFigure> figures;
