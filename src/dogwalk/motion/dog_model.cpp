@@ -355,16 +355,17 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
     const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
     auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
     const double j0x = j0_rest_m_[leg].x;
-    // Each planted paw limits its joint's height now and at its lift-off
-    // (the paw furthest behind), through the whole stance; a swing leg eases
-    // from the limit of the plant it left to the tightest of the plant it is
-    // heading for, so the trunk settles over the swing, never within a stance.
+    // Each planted paw limits its joint's height by where the paw is now, so
+    // the trunk vaults over a planted leg (highest with the paw under it,
+    // lowered as the paw falls behind toward lift-off); a swing leg eases
+    // from the limit at the lift-off it left to the tightest of the plant it
+    // is heading for (its touch-down and its lift-off), so the trunk is
+    // already low enough when that paw lands.
     const LegState& s = sample.legs[leg];
     const double sg = Smoother(s.u);
     double lim = 0;
     if (s.stance) {
-      lim = std::min(limit(targets.x[leg] - (dist + j0x)),
-                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
+      lim = limit(targets.x[leg] - (dist + j0x));
     } else {
       const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
       const double lim_td = std::min(
@@ -467,7 +468,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
       double allowed = 0;
       if (s.stance) {
-        allowed = std::min(room(j0.x - targets.x[leg]), room(j0.x + ahead_end - targets.x[leg]));
+        allowed = room(j0.x - targets.x[leg]);
       } else {
         // A swing leg eases from the limit of the plant it left to that of
         // the plant it is heading for, as in TrunkPose: no jump at either end.
