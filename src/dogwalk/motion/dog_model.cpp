@@ -22,10 +22,13 @@ constexpr double kLookBackS = 1e-7;
 constexpr double kLimitEaseM = 0.3;
 // Least fraction of the curve's swing bulge kept on a long stride.
 constexpr double kMinBulge = 0.3;
-// Samples of a fitted swing searched for its highest lift, and the least lift
-// a swing curve is taken to have (so a flat curve does not scale without bound).
+// Samples of a fitted swing searched for its highest lift.
 constexpr int kLiftSamples = 200;
-constexpr double kMinLiftM = 0.01;
+// The extra swing lift is searched between these (1 + e: the mid-swing factor).
+constexpr double kMinExtraLift = -0.9, kMaxExtraLift = 20;
+// A swing paw stays at least this share of its leg's length below the joint
+// the leg hangs from (shoulder, hip): how far a leg folds to lift its paw.
+constexpr double kMinSwingDrop = 0.3;
 // Width of the smooth minimum between the legs' height and the reach limit.
 constexpr double kSoftMinM = 0.01;
 constexpr double kGravity = 9.81;  // m/s^2
@@ -49,6 +52,14 @@ constexpr double kSettleS = 6.0;
 constexpr double kTailFollow = 0.6;
 // The neck's crest: its first segment rises this much more than the second.
 constexpr double kNeckCrestRad = 10 * std::numbers::pi / 180.0;
+
+// A swing's lift above its chord, raised by the extra lift e mid-swing
+// (docs/motion.md, section 3, "Swing"): lift * (1 + e sin^4(pi u)), so the paw
+// leaves and reaches the ground as the fitted curve does.
+double SwingLift(double lift, double u, double e) {
+  const double w = std::sin(std::numbers::pi * std::clamp(u, 0.0, 1.0));
+  return lift * (1 + e * w * w * w * w);
+}
 
 double SoftMin(double a, double b) {
   return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
@@ -91,6 +102,9 @@ struct DogModel::LegTargets {
   // When the paw planted now (stance) or next (swing) lifts off again.
   std::array<double, kLegCount> end_s{};
   std::array<double, kLegCount> swing_start_x{}, swing_end_x{};
+  // A swing paw's height from the fitted curve's own lift, before it is
+  // scaled to the dog's clearance: the floor of the fold limit (Evaluate).
+  std::array<double, kLegCount> curve_lift{};
 };
 
 namespace {
@@ -137,8 +151,9 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
     }
   }
-  // Swing clearance: the fitted swing's highest lift above its own chord
-  // (lift-off to touch-down, eased as PawTargets eases it), scaled to the
+  // Swing clearance: the fitted swing's lift above its own chord (lift-off to
+  // touch-down, eased as PawTargets eases it) is raised by SwingLift, the
+  // extra lift e chosen (bisection) so the swing's highest point is the
   // dog's clearance for the gait.
   for (int side = 0; side < 2; ++side) {
     const bool fore = side == 0;
@@ -146,15 +161,26 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
     const auto& want = fore ? body.fore_clearance_m : body.hind_clearance_m;
     for (int g = 0; g < kMovingGaits; ++g) {
       const Gait gait = static_cast<Gait>(g + 1);
-      double x = 0, y0 = 0, y1 = 0, y = 0, peak = 0;
+      double x = 0, y0 = 0, y1 = 0, y = 0;
       LegEnd(len, m.curves_.AnglesRad(gait, fore, false, 0.0), x, y0);
       LegEnd(len, m.curves_.AnglesRad(gait, fore, false, 1.0), x, y1);
-      for (int i = 1; i < kLiftSamples; ++i) {
-        const double u = static_cast<double>(i) / kLiftSamples, sg = Smoother(u);
+      std::array<double, kLiftSamples> lift{};
+      for (int i = 0; i < kLiftSamples; ++i) {
+        const double u = (i + 1.0) / (kLiftSamples + 1.0), sg = Smoother(u);
         LegEnd(len, m.curves_.AnglesRad(gait, fore, false, u), x, y);
-        peak = std::max(peak, y - (1 - sg) * y0 - sg * y1);
+        lift[i] = y - (1 - sg) * y0 - sg * y1;
       }
-      m.swing_lift_scale_[side][g] = want[g] / std::max(kMinLiftM, peak);
+      auto highest = [&](double e) {
+        double h = 0;
+        for (int i = 0; i < kLiftSamples; ++i) h = std::max(h, SwingLift(lift[i], (i + 1.0) / (kLiftSamples + 1.0), e));
+        return h;
+      };
+      double lo = kMinExtraLift, hi = kMaxExtraLift;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (highest(mid) < want[g] ? lo : hi) = mid;
+      }
+      m.swing_extra_lift_[side][g] = 0.5 * (lo + hi);
     }
   }
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
@@ -315,10 +341,12 @@ void DogModel::PawTargets(const GaitSampler& gait, const SpeedCurve& speed,
     // Height: the curve's lift above its own chord, scaled so the swing's
     // highest point is the dog's clearance for the gait (BodyParams
     // fore/hind_clearance_m); the IK flexes the leg to carry the paw there.
-    const double lift_scale =
-        s.curve_gait == Gait::kStand ? 1.0
-                                     : swing_lift_scale_[fore ? 0 : 1][static_cast<int>(s.curve_gait) - 1];
-    out.y[leg] = std::max(0.0, lift_scale * (p.ry - (1 - sg) * r0y - sg * r1y));
+    const double extra =
+        s.curve_gait == Gait::kStand ? 0.0
+                                     : swing_extra_lift_[fore ? 0 : 1][static_cast<int>(s.curve_gait) - 1];
+    const double lift = p.ry - (1 - sg) * r0y - sg * r1y;
+    out.y[leg] = std::max(0.0, SwingLift(lift, s.u, extra));
+    out.curve_lift[leg] = std::max(0.0, lift);
   }
 
 }
@@ -355,17 +383,16 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
     const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
     auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
     const double j0x = j0_rest_m_[leg].x;
-    // Each planted paw limits its joint's height by where the paw is now, so
-    // the trunk vaults over a planted leg (highest with the paw under it,
-    // lowered as the paw falls behind toward lift-off); a swing leg eases
-    // from the limit at the lift-off it left to the tightest of the plant it
-    // is heading for (its touch-down and its lift-off), so the trunk is
-    // already low enough when that paw lands.
+    // Each planted paw limits its joint's height now and at its lift-off
+    // (the paw furthest behind), through the whole stance; a swing leg eases
+    // from the limit of the plant it left to the tightest of the plant it is
+    // heading for, so the trunk settles over the swing, never within a stance.
     const LegState& s = sample.legs[leg];
     const double sg = Smoother(s.u);
     double lim = 0;
     if (s.stance) {
-      lim = limit(targets.x[leg] - (dist + j0x));
+      lim = std::min(limit(targets.x[leg] - (dist + j0x)),
+                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
     } else {
       const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
       const double lim_td = std::min(
@@ -468,7 +495,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
       double allowed = 0;
       if (s.stance) {
-        allowed = room(j0.x - targets.x[leg]);
+        allowed = std::min(room(j0.x - targets.x[leg]), room(j0.x + ahead_end - targets.x[leg]));
       } else {
         // A swing leg eases from the limit of the plant it left to that of
         // the plant it is heading for, as in TrunkPose: no jump at either end.
@@ -488,6 +515,17 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       out.root_m = {dist, hip_y, 0};
       ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
     }
+  }
+  // A swing paw is lifted to the clearance by folding its leg, and a leg
+  // folds only so far: the paw stays kMinSwingDrop of the leg's length below
+  // the joint it hangs from (a smooth minimum), so where the trunk is low (a
+  // crouch while changing gait) the paw is lifted less, never less than the
+  // fitted curve lifts it.
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    if (sample.legs[leg].stance) continue;
+    const auto& len = proportions_.leg_m[IsFore(static_cast<Leg>(leg)) ? 0 : 1];
+    const double ceiling = out.world_m[J.leg[leg][0]].y - kMinSwingDrop * (len[0] + len[1] + len[2]);
+    targets.y[leg] = std::max(targets.curve_lift[leg], SoftMin(targets.y[leg], ceiling));
   }
   // 4. Leg IK, 5. head and tail, 6. forward kinematics.
   LegsIk(legs, targets, out);
@@ -528,6 +566,9 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   struct Support {
     LegState s;
     bool valid = false, finite = false, stand = false, has_prev = false;
+    // The paw was already down before this stance (a stop or start chaining
+    // stances) / stays down after it: the leg keeps its load across the join.
+    bool down_before = false, down_after = false;
     double paw_x = 0, duty = 1;
   };
   std::array<Support, kLegCount> sup;
@@ -578,6 +619,8 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
         p.stand = p.s.curve_gait == Gait::kStand;
         const LegState prev = Previous(gait, leg, p.s);
         p.has_prev = prev.segment_start_s < p.s.segment_start_s;
+        p.down_before = p.has_prev && prev.stance;
+        p.down_after = p.finite && gait.LegAt(leg, p.s.segment_end_s + kLookBackS).stance;
         if (p.s.stance) {
           p.paw_x = PawX(gait, speed, leg, p.s);
           const double len = p.finite ? p.s.segment_end_s - p.s.segment_start_s : 0;
@@ -601,15 +644,17 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
           rest = -ry;
         }
       } else if (p.stand) {
-        const double in = p.has_prev ? Smoother((t - p.s.segment_start_s) / body_.stand_blend_s) : 1.0;
-        const double out = p.finite ? Smoother((p.s.segment_end_s - t) / body_.stand_blend_s) : 1.0;
+        const double in = p.has_prev && !p.down_before
+                              ? Smoother((t - p.s.segment_start_s) / body_.stand_blend_s) : 1.0;
+        const double out = p.finite && !p.down_after
+                               ? Smoother((p.s.segment_end_s - t) / body_.stand_blend_s) : 1.0;
         load = std::min(in, out);
         thrust = weight[leg] * load;
       } else {
         const double u = p.finite ? std::clamp((t - p.s.segment_start_s) /
                                                (p.s.segment_end_s - p.s.segment_start_s), 0.0, 1.0)
                                   : 0.0;
-        load = Smoother(std::min(u, 1 - u) / kLoadShare);
+        load = Smoother(std::min(p.down_before ? 1.0 : u, p.down_after ? 1.0 : 1 - u) / kLoadShare);
         const double sn = std::sin(std::numbers::pi * u);
         thrust = weight[leg] / p.duty * 2 * sn * sn;  // mean 1 over the stance
         // The filmed joint height is already loaded as the real dog's was.

@@ -181,9 +181,9 @@ class DogModel {
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
   std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
-  // Per fore/hind and gait: the dog's swing clearance over the fitted swing's
-  // highest lift above its own chord (the factor PawTargets scales the lift by).
-  std::array<std::array<double, kMovingGaits>, 2> swing_lift_scale_{};
+  // Per fore/hind and gait: the extra mid-swing lift that raises the fitted
+  // swing's highest point to the dog's clearance (SwingLift in dog_model.cpp).
+  std::array<std::array<double, kMovingGaits>, 2> swing_extra_lift_{};
 };
 
 }  // namespace dogwalk
