@@ -120,12 +120,18 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
       "largest share of the bend at one joint", "largest elbow angle", "largest stifle angle",
       "duty factor",             "same-side leg planes apart", "largest stance paw slide",
       "lowest paw"};
+  const std::vector<std::string> travel_clearance_flight = {
+      "fore stance travel", "hind stance travel", "fore swing clearance", "hind swing clearance",
+      "flight share of the stride"};
   const ReferenceCase cases[] = {
-      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "fore stance travel"}},
-      {Gait::kTrot, 2.0, {"fore swing clearance", "hind swing clearance", "fore stance travel",
-                          "flight share of the stride"}},
+      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
+      {Gait::kWalk, 0.9, {"pelvis rise and fall", "trunk pitch range"}},
+      {Gait::kTrot, 2.0, {}},
+      {Gait::kTrot, 2.4, {}},
       {Gait::kGallop, 3.5, {"withers rise and fall", "trunk pitch range", "spine flexion range",
-                            "fore paw lands ahead of the shoulder", "flight share of the stride"}},
+                            "fore paw lands ahead of the shoulder"}},
+      {Gait::kGallop, 6.0, {"withers rise and fall", "trunk pitch range", "spine flexion range",
+                            "fore paw lands ahead of the shoulder"}},
   };
   for (const ReferenceCase& c : cases) {
     const Animation a = Load({{0, 0, Segment::kLinear, {}},
@@ -141,11 +147,13 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
     ASSERT_NE(steady, nullptr) << GaitName(c.gait);
     fmt::print("{}", FormatMotionReport({*steady}));
     std::vector<std::string> names = common;
+    names.insert(names.end(), travel_clearance_flight.begin(), travel_clearance_flight.end());
     names.insert(names.end(), c.in_range.begin(), c.in_range.end());
     for (const std::string& name : names) {
       const MotionFigure* f = steady->Find(name);
       ASSERT_NE(f, nullptr) << name;
-      EXPECT_TRUE(f->InRange()) << GaitName(c.gait) << ": " << name << " " << f->value << " not in "
+      EXPECT_TRUE(f->InRange()) << GaitName(c.gait) << " " << c.speed_mps << " m/s: " << name
+                                << " " << f->value << " not in "
                                 << f->low << " - " << f->high;
     }
   }

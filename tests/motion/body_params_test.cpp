@@ -39,6 +39,21 @@ TEST(BodyParamsTest, ProblemsAreReportedWithTheirPositions) {
                                       "scenes/dogs/x.dog: section '[stand]' needs 'hind_deg'"}));
 }
 
+TEST(BodyParamsTest, SwingClearancesAreReadPerGaitAndCheckedForRange) {
+  const DogFile file = DogFile::Parse(
+      "[body]\nfore_clearance_m 0.07 0.1 0.2\nhind_clearance_m 0.05 0.08 0.16\n", "x.dog");
+  DiagnosticList errors;
+  const RawDog raw = ReadRawDog(file, errors, kBodySections);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(raw.body.fore_clearance_m, (std::array<double, 3>{0.07, 0.1, 0.2}));
+  EXPECT_EQ(raw.body.hind_clearance_m, (std::array<double, 3>{0.05, 0.08, 0.16}));
+  EXPECT_EQ(LoadErrors("[curves]\nfile leg-cycles.txt\n[body]\nhind_clearance_m 0.05 0.08 0.9\n"
+                       "fore_clearance_m 0.1\n"),
+            (std::vector<std::string>{
+                "scenes/dogs/x.dog:5:1: 'fore_clearance_m' takes 3 number(s), got 1",
+                "scenes/dogs/x.dog:4:28: 'hind_clearance_m' must be between 0.005 and 0.5, got 0.9"}));
+}
+
 TEST(BodyParamsTest, HullSectionsAreReadAndTheirProblemsReported) {
   const DogFile file = DogFile::Parse(
       "[hull]\nchest_m 0.08 0.12 0.01\nfore_leg_radius_m 0.05 0.03 0.02 0.01\nring_segments 8\n",

@@ -10,6 +10,9 @@
 
 #include <fmt/format.h>
 
+#include "dogwalk/dog/dog_loader.h"
+#include "dogwalk/motion/dog.h"
+
 #include "motion/motion_fixture.h"
 #include "motion/steady_gait.h"
 #include "test_util.h"
@@ -194,6 +197,64 @@ double StdDev(const std::vector<double>& v) {
 
 std::vector<SpeedKey> Constant(double v) {
   return {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kLinear, {}}, {1.5, v, Segment::kLinear, {}}};
+}
+
+// The swing's highest point is the dog file's clearance for the gait, and the
+// leg reaches it by folding (the gallop's hind legs tuck), not by lifting a
+// straight leg: a dog asking for a higher hind swing flexes its stifle more.
+TEST(DogModelTest, SwingClearanceIsTheDogFilesAndTheHindLegsTuckToReachIt) {
+  RawDog raw = LoadRawDog(DefaultDogPath());
+  struct Measured {
+    double hind_peak_m = 0, fore_peak_m = 0;
+    double tightest_stifle_deg = 180;  // smallest included stifle angle in swing
+    double shortest_hind_span = 1;     // hip-to-paw distance over the leg's length, in swing
+  };
+  auto measure = [&](double hind_gallop_m) {
+    raw.body.hind_clearance_m[2] = hind_gallop_m;
+    const dogwalk::Dog dog = BuildDog(raw);
+    const SpeedCurve speed(Constant(6.0));
+    const GaitTimeline timeline(dog.gait, speed, 10);
+    const BodyTrack track = dog.body.Simulate(timeline, speed, 11);
+    const DogJoints& J = dog.body.joints();
+    const auto& hind_len = raw.skeleton.leg_m[1];
+    const double hind_leg = hind_len[0] + hind_len[1] + hind_len[2];
+    Measured m;
+    MotionFrame f;
+    for (double t = 6; t < 9; t += 1.0 / 600) {
+      if (timeline.At(t).gait != Gait::kGallop) continue;
+      dog.body.Evaluate(timeline, speed, track, t, f);
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        if (f.paw_planted[leg]) continue;
+        const auto& idx = J.leg[leg];
+        const Vec3& paw = f.world_m[idx[3]];
+        if (leg < 2) {
+          m.fore_peak_m = std::max(m.fore_peak_m, paw.y);
+          continue;
+        }
+        m.hind_peak_m = std::max(m.hind_peak_m, paw.y);
+        const Vec3& hip = f.world_m[idx[0]];
+        const Vec3& stifle = f.world_m[idx[1]];
+        const Vec3& hock = f.world_m[idx[2]];
+        const double a1 = std::atan2(stifle.x - hip.x, hip.y - stifle.y);
+        const double a2 = std::atan2(hock.x - stifle.x, stifle.y - hock.y);
+        m.tightest_stifle_deg = std::min(m.tightest_stifle_deg, 180 + (a2 - a1) * 180 / std::numbers::pi);
+        m.shortest_hind_span = std::min(m.shortest_hind_span, std::hypot(paw.x - hip.x, paw.y - hip.y) / hind_leg);
+      }
+    }
+    return m;
+  };
+  const Measured low = measure(0.10), high = measure(0.17);
+  fmt::print("gallop 6 m/s, hind clearance 0.10 / 0.17 m: peak {:.3f} / {:.3f} m, tightest stifle "
+             "{:.0f} / {:.0f} deg, shortest hip-paw span {:.2f} / {:.2f} of the leg\n",
+             low.hind_peak_m, high.hind_peak_m, low.tightest_stifle_deg, high.tightest_stifle_deg,
+             low.shortest_hind_span, high.shortest_hind_span);
+  EXPECT_NEAR(low.hind_peak_m, 0.10, 0.003);
+  EXPECT_NEAR(high.hind_peak_m, 0.17, 0.003);
+  EXPECT_NEAR(high.fore_peak_m, raw.body.fore_clearance_m[2], 0.003);  // the fore legs unchanged
+  EXPECT_NEAR(low.fore_peak_m, high.fore_peak_m, 1e-9);
+  // The higher swing folds the leg: a tighter stifle, the paw closer to the hip.
+  EXPECT_LT(high.tightest_stifle_deg, low.tightest_stifle_deg - 5);
+  EXPECT_LT(high.shortest_hind_span, low.shortest_hind_span - 0.05);
 }
 
 TEST(DogModelTest, TrotTrunkRisesAndFallsTwicePerCycleAndTheHeadIsSteadier) {
