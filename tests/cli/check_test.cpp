@@ -74,9 +74,11 @@ TEST(CheckCliTest, AllFormsSummary) {
             "keyframes  9\n"
             "memory     at most 15.8 MiB a render thread (960x540 PNG frames)\n",
             r.out.substr(0, r.out.find("gaits")));
-  // The script ends on its last key at 0 m/s; the dog has stopped just before.
+  // The script ends on its last key at 0 m/s; the dog has stopped just before
+  // and stands to the end (with the default dog's timing it stops straight out
+  // of its last walking step, every paw already where it can stay planted).
   EXPECT_EQ(SteadyGaits(r.out), "stand walk trot walk stand");
-  EXPECT_NE(r.out.find("s  walk -> stand (connecting)\n"), std::string::npos);
+  EXPECT_NE(r.out.find(" -   15.000 s  stand\n"), std::string::npos) << r.out;
 }
 
 TEST(CheckCliTest, SeveralErrorsAllOnStderrNothingOnStdout) {

@@ -165,10 +165,11 @@ TEST(HullMesh, WeightsAreAPartitionOfUnityOnTheTubesJoints) {
 // ring moves with one bone, approximately where Build leans a ring between
 // two bones' directions (a ring between joints leans toward the next bone; a
 // ring at a joint LBS blends in centre as well as turn). Measured over every
-// frame of this script through every gait: largest error 23.5 mm, at the
-// hind leg's thigh ring (radius 55 mm) with the stifle bent in the gallop
-// (24.0 mm over scenes/demo.txt). The bound is a little above it.
-constexpr double kSkinningBoundM = 0.025;
+// frame of this script through every gait: largest error 28.7 mm, in a
+// gallop frame (frame 89) whose hind legs fold to the dog file's swing
+// clearance (23.5 mm before they tucked, at the hind leg's thigh ring with the
+// stifle bent). The bound is a little above it.
+constexpr double kSkinningBoundM = 0.03;
 
 TEST(HullMesh, SkinnedMeshFollowsTheHullOfEveryFrame) {
   const Script script = ParseScript("duration 6\n0 0\n0.5 0\n1.5 1.0\n2.5 2.4\n4 6\n5.5 6\n6 0\n",
