@@ -31,7 +31,9 @@ if(DOGWALK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DOGWALK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # Line tables only (-gline-tables-only): enough for a report's stack, and faster to build.
+  set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                  -gline-tables-only)
   file(GLOB DOGWALK_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/src/dogwalk/common/*.cpp
     ${PROJECT_SOURCE_DIR}/src/dogwalk/script/*.cpp

@@ -17,8 +17,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  # -g1: line tables only, which is all a sanitizer report's stack needs; full
+  # debug information made this build (the longest step of scripts/test.sh)
+  # markedly slower to compile and link.
   cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDOGWALK_SANITIZE=ON \
-    -DDOGWALK_BUILD_BENCHMARKS=OFF >&2
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DDOGWALK_BUILD_BENCHMARKS=OFF >&2
 fi
 cmake --build "$BUILD" -j "$(nproc)" >&2
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
