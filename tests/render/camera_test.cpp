@@ -10,6 +10,20 @@ namespace {
 
 Framing DogFraming() { return {1.0, 0.6, 0.0, 0.0, 0.3}; }
 
+// The corners of the box x 2.5-3.5 m, y 0-0.6 m, z +-0.12 m (a dog at x = 3 m)
+// all project inside the 320x180 image.
+void ExpectTheWholeDogInA320x180Frame(const Camera& c) {
+  for (double x : {2.5, 3.5})
+    for (double y : {0.0, 0.6})
+      for (double z : {-0.12, 0.12}) {
+        const Vec2 p = c.ToPixel({x, y, z});
+        EXPECT_GT(p.x, 0);
+        EXPECT_LT(p.x, 320);
+        EXPECT_GT(p.y, 0);
+        EXPECT_LT(p.y, 180);
+      }
+}
+
 TEST(Camera, FollowPutsTheTrackedPointAtTheCentreOnTheGroundLine) {
   CameraSettings s;
   const Camera c = MakeCamera(CameraKind::kFollow, DogFraming(), 12.5, 0, 1280, 720, s);
@@ -46,15 +60,7 @@ TEST(Camera, ThreeQuarterLooksAtTheDogFromFrontLeftAbove) {
   EXPECT_NEAR(target.x, 160, 1e-9);
   EXPECT_NEAR(target.y, 90, 1e-9);
   // The whole dog is in the frame.
-  for (double x : {2.5, 3.5})
-    for (double y : {0.0, 0.6})
-      for (double z : {-0.12, 0.12}) {
-        const Vec2 p = c.ToPixel({x, y, z});
-        EXPECT_GT(p.x, 0);
-        EXPECT_LT(p.x, 320);
-        EXPECT_GT(p.y, 0);
-        EXPECT_LT(p.y, 180);
-      }
+  ExpectTheWholeDogInA320x180Frame(c);
   // Perspective: nearer things are bigger.
   EXPECT_GT(c.PixelsPerMetreAt(1), c.PixelsPerMetreAt(2));
 }
@@ -78,15 +84,7 @@ TEST(Camera, FrontLooksAtTheDogFromAheadSlightlyLeftAndAbove) {
   EXPECT_NEAR(target.y, 90, 1e-9);
   // The whole dog is in the frame, and its front (height by width, half a
   // length nearer) spans about front_fill of the height.
-  for (double x : {2.5, 3.5})
-    for (double y : {0.0, 0.6})
-      for (double z : {-0.12, 0.12}) {
-        const Vec2 p = c.ToPixel({x, y, z});
-        EXPECT_GT(p.x, 0);
-        EXPECT_LT(p.x, 320);
-        EXPECT_GT(p.y, 0);
-        EXPECT_LT(p.y, 180);
-      }
+  ExpectTheWholeDogInA320x180Frame(c);
   const double front_px = c.ToPixel({3.5, 0, 0}).y - c.ToPixel({3.5, 0.6, 0}).y;
   EXPECT_GT(front_px, 0.6 * 180);
   EXPECT_LT(front_px, 0.85 * 180);

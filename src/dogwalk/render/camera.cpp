@@ -14,6 +14,14 @@ Vec3 Normalized(Vec3 v) {
 
 double Radians(double deg) { return deg * std::numbers::pi / 180; }
 
+// A perspective camera distance_m from target, az radians round from the
+// dog's left side (+z) towards its front (+x) and el radians above the ground.
+Camera Orbiting(const Vec3& target, double az, double el, double distance_m, double vfov,
+                int width_px, int height_px) {
+  const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+  return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+}
+
 }  // namespace
 
 Framing FramingOf(const Pose& pose) {
@@ -106,8 +114,7 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       const double radius_m = 0.5 * std::hypot(framing.length_m, framing.height_m);
       const double fit = std::min(1.0, w / h);
       const double distance_m = radius_m / (std::tan(vfov / 2) * fit);
-      const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
-      return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+      return Orbiting(target, az, el, distance_m, vfov, width_px, height_px);
     }
     case CameraKind::kFront: {
       const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
@@ -123,8 +130,7 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       const double fit = std::min(1.0, w / h);
       const double distance_m =
           0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
-      const Vec3 dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
-      return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+      return Orbiting(target, az, el, distance_m, vfov, width_px, height_px);
     }
   }
   return Camera::Orthographic({}, {w / 2, h / 2}, side_scale, eye_distance_m);
