@@ -61,6 +61,45 @@ TEST(DogModelTest, TimelineSamplerLegAtAgreesWithTheTimeline) {
   }
 }
 
+// Simulate looks up each stance leg's joint height and thrust in UnitTables:
+// within 1e-9 of the functions themselves everywhere, so the trunk moves as
+// with the exact values to round-off.
+TEST(DogModelTest, UnitTableFollowsTheStanceHeightAndThrust) {
+  const DefaultDog dog;
+  const LegCurves& curves = dog.model.curves();
+  for (int side = 0; side < 2; ++side) {
+    const bool fore = side == 0;
+    const auto& len = dog.model.proportions().leg_m[side];
+    for (Gait gait : {Gait::kWalk, Gait::kTrot, Gait::kGallop}) {
+      const double f = curves.SwingFraction(gait, fore);
+      auto height = [&](double u, double& h, double& dh) {
+        const auto a = curves.AnglesRad(gait, fore, true, u);
+        h = dh = 0;
+        for (int k = 0; k < kLegSegments; ++k) {
+          h += len[k] * std::cos(a[k]);
+          dh -= len[k] * std::sin(a[k]) * curves.Curve(gait, fore, k).Slope(f + (1 - f) * u) * (1 - f);
+        }
+      };
+      const UnitTable table = UnitTable::Of(height);
+      double worst = 0;
+      for (int i = 0; i <= 100000; ++i) {
+        double h = 0, dh = 0;
+        height(i / 100000.0, h, dh);
+        worst = std::max(worst, std::fabs(table.At(i / 100000.0) - h));
+      }
+      EXPECT_LT(worst, 1e-9) << GaitName(gait) << (fore ? " fore" : " hind");
+    }
+  }
+  const UnitTable thrust = UnitTable::Of([](double u, double& s, double& ds) {
+    s = 2 * std::sin(std::numbers::pi * u) * std::sin(std::numbers::pi * u);
+    ds = 2 * std::numbers::pi * std::sin(2 * std::numbers::pi * u);
+  });
+  for (int i = 0; i <= 100000; ++i) {
+    const double u = i / 100000.0, sn = std::sin(std::numbers::pi * u);
+    EXPECT_NEAR(thrust.At(u), 2 * sn * sn, 1e-12);
+  }
+}
+
 TEST(DogModelTest, StandingDogHasFourPawsDownAndDoesNotMove) {
   const MotionRun run(Dog(), DemoKeys(), 16);
   const DogJoints& J = Dog().model.joints();

@@ -183,6 +183,29 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       m.swing_extra_lift_[side][g] = 0.5 * (lo + hi);
     }
   }
+  // Simulate's per-step leg quantities, tabulated once: the stance curve's
+  // joint height h(u) = sum l_k cos(a_k(u)) and the thrust's shape.
+  for (int side = 0; side < 2; ++side) {
+    const bool fore = side == 0;
+    const auto& len = proportions.leg_m[side];
+    for (int g = 0; g < kMovingGaits; ++g) {
+      const Gait gait = static_cast<Gait>(g + 1);
+      const double f = m.curves_.SwingFraction(gait, fore);
+      m.stance_height_m_[side][g] = UnitTable::Of([&](double u, double& h, double& dh) {
+        const auto angle = m.curves_.AnglesRad(gait, fore, true, u);
+        h = dh = 0;
+        for (int k = 0; k < kLegSegments; ++k) {
+          h += len[k] * std::cos(angle[k]);
+          dh -= len[k] * std::sin(angle[k]) * m.curves_.Curve(gait, fore, k).Slope(f + (1 - f) * u) * (1 - f);
+        }
+      });
+    }
+  }
+  m.thrust_shape_ = UnitTable::Of([](double u, double& s, double& ds) {
+    const double sn = std::sin(std::numbers::pi * u);
+    s = 2 * sn * sn;
+    ds = 2 * std::numbers::pi * std::sin(2 * std::numbers::pi * u);
+  });
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
   // The trunk's chord: hip joints to shoulder joints at the stand heights.
   const double dx = m.j0_rest_m_[0].x - m.j0_rest_m_[2].x;
@@ -655,12 +678,9 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
                                                (p.s.segment_end_s - p.s.segment_start_s), 0.0, 1.0)
                                   : 0.0;
         load = Smoother(std::min(p.down_before ? 1.0 : u, p.down_after ? 1.0 : 1 - u) / kLoadShare);
-        const double sn = std::sin(std::numbers::pi * u);
-        thrust = weight[leg] / p.duty * 2 * sn * sn;  // mean 1 over the stance
+        thrust = weight[leg] / p.duty * thrust_shape_.At(u);
         // The filmed joint height is already loaded as the real dog's was.
-        double rx = 0, ry = 0;
-        LegEnd(proportions_.leg_m[fore ? 0 : 1], curves_.AnglesRad(p.s.curve_gait, fore, true, u), rx, ry);
-        rest = -ry;
+        rest = stance_height_m_[fore ? 0 : 1][static_cast<int>(p.s.curve_gait) - 1].At(u);
       }
       double f = std::max(0.0, thrust + load * (k[leg] * (rest - yj) - c[leg] * vyj));
       if (yj < min_leg[leg]) f += 10 * k[leg] * (min_leg[leg] - yj);
@@ -731,6 +751,16 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     tail_c += tail_cv * dt;
   }
   return track;
+}
+
+double UnitTable::At(double u) const {
+  const double x = std::clamp(u, 0.0, 1.0) * kSteps;
+  const int i = std::min(static_cast<int>(x), kSteps - 1);
+  const double t = x - i, t2 = t * t, t3 = t2 * t;
+  const double* p = &values_[2 * i];
+  const double h = 1.0 / kSteps;
+  return (2 * t3 - 3 * t2 + 1) * p[0] + (t3 - 2 * t2 + t) * h * p[1] + (3 * t2 - 2 * t3) * p[2] +
+         (t3 - t2) * h * p[3];
 }
 
 double BodyTrack::end_s() const {

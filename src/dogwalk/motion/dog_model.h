@@ -99,6 +99,30 @@ struct MotionFrame {
   std::array<bool, kLegCount> ik_reached{};
 };
 
+// A smooth function of u in [0, 1] sampled with its slope at kSteps + 1
+// evenly spaced points; At() is a cubic Hermite lookup, within 1e-9 of the
+// function for the curves Simulate tabulates (tests/motion check it).
+class UnitTable {
+ public:
+  static constexpr int kSteps = 2048;
+  UnitTable() = default;
+  // value_and_slope(u, value, slope) fills f(u) and df/du.
+  template <class F>
+  static UnitTable Of(F value_and_slope) {
+    UnitTable t;
+    t.values_.resize(2 * (kSteps + 1));
+    for (int i = 0; i <= kSteps; ++i) {
+      value_and_slope(static_cast<double>(i) / kSteps, t.values_[2 * i], t.values_[2 * i + 1]);
+    }
+    return t;
+  }
+  // u is clamped into [0, 1].
+  double At(double u) const;
+
+ private:
+  std::vector<double> values_;  // per point: value, slope
+};
+
 class DogModel {
  public:
   // From the dog definition's raw parts (dog/raw_dog.h), validated
@@ -184,6 +208,11 @@ class DogModel {
   // Per fore/hind and gait: the extra mid-swing lift that raises the fitted
   // swing's highest point to the dog's clearance (SwingLift in dog_model.cpp).
   std::array<std::array<double, kMovingGaits>, 2> swing_extra_lift_{};
+  // Per fore/hind and gait: the fitted stance curve's joint height over its
+  // paw (-y of LegEnd) against stance progress u, for Simulate's legs.
+  std::array<std::array<UnitTable, kMovingGaits>, 2> stance_height_m_{};
+  // A moving stance's thrust against u: 2 sin^2(pi u), mean 1 over the stance.
+  UnitTable thrust_shape_;
 };
 
 }  // namespace dogwalk
