@@ -75,9 +75,9 @@ class TimelineBuilder {
     }
     out_.intervals_.push_back({0.0, kInf, Gait::kStand, false, Gait::kStand});
     const double dt = GaitTimeline::kStepS;
+    double v_a = out_.speed_.SpeedAt(0.0);  // each step's end speed is the next one's start
     for (long long k = 0;; ++k) {
       const double t_a = static_cast<double>(k) * dt;
-      const double v_a = out_.speed_.SpeedAt(t_a);
       const Gait wanted = p_.Choose(chosen_, v_a);
       if (wanted != chosen_) {
         chosen_ = wanted;
@@ -86,9 +86,11 @@ class TimelineBuilder {
       if (t_a >= out_.duration_s_ && Complete()) break;
       DOGWALK_CHECK_LT(t_a, out_.duration_s_ + kMaxOverrunS);
       const double t_b = static_cast<double>(k + 1) * dt;
-      const double clock_b = clock_ + 0.5 * (ClockRate(v_a) + ClockRate(out_.speed_.SpeedAt(t_b))) * dt;
+      const double v_b = out_.speed_.SpeedAt(t_b);
+      const double clock_b = clock_ + 0.5 * (ClockRate(v_a) + ClockRate(v_b)) * dt;
       Step(t_a, t_b, clock_b);
       clock_ = clock_b;
+      v_a = v_b;
     }
     RemoveEmptyIntervals();
   }
@@ -130,8 +132,15 @@ class TimelineBuilder {
     return true;
   }
 
-  double ClockRate(double speed_mps) const {
-    return clock_gait_ == Gait::kStand ? 0.0 : 1.0 / p_[clock_gait_].PeriodS(speed_mps);
+  // The period's pow() is the step loop's dearest call and the speed is
+  // mostly the same step after step: the last answer is kept.
+  double ClockRate(double speed_mps) {
+    if (clock_gait_ != rate_gait_ || speed_mps != rate_speed_mps_) {
+      rate_gait_ = clock_gait_;
+      rate_speed_mps_ = speed_mps;
+      rate_ = clock_gait_ == Gait::kStand ? 0.0 : 1.0 / p_[clock_gait_].PeriodS(speed_mps);
+    }
+    return rate_;
   }
 
   int PawsDown() const {
@@ -461,6 +470,9 @@ class TimelineBuilder {
   Gait last_moving_ = Gait::kWalk;  // the last gait moved in (extra steps while stopping)
   double stop_end_s_ = 0;           // while stopping: when the body comes to rest (RestS)
   double clock_ = 0;                // integrated phase, cycles: d(clock)/dt = 1/T(v)
+  // ClockRate's last answer and what it was for.
+  Gait rate_gait_ = Gait::kStand;
+  double rate_speed_mps_ = 0, rate_ = 0;
 };
 
 GaitTimeline::GaitTimeline(const GaitParams& params, const SpeedCurve& speed, double duration_s)
