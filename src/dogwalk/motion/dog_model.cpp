@@ -593,6 +593,10 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     // stances) / stays down after it: the leg keeps its load across the join.
     bool down_before = false, down_after = false;
     double paw_x = 0, duty = 1;
+    // A moving stance's per-step terms, set when it begins: 1 / its length,
+    // its peak-to-mean thrust (weight / duty) and its filmed joint height.
+    double inv_len = 0, thrust_gain = 0;
+    const UnitTable* height = nullptr;
   };
   std::array<Support, kLegCount> sup;
 
@@ -632,6 +636,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     const double y_hip = y - a * st, y_sh = y + b * st;
     const double vy_hip = vy - a * ct * w, vy_sh = vy + b * ct * w;
     const double x_pivot = x_c - body_.pivot_above_com_m * st, y_pivot = y + body_.pivot_above_com_m * ct;
+    const double inv_gy = 1 / std::max(0.05, y_pivot);  // the pivot's height over the paws
     double fy = 0, tau = 0, support = 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
       Support& p = sup[leg];
@@ -649,6 +654,12 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
           const double len = p.finite ? p.s.segment_end_s - p.s.segment_start_s : 0;
           const double swing = p.has_prev && !prev.stance ? prev.segment_end_s - prev.segment_start_s : 0;
           p.duty = p.finite && len > 0 ? len / (len + swing) : 1;
+          if (!p.stand) {
+            p.inv_len = p.finite ? 1 / len : 0;
+            p.thrust_gain = weight[leg] / p.duty;
+            p.height = &stance_height_m_[IsFore(static_cast<Leg>(leg)) ? 0 : 1]
+                                        [static_cast<int>(p.s.curve_gait) - 1];
+          }
         }
       }
       if (!p.s.stance) continue;
@@ -674,13 +685,11 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
         load = std::min(in, out);
         thrust = weight[leg] * load;
       } else {
-        const double u = p.finite ? std::clamp((t - p.s.segment_start_s) /
-                                               (p.s.segment_end_s - p.s.segment_start_s), 0.0, 1.0)
-                                  : 0.0;
+        const double u = p.finite ? std::clamp((t - p.s.segment_start_s) * p.inv_len, 0.0, 1.0) : 0.0;
         load = Smoother(std::min(p.down_before ? 1.0 : u, p.down_after ? 1.0 : 1 - u) / kLoadShare);
-        thrust = weight[leg] / p.duty * thrust_shape_.At(u);
+        thrust = p.thrust_gain * thrust_shape_.At(u);
         // The filmed joint height is already loaded as the real dog's was.
-        rest = stance_height_m_[fore ? 0 : 1][static_cast<int>(p.s.curve_gait) - 1].At(u);
+        rest = p.height->At(u);
       }
       double f = std::max(0.0, thrust + load * (k[leg] * (rest - yj) - c[leg] * vyj));
       if (yj < min_leg[leg]) f += 10 * k[leg] * (min_leg[leg] - yj);
@@ -688,8 +697,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       // The ground force points from the paw at the virtual pivot above the
       // centre of mass (docs/motion.md, "Trunk"), not along the leg.
       // f is the force's vertical part; its horizontal part follows from the direction.
-      const double gx = x_pivot - p.paw_x, gy = std::max(0.05, y_pivot);
-      const double fx_leg = f * std::clamp(gx / gy, -1.0, 1.0), fy_leg = f;
+      const double fx_leg = f * std::clamp((x_pivot - p.paw_x) * inv_gy, -1.0, 1.0), fy_leg = f;
       fy += fy_leg;
       tau += (x_pivot - x_c) * fy_leg - (y_pivot - y) * fx_leg;
     }
