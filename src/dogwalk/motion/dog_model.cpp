@@ -61,6 +61,34 @@ double SwingLift(double lift, double u, double e) {
   return lift * (1 + e * w * w * w * w);
 }
 
+// The sine and cosine of an angle that moves in small steps: each step turns
+// them by its own angle (whose sine and cosine come from their series, exact
+// to round-off below kMaxTurnRad), a larger step and Set() compute them afresh.
+class TurningAngle {
+ public:
+  explicit TurningAngle(double angle) { Set(angle); }
+  void Set(double angle) {
+    sin_ = std::sin(angle);
+    cos_ = std::cos(angle);
+  }
+  // The angle moved from `from` to `to`.
+  void Turn(double from, double to) {
+    const double d = to - from, d2 = d * d;
+    if (!(std::fabs(d) < kMaxTurnRad)) return Set(to);
+    const double sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42)));
+    const double cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30));
+    const double s = sin_ * cd + cos_ * sd;
+    cos_ = cos_ * cd - sin_ * sd;
+    sin_ = s;
+  }
+  double sin() const { return sin_; }
+  double cos() const { return cos_; }
+
+ private:
+  static constexpr double kMaxTurnRad = 0.01;
+  double sin_ = 0, cos_ = 1;
+};
+
 double SoftMin(double a, double b) {
   return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
 }
@@ -609,12 +637,19 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   auto carriage_index = [](Gait g) { return g == Gait::kTrot ? 1 : g == Gait::kGallop ? 2 : 0; };
   double neck_c = body_.neck_deg[0] * kDeg, neck_cv = 0;
   double tail_c = body_.tail_carriage_deg[0] * kDeg, tail_cv = 0;
+  // The pitch's and tail carriage's sines and cosines, turned step by step and
+  // set afresh every sample's worth of steps, so round-off cannot build up.
+  TurningAngle pitch(th), tail_carriage(tail_c);
 
   // The body settles on its legs as they are at t = 0 for kSettleS first, so
   // a script that starts standing starts at rest.
   const long long settle = static_cast<long long>(kSettleS / dt);
   for (long long n = -settle;; ++n) {
     const double t = static_cast<double>(std::max(0LL, n)) * dt;
+    if (n % BodyTrack::kStepsPerSample == 0) {
+      pitch.Set(th);
+      tail_carriage.Set(tail_c);
+    }
     if (n >= 0 && n % BodyTrack::kStepsPerSample == 0) {
       const float v[BodyTrack::kChannels * 2] = {
           static_cast<float>(y), static_cast<float>(th), static_cast<float>(nod),
@@ -630,7 +665,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       if (static_cast<long long>(track.values_.size()) >= samples * 2 * BodyTrack::kChannels) break;
     }
     const double dist = speed.DistanceAt(t);
-    const double st = std::sin(th), ct = std::cos(th);
+    const double st = pitch.sin(), ct = pitch.cos();
     const double x_hip = dist + j0_rest_m_[2].x;
     const double x_c = x_hip + a * ct;
     const double y_hip = y - a * st, y_sh = y + b * st;
@@ -723,7 +758,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     const double tail_len = kTailSegments * tail_seg;
     std::array<double, kTailSegments> tail_a{};
     tail_a[0] = -wn_tail * wn_tail * tail[0] - 2 * body_.tail_damping * wn_tail * tail_v[0] - alpha +
-                1.5 * a_hip * std::cos(th + tail_c) / tail_len;
+                1.5 * a_hip * (ct * tail_carriage.cos() - st * tail_carriage.sin()) / tail_len;  // cos(th + tail_c)
     for (int j = 1; j < kTailSegments; ++j) {
       tail_a[j] = wn_tail * wn_tail * (kTailFollow * tail[j - 1] - tail[j]) -
                   2 * body_.tail_damping * wn_tail * tail_v[j];
@@ -736,6 +771,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     vy += ay * dt;
     y += vy * dt;
     w += alpha * dt;
+    const double th_before = th;
     th += w * dt;
     // The trunk stays within the band its legs can carry it in: where a leg
     // would fold or overstretch, the body stops against it.
@@ -747,6 +783,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       th = std::clamp(th, chord_rest_rad_ - kMostPitchRad, chord_rest_rad_ + kMostPitchRad);
       w = 0;
     }
+    pitch.Turn(th_before, th);
     nod_v += nod_a * dt;
     nod += nod_v * dt;
     for (int j = 0; j < kTailSegments; ++j) {
@@ -756,7 +793,9 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     neck_cv += neck_a * dt;
     neck_c += neck_cv * dt;
     tail_cv += tail_ca * dt;
+    const double tail_c_before = tail_c;
     tail_c += tail_cv * dt;
+    tail_carriage.Turn(tail_c_before, tail_c);
   }
   return track;
 }
