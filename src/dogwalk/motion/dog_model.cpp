@@ -75,8 +75,10 @@ class TurningAngle {
   void Turn(double from, double to) {
     const double d = to - from, d2 = d * d;
     if (!(std::fabs(d) < kMaxTurnRad)) return Set(to);
-    const double sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42)));
-    const double cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30));
+    // Multiplications by the terms' reciprocals: this sits on the step's
+    // critical path, where a division costs as much as the rest.
+    const double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
+    const double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30)));
     const double s = sin_ * cd + cos_ * sd;
     cos_ = cos_ * cd - sin_ * sd;
     sin_ = s;
@@ -596,7 +598,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   track.values_.reserve(static_cast<size_t>(samples) * 2 * BodyTrack::kChannels);
 
   const double a = com_from_hip_m_, b = chord_m_ - a;
-  const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m;
+  const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m, inv_inertia = 1 / inertia;
   std::array<double, kLegCount> weight{}, k{}, c{}, min_leg{};
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
@@ -745,7 +747,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     fy += hold * (wn_height * wn_height * (y_rest - y) - 2 * kHeightHoldDamping * wn_height * vy);
     // Settling with no paw down (a script that starts mid-flight) holds still.
     if (n < 0 && support == 0) continue;
-    const double ay = fy - kGravity, alpha = tau / inertia;
+    const double ay = fy - kGravity, alpha = tau * inv_inertia;
     // Head: the withers' vertical acceleration swings the skull about the poll.
     const double a_withers = ay + b * (alpha * ct - w * w * st);
     const double nod_a = -wn_nod * wn_nod * nod - 2 * body_.nod_damping * wn_nod * nod_v -
