@@ -802,16 +802,6 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   return track;
 }
 
-double UnitTable::At(double u) const {
-  const double x = std::clamp(u, 0.0, 1.0) * kSteps;
-  const int i = std::min(static_cast<int>(x), kSteps - 1);
-  const double t = x - i, t2 = t * t, t3 = t2 * t;
-  const double* p = &values_[2 * i];
-  const double h = 1.0 / kSteps;
-  return (2 * t3 - 3 * t2 + 1) * p[0] + (t3 - 2 * t2 + t) * h * p[1] + (3 * t2 - 2 * t3) * p[2] +
-         (t3 - t2) * h * p[3];
-}
-
 double BodyTrack::end_s() const {
   const size_t n = values_.size() / (2 * kChannels);
   return n < 2 ? 0.0 : static_cast<double>(n - 1) * sample_s_;

@@ -18,6 +18,7 @@
 // give identical results.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -116,8 +117,17 @@ class UnitTable {
     }
     return t;
   }
-  // u is clamped into [0, 1].
-  double At(double u) const;
+  // u is clamped into [0, 1]. Inline: Simulate reads two tables at the same
+  // u a leg a step, and the compiler shares the lookup's weights between them.
+  double At(double u) const {
+    const double x = std::clamp(u, 0.0, 1.0) * kSteps;
+    const int i = std::min(static_cast<int>(x), kSteps - 1);
+    const double t = x - i, t2 = t * t, t3 = t2 * t;
+    const double* p = &values_[2 * i];
+    const double h = 1.0 / kSteps;
+    return (2 * t3 - 3 * t2 + 1) * p[0] + (t3 - 2 * t2 + t) * h * p[1] + (3 * t2 - 2 * t3) * p[2] +
+           (t3 - t2) * h * p[3];
+  }
 
  private:
   std::vector<double> values_;  // per point: value, slope
