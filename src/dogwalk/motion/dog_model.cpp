@@ -64,6 +64,36 @@ double SwingLift(double lift, double u, double e) {
   return lift * (1 + e * w * w * w * w);
 }
 
+// The sine and cosine of an angle that moves in small steps: each step turns
+// them by its own angle (whose sine and cosine come from their series, exact
+// to round-off below kMaxTurnRad), a larger step and Set() compute them afresh.
+class TurningAngle {
+ public:
+  explicit TurningAngle(double angle) { Set(angle); }
+  void Set(double angle) {
+    sin_ = std::sin(angle);
+    cos_ = std::cos(angle);
+  }
+  // The angle moved from `from` to `to`.
+  void Turn(double from, double to) {
+    const double d = to - from, d2 = d * d;
+    if (!(std::fabs(d) < kMaxTurnRad)) return Set(to);
+    // Multiplications by the terms' reciprocals: this sits on the step's
+    // critical path, where a division costs as much as the rest.
+    const double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
+    const double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30)));
+    const double s = sin_ * cd + cos_ * sd;
+    cos_ = cos_ * cd - sin_ * sd;
+    sin_ = s;
+  }
+  double sin() const { return sin_; }
+  double cos() const { return cos_; }
+
+ private:
+  static constexpr double kMaxTurnRad = 0.01;
+  double sin_ = 0, cos_ = 1;
+};
+
 double SoftMin(double a, double b) {
   return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + kSoftMinM * kSoftMinM));
 }
@@ -186,6 +216,29 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       m.swing_extra_lift_[side][g] = 0.5 * (lo + hi);
     }
   }
+  // Simulate's per-step leg quantities, tabulated once: the stance curve's
+  // joint height h(u) = sum l_k cos(a_k(u)) and the thrust's shape.
+  for (int side = 0; side < 2; ++side) {
+    const bool fore = side == 0;
+    const auto& len = proportions.leg_m[side];
+    for (int g = 0; g < kMovingGaits; ++g) {
+      const Gait gait = static_cast<Gait>(g + 1);
+      const double f = m.curves_.SwingFraction(gait, fore);
+      m.stance_height_m_[side][g] = UnitTable::Of([&](double u, double& h, double& dh) {
+        const auto angle = m.curves_.AnglesRad(gait, fore, true, u);
+        h = dh = 0;
+        for (int k = 0; k < kLegSegments; ++k) {
+          h += len[k] * std::cos(angle[k]);
+          dh -= len[k] * std::sin(angle[k]) * m.curves_.Curve(gait, fore, k).Slope(f + (1 - f) * u) * (1 - f);
+        }
+      });
+    }
+  }
+  m.thrust_shape_ = UnitTable::Of([](double u, double& s, double& ds) {
+    const double sn = std::sin(std::numbers::pi * u);
+    s = 2 * sn * sn;
+    ds = 2 * std::numbers::pi * std::sin(2 * std::numbers::pi * u);
+  });
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
   // The scapula stands at its rest slope when the humerus is at the stand
   // pose's angle to the trunk.
@@ -607,7 +660,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   track.values_.reserve(static_cast<size_t>(samples) * 2 * BodyTrack::kChannels);
 
   const double a = com_from_hip_m_, b = chord_m_ - a;
-  const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m;
+  const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m, inv_inertia = 1 / inertia;
   std::array<double, kLegCount> weight{}, k{}, c{}, min_leg{};
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
@@ -632,6 +685,10 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     // stances) / stays down after it: the leg keeps its load across the join.
     bool down_before = false, down_after = false;
     double paw_x = 0, duty = 1;
+    // A moving stance's per-step terms, set when it begins: 1 / its length,
+    // its peak-to-mean thrust (weight / duty) and its filmed joint height.
+    double inv_len = 0, thrust_gain = 0;
+    const UnitTable* height = nullptr;
   };
   std::array<Support, kLegCount> sup;
 
@@ -644,12 +701,19 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   auto carriage_index = [](Gait g) { return g == Gait::kTrot ? 1 : g == Gait::kGallop ? 2 : 0; };
   double neck_c = body_.neck_deg[0] * kDeg, neck_cv = 0;
   double tail_c = body_.tail_carriage_deg[0] * kDeg, tail_cv = 0;
+  // The pitch's and tail carriage's sines and cosines, turned step by step and
+  // set afresh every sample's worth of steps, so round-off cannot build up.
+  TurningAngle pitch(th), tail_carriage(tail_c);
 
   // The body settles on its legs as they are at t = 0 for kSettleS first, so
   // a script that starts standing starts at rest.
   const long long settle = static_cast<long long>(kSettleS / dt);
   for (long long n = -settle;; ++n) {
     const double t = static_cast<double>(std::max(0LL, n)) * dt;
+    if (n % BodyTrack::kStepsPerSample == 0) {
+      pitch.Set(th);
+      tail_carriage.Set(tail_c);
+    }
     if (n >= 0 && n % BodyTrack::kStepsPerSample == 0) {
       const float v[BodyTrack::kChannels * 2] = {
           static_cast<float>(y), static_cast<float>(th), static_cast<float>(nod),
@@ -665,12 +729,13 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       if (static_cast<long long>(track.values_.size()) >= samples * 2 * BodyTrack::kChannels) break;
     }
     const double dist = speed.DistanceAt(t);
-    const double st = std::sin(th), ct = std::cos(th);
+    const double st = pitch.sin(), ct = pitch.cos();
     const double x_hip = dist + j0_rest_m_[2].x;
     const double x_c = x_hip + a * ct;
     const double y_hip = y - a * st, y_sh = y + b * st;
     const double vy_hip = vy - a * ct * w, vy_sh = vy + b * ct * w;
     const double x_pivot = x_c - body_.pivot_above_com_m * st, y_pivot = y + body_.pivot_above_com_m * ct;
+    const double inv_gy = 1 / std::max(0.05, y_pivot);  // the pivot's height over the paws
     double fy = 0, tau = 0, support = 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
       Support& p = sup[leg];
@@ -688,6 +753,12 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
           const double len = p.finite ? p.s.segment_end_s - p.s.segment_start_s : 0;
           const double swing = p.has_prev && !prev.stance ? prev.segment_end_s - prev.segment_start_s : 0;
           p.duty = p.finite && len > 0 ? len / (len + swing) : 1;
+          if (!p.stand) {
+            p.inv_len = p.finite ? 1 / len : 0;
+            p.thrust_gain = weight[leg] / p.duty;
+            p.height = &stance_height_m_[IsFore(static_cast<Leg>(leg)) ? 0 : 1]
+                                        [static_cast<int>(p.s.curve_gait) - 1];
+          }
         }
       }
       if (!p.s.stance) continue;
@@ -713,16 +784,11 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
         load = std::min(in, out);
         thrust = weight[leg] * load;
       } else {
-        const double u = p.finite ? std::clamp((t - p.s.segment_start_s) /
-                                               (p.s.segment_end_s - p.s.segment_start_s), 0.0, 1.0)
-                                  : 0.0;
+        const double u = p.finite ? std::clamp((t - p.s.segment_start_s) * p.inv_len, 0.0, 1.0) : 0.0;
         load = Smoother(std::min(p.down_before ? 1.0 : u, p.down_after ? 1.0 : 1 - u) / kLoadShare);
-        const double sn = std::sin(std::numbers::pi * u);
-        thrust = weight[leg] / p.duty * 2 * sn * sn;  // mean 1 over the stance
+        thrust = p.thrust_gain * thrust_shape_.At(u);
         // The filmed joint height is already loaded as the real dog's was.
-        double rx = 0, ry = 0;
-        LegEnd(proportions_.leg_m[fore ? 0 : 1], curves_.AnglesRad(p.s.curve_gait, fore, true, u), rx, ry);
-        rest = -ry;
+        rest = p.height->At(u);
       }
       double f = std::max(0.0, thrust + load * (k[leg] * (rest - yj) - c[leg] * vyj));
       if (yj < min_leg[leg]) f += 10 * k[leg] * (min_leg[leg] - yj);
@@ -730,8 +796,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       // The ground force points from the paw at the virtual pivot above the
       // centre of mass (docs/motion.md, "Trunk"), not along the leg.
       // f is the force's vertical part; its horizontal part follows from the direction.
-      const double gx = x_pivot - p.paw_x, gy = std::max(0.05, y_pivot);
-      const double fx_leg = f * std::clamp(gx / gy, -1.0, 1.0), fy_leg = f;
+      const double fx_leg = f * std::clamp((x_pivot - p.paw_x) * inv_gy, -1.0, 1.0), fy_leg = f;
       fy += fy_leg;
       tau += (x_pivot - x_c) * fy_leg - (y_pivot - y) * fx_leg;
     }
@@ -744,7 +809,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     fy += hold * (wn_height * wn_height * (y_rest - y) - 2 * kHeightHoldDamping * wn_height * vy);
     // Settling with no paw down (a script that starts mid-flight) holds still.
     if (n < 0 && support == 0) continue;
-    const double ay = fy - kGravity, alpha = tau / inertia;
+    const double ay = fy - kGravity, alpha = tau * inv_inertia;
     // Head: the withers' vertical acceleration swings the skull about the poll.
     const double a_withers = ay + b * (alpha * ct - w * w * st);
     const double nod_a = -wn_nod * wn_nod * nod - 2 * body_.nod_damping * wn_nod * nod_v -
@@ -757,7 +822,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     const double tail_len = kTailSegments * tail_seg;
     std::array<double, kTailSegments> tail_a{};
     tail_a[0] = -wn_tail * wn_tail * tail[0] - 2 * body_.tail_damping * wn_tail * tail_v[0] - alpha +
-                1.5 * a_hip * std::cos(th + tail_c) / tail_len;
+                1.5 * a_hip * (ct * tail_carriage.cos() - st * tail_carriage.sin()) / tail_len;  // cos(th + tail_c)
     for (int j = 1; j < kTailSegments; ++j) {
       tail_a[j] = wn_tail * wn_tail * (kTailFollow * tail[j - 1] - tail[j]) -
                   2 * body_.tail_damping * wn_tail * tail_v[j];
@@ -770,6 +835,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     vy += ay * dt;
     y += vy * dt;
     w += alpha * dt;
+    const double th_before = th;
     th += w * dt;
     // The trunk stays within the band its legs can carry it in: where a leg
     // would fold or overstretch, the body stops against it.
@@ -781,6 +847,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
       th = std::clamp(th, chord_rest_rad_ - kMostPitchRad, chord_rest_rad_ + kMostPitchRad);
       w = 0;
     }
+    pitch.Turn(th_before, th);
     nod_v += nod_a * dt;
     nod += nod_v * dt;
     for (int j = 0; j < kTailSegments; ++j) {
@@ -790,7 +857,9 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     neck_cv += neck_a * dt;
     neck_c += neck_cv * dt;
     tail_cv += tail_ca * dt;
+    const double tail_c_before = tail_c;
     tail_c += tail_cv * dt;
+    tail_carriage.Turn(tail_c_before, tail_c);
   }
   return track;
 }
