@@ -201,7 +201,9 @@ TEST(MotionReport, TheTurningScapulaBringsTheForePawsLandingNearTheShoulder) {
                v, land->value, land_held->value, land->low, land->high, swing->value,
                swing_held->value, swing->low, swing->high);
     EXPECT_LT(land->value, land_held->value - 0.025) << v;
-    if (v != 0.9) EXPECT_TRUE(land->InRange()) << v << ": " << land->value;
+    if (v != 0.9) {  // missed at 0.9 m/s (docs/motion.md, section 8)
+      EXPECT_TRUE(land->InRange()) << v << ": " << land->value;
+    }
     EXPECT_LT(swing->value, 0.5 * swing_held->value) << v;
   }
 }
