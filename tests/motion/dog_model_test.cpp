@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -472,6 +473,57 @@ TEST(DogModelTest, PosesAreAPureFunctionOfTime) {
   for (double t : {3.0, 12.1, 0.0}) (void)Dog().model.PoseAt(run.timeline, run.speed, run.track, t);
   const Pose b = Dog().model.PoseAt(run.timeline, run.speed, run.track, 9.8);
   EXPECT_EQ(a.world_m, b.world_m);
+}
+
+TEST(DogModelTest, AFrameIsTheSameWhicheverWindowsWereIntegratedBeforeAndOnAnyThread) {
+  // 40 s: more windows of the body track (5 s each) than a thread caches (8),
+  // so reading it back and forth re-integrates windows from their checkpoints.
+  const MotionRun run(Dog(),
+                      {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
+                       {3, 2.4, Segment::kLinear, {}}, {20, 2.4, Segment::kEase, {}},
+                       {25, 5, Segment::kLinear, {}}, {40, 5, Segment::kLinear, {}}},
+                      40);
+  const std::vector<double> times = {39.9, 0.37, 33.3, 4.999, 5.0, 18.4, 24.99, 12.01};
+  auto world = [&](double t) {
+    const MotionFrame f = run.At(t);
+    return std::vector<Vec3>(f.world_m.begin(), f.world_m.end());
+  };
+  std::vector<std::vector<Vec3>> cold;
+  for (double t : times) cold.push_back(world(t));  // in this order, windows cold or evicted
+  // The whole script in order at 30 fps: every window integrated in turn.
+  for (int k = 0; k <= 1200; ++k) (void)run.At(k / 30.0);
+  for (size_t i = 0; i < times.size(); ++i) EXPECT_EQ(world(times[i]), cold[i]) << times[i];
+  // On a new thread, whose cache is empty, backwards.
+  std::vector<std::vector<Vec3>> other(times.size());
+  std::thread([&] {
+    for (size_t i = times.size(); i-- > 0;) other[i] = world(times[i]);
+  }).join();
+  for (size_t i = 0; i < times.size(); ++i) EXPECT_EQ(other[i], cold[i]) << times[i];
+  // Across each window's start the body does not jump: the window integrated
+  // from its checkpoint takes up where the one before left off (joints move
+  // under 10 m/s, so 2 us apart they are within 0.02 mm).
+  for (double b = 5; b < 40; b += 5) {
+    const std::vector<Vec3> before = world(b - 1e-6), after = world(b + 1e-6);
+    for (size_t j = 0; j < before.size(); ++j) {
+      EXPECT_LT(Length(after[j] - before[j]), 2e-5) << "window start " << b << " s, joint " << j;
+    }
+  }
+}
+
+TEST(DogModelTest, TheBodyTrackKeepsCheckpointsSoItHardlyGrowsWithTheScript) {
+  auto track_bytes = [](double minutes) {
+    const MotionRun run(Dog(),
+                        {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
+                         {3, 2.4, Segment::kLinear, {}}, {60 * minutes, 2.4, Segment::kLinear, {}}},
+                        60 * minutes);
+    return static_cast<double>(run.track.MemoryBytes());
+  };
+  const double one = track_bytes(1), ten = track_bytes(10);
+  fmt::print("body track: {:.0f} B for a 1-minute script, {:.0f} B for 10 minutes\n", one, ten);
+  // Samples of every 1/100 s would be 8 KB a second (4.8 MB for 10 minutes);
+  // one checkpoint per 5 s is under 1 KB.
+  EXPECT_LT((ten - one) / 9, 12 * 1024);  // bytes per script minute
+  EXPECT_LT(ten, 128 * 1024);
 }
 
 }  // namespace

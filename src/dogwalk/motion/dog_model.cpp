@@ -1,6 +1,7 @@
 #include "dogwalk/motion/dog_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -70,6 +71,7 @@ double SwingLift(double lift, double u, double e) {
 class TurningAngle {
  public:
   explicit TurningAngle(double angle) { Set(angle); }
+  TurningAngle(double sin, double cos) : sin_(sin), cos_(cos) {}
   void Set(double angle) {
     sin_ = std::sin(angle);
     cos_ = std::cos(angle);
@@ -565,7 +567,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   PawTargets(gait, speed, sample, dist, time_s, legs, targets);
   for (int leg = 0; leg < kLegCount; ++leg) out.paw_planted[leg] = sample.legs[leg].stance;
   // 3. Trunk.
-  const BodyState state = track.At(time_s);
+  const BodyState state = TrackAt(gait, speed, track, time_s);
   const Trunk trunk = TrunkPose(gait, speed, sample, dist, state, legs, targets);
   const DogJoints& J = joints_;
   auto& local = out.local_angle_rad;
@@ -649,15 +651,37 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
 }
 
 BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, double end_s) const {
+  static std::atomic<uint64_t> next_id{1};
+  BodyTrack track;
+  track.id_ = next_id.fetch_add(1, std::memory_order_relaxed);
+  track.sample_s_ = GaitTimeline::kStepS * BodyTrack::kStepsPerSample;
+  track.samples_ = static_cast<long long>(std::ceil(std::max(0.0, end_s) / track.sample_s_)) + 2;
+  track.checkpoints_.reserve(
+      static_cast<size_t>(track.samples_ / BodyTrack::kSamplesPerWindow + 1));
+  // The state at rest before the settling steps (Integrate, kSettleS).
+  BodyTrack::Checkpoint state;
+  state.step = -static_cast<long long>(kSettleS / GaitTimeline::kStepS);
+  state.y = rest_hip_y_m_ + com_from_hip_m_ * std::sin(chord_rest_rad_);
+  state.th = chord_rest_rad_;
+  state.neck_c = body_.neck_deg[0] * kDeg;
+  state.tail_c = body_.tail_carriage_deg[0] * kDeg;
+  state.pitch_sin = std::sin(state.th);
+  state.pitch_cos = std::cos(state.th);
+  state.tail_c_sin = std::sin(state.tail_c);
+  state.tail_c_cos = std::cos(state.tail_c);
+  Integrate(gait, speed, state, 0, track.samples_ - 1, nullptr, &track.checkpoints_);
+  return track;
+}
+
+void DogModel::Integrate(const GaitSampler& gait, const SpeedCurve& speed,
+                         BodyTrack::Checkpoint& state, long long first_sample,
+                         long long last_sample, float* out,
+                         std::vector<BodyTrack::Checkpoint>* checkpoints) const {
   // docs/motion.md, "Trunk": per unit mass, a rigid trunk (centre of mass on
   // the hip -> shoulder chord, weight_on_fore of the way forward) on four legs,
   // each a spring about its stand length with a feed-forward thrust that
   // delivers its share of the weight over its stance.
   const double dt = GaitTimeline::kStepS;
-  BodyTrack track;
-  track.sample_s_ = dt * BodyTrack::kStepsPerSample;
-  const long long samples = static_cast<long long>(std::ceil(std::max(0.0, end_s) / track.sample_s_)) + 2;
-  track.values_.reserve(static_cast<size_t>(samples) * 2 * BodyTrack::kChannels);
 
   const double a = com_from_hip_m_, b = chord_m_ - a;
   const double inertia = body_.pitch_gyration_m * body_.pitch_gyration_m, inv_inertia = 1 / inertia;
@@ -678,55 +702,63 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
   const double head_r = std::max(0.02, 0.5 * proportions_.muzzle_m);
   const double tail_seg = std::max(0.01, proportions_.tail_segment_m);
 
-  struct Support {
-    LegState s;
-    bool valid = false, finite = false, stand = false, has_prev = false;
-    // The paw was already down before this stance (a stop or start chaining
-    // stances) / stays down after it: the leg keeps its load across the join.
-    bool down_before = false, down_after = false;
-    double paw_x = 0, duty = 1;
-    // A moving stance's per-step terms, set when it begins: 1 / its length,
-    // its peak-to-mean thrust (weight / duty) and its filmed joint height.
-    double inv_len = 0, thrust_gain = 0;
-    const UnitTable* height = nullptr;
-  };
-  std::array<Support, kLegCount> sup;
+  using Support = BodyTrack::Support;
+  // The state, in locals for the loop (written back at the end).
+  std::array<Support, kLegCount> sup = state.support;
 
   // State: rigid trunk, nod, tail bends, carriage followers (value, rate).
-  double y = rest_hip_y_m_ + a * std::sin(chord_rest_rad_), vy = 0;
-  double th = chord_rest_rad_, w = 0;
-  const double y_rest = y;
-  double nod = 0, nod_v = 0;
-  std::array<double, kTailSegments> tail{}, tail_v{};
+  double y = state.y, vy = state.vy, th = state.th, w = state.w;
+  const double y_rest = rest_hip_y_m_ + a * std::sin(chord_rest_rad_);
+  double nod = state.nod, nod_v = state.nod_v;
+  std::array<double, kTailSegments> tail = state.tail, tail_v = state.tail_v;
   auto carriage_index = [](Gait g) { return g == Gait::kTrot ? 1 : g == Gait::kGallop ? 2 : 0; };
-  double neck_c = body_.neck_deg[0] * kDeg, neck_cv = 0;
-  double tail_c = body_.tail_carriage_deg[0] * kDeg, tail_cv = 0;
+  double neck_c = state.neck_c, neck_cv = state.neck_cv;
+  double tail_c = state.tail_c, tail_cv = state.tail_cv;
   // The pitch's and tail carriage's sines and cosines, turned step by step and
   // set afresh every sample's worth of steps, so round-off cannot build up.
-  TurningAngle pitch(th), tail_carriage(tail_c);
-
-  // The body settles on its legs as they are at t = 0 for kSettleS first, so
-  // a script that starts standing starts at rest.
-  const long long settle = static_cast<long long>(kSettleS / dt);
-  for (long long n = -settle;; ++n) {
+  TurningAngle pitch(state.pitch_sin, state.pitch_cos), tail_carriage(state.tail_c_sin, state.tail_c_cos);
+  auto save = [&](long long n) {
+    state.step = n;
+    state.y = y, state.vy = vy, state.th = th, state.w = w, state.nod = nod, state.nod_v = nod_v;
+    state.tail = tail, state.tail_v = tail_v;
+    state.neck_c = neck_c, state.neck_cv = neck_cv, state.tail_c = tail_c, state.tail_cv = tail_cv;
+    state.pitch_sin = pitch.sin(), state.pitch_cos = pitch.cos();
+    state.tail_c_sin = tail_carriage.sin(), state.tail_c_cos = tail_carriage.cos();
+    state.support = sup;
+  };
+  // The body settles on its legs as they are at t = 0 for kSettleS first
+  // (Simulate starts the state kSettleS before t = 0), so a script that
+  // starts standing starts at rest.
+  for (long long n = state.step;; ++n) {
     const double t = static_cast<double>(std::max(0LL, n)) * dt;
     if (n % BodyTrack::kStepsPerSample == 0) {
       pitch.Set(th);
       tail_carriage.Set(tail_c);
     }
     if (n >= 0 && n % BodyTrack::kStepsPerSample == 0) {
-      const float v[BodyTrack::kChannels * 2] = {
-          static_cast<float>(y), static_cast<float>(th), static_cast<float>(nod),
-          static_cast<float>(tail[0]), static_cast<float>(tail[1]), static_cast<float>(tail[2]),
-          static_cast<float>(tail[3]), static_cast<float>(tail[4]), static_cast<float>(neck_c),
-          static_cast<float>(tail_c),
-          static_cast<float>(vy), static_cast<float>(w), static_cast<float>(nod_v),
-          static_cast<float>(tail_v[0]), static_cast<float>(tail_v[1]), static_cast<float>(tail_v[2]),
-          static_cast<float>(tail_v[3]), static_cast<float>(tail_v[4]), static_cast<float>(neck_cv),
-          static_cast<float>(tail_cv)};
-      static_assert(BodyTrack::kChannels == 10, "the sample layout above lists every channel");
-      track.values_.insert(track.values_.end(), v, v + BodyTrack::kChannels * 2);
-      if (static_cast<long long>(track.values_.size()) >= samples * 2 * BodyTrack::kChannels) break;
+      const long long sample = n / BodyTrack::kStepsPerSample;
+      if (checkpoints != nullptr && sample % BodyTrack::kSamplesPerWindow == 0) {
+        save(n);
+        checkpoints->push_back(state);
+      }
+      if (out != nullptr && sample >= first_sample) {
+        const float v[BodyTrack::kChannels * 2] = {
+            static_cast<float>(y), static_cast<float>(th), static_cast<float>(nod),
+            static_cast<float>(tail[0]), static_cast<float>(tail[1]), static_cast<float>(tail[2]),
+            static_cast<float>(tail[3]), static_cast<float>(tail[4]), static_cast<float>(neck_c),
+            static_cast<float>(tail_c),
+            static_cast<float>(vy), static_cast<float>(w), static_cast<float>(nod_v),
+            static_cast<float>(tail_v[0]), static_cast<float>(tail_v[1]), static_cast<float>(tail_v[2]),
+            static_cast<float>(tail_v[3]), static_cast<float>(tail_v[4]), static_cast<float>(neck_cv),
+            static_cast<float>(tail_cv)};
+        static_assert(BodyTrack::kChannels == 10, "the sample layout above lists every channel");
+        std::copy(v, v + BodyTrack::kChannels * 2,
+                  out + (sample - first_sample) * 2 * BodyTrack::kChannels);
+      }
+      if (sample >= last_sample) {
+        save(n);
+        return;
+      }
     }
     const double dist = speed.DistanceAt(t);
     const double st = pitch.sin(), ct = pitch.cos();
@@ -756,8 +788,8 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
           if (!p.stand) {
             p.inv_len = p.finite ? 1 / len : 0;
             p.thrust_gain = weight[leg] / p.duty;
-            p.height = &stance_height_m_[IsFore(static_cast<Leg>(leg)) ? 0 : 1]
-                                        [static_cast<int>(p.s.curve_gait) - 1];
+            p.side = IsFore(static_cast<Leg>(leg)) ? 0 : 1;
+            p.height_gait = static_cast<int>(p.s.curve_gait) - 1;
           }
         }
       }
@@ -788,7 +820,7 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
         load = Smoother(std::min(p.down_before ? 1.0 : u, p.down_after ? 1.0 : 1 - u) / kLoadShare);
         thrust = p.thrust_gain * thrust_shape_.At(u);
         // The filmed joint height is already loaded as the real dog's was.
-        rest = p.height->At(u);
+        rest = stance_height_m_[p.side][p.height_gait].At(u);
       }
       double f = std::max(0.0, thrust + load * (k[leg] * (rest - yj) - c[leg] * vyj));
       if (yj < min_leg[leg]) f += 10 * k[leg] * (min_leg[leg] - yj);
@@ -861,31 +893,70 @@ BodyTrack DogModel::Simulate(const GaitSampler& gait, const SpeedCurve& speed, d
     tail_c += tail_cv * dt;
     tail_carriage.Turn(tail_c_before, tail_c);
   }
-  return track;
 }
 
 double BodyTrack::end_s() const {
-  const size_t n = values_.size() / (2 * kChannels);
-  return n < 2 ? 0.0 : static_cast<double>(n - 1) * sample_s_;
+  return samples_ < 2 ? 0.0 : static_cast<double>(samples_ - 1) * sample_s_;
 }
 
-BodyState BodyTrack::At(double time_s) const {
+namespace {
+
+// A window of samples this thread integrated (DogModel::TrackAt).
+struct TrackWindow {
+  uint64_t id = 0;  // the BodyTrack's id_; 0: empty
+  long long window = -1;
+  uint64_t used = 0;  // when it was last read, for replacing the oldest
+  std::vector<float> values;  // kSamplesPerWindow + 1 samples
+};
+// Windows kept per thread: 40 s of script, 320 KB.
+constexpr int kCachedWindows = 8;
+
+}  // namespace
+
+BodyState DogModel::TrackAt(const GaitSampler& gait, const SpeedCurve& speed,
+                            const BodyTrack& track, double time_s) const {
+  constexpr int kW = BodyTrack::kSamplesPerWindow, kC = BodyTrack::kChannels;
   BodyState s;
-  const size_t n = values_.size() / (2 * kChannels);
-  if (n < 2) return s;
-  const double t = std::clamp(Finite(time_s) ? time_s : 0.0, 0.0, end_s());
-  size_t i = static_cast<size_t>(t / sample_s_);
+  const long long n = track.samples_;
+  if (n < 2 || track.checkpoints_.empty()) return s;
+  const double t = std::clamp(Finite(time_s) ? time_s : 0.0, 0.0, track.end_s());
+  long long i = static_cast<long long>(t / track.sample_s_);
   if (i > n - 2) i = n - 2;
-  const double u = std::clamp(t / sample_s_ - static_cast<double>(i), 0.0, 1.0);
+  const double u = std::clamp(t / track.sample_s_ - static_cast<double>(i), 0.0, 1.0);
+  const long long window = i / kW;
+  thread_local std::array<TrackWindow, kCachedWindows> cache;
+  thread_local uint64_t clock = 0;
+  TrackWindow* hit = nullptr;
+  TrackWindow* oldest = &cache[0];
+  for (TrackWindow& c : cache) {
+    if (c.id == track.id_ && c.window == window) {
+      hit = &c;
+      break;
+    }
+    if (c.used < oldest->used) oldest = &c;
+  }
+  if (hit == nullptr) {
+    // Integrate the window again from its checkpoint: the same steps from
+    // the same state as Simulate's pass, so the same samples.
+    hit = oldest;
+    hit->id = 0;
+    const long long first = window * kW, last = std::min(first + kW, n - 1);
+    hit->values.resize(static_cast<size_t>(kW + 1) * 2 * kC);
+    BodyTrack::Checkpoint state = track.checkpoints_[static_cast<size_t>(window)];
+    Integrate(gait, speed, state, first, last, hit->values.data(), nullptr);
+    hit->id = track.id_;
+    hit->window = window;
+  }
+  hit->used = ++clock;
   const double u2 = u * u, u3 = u2 * u;
   const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
                h11 = u3 - u2;
-  const float* p0 = &values_[i * 2 * kChannels];
-  const float* p1 = p0 + 2 * kChannels;
-  std::array<double, kChannels> v{};
-  for (int c = 0; c < kChannels; ++c) {
-    v[c] = h00 * p0[c] + h10 * sample_s_ * p0[kChannels + c] + h01 * p1[c] +
-           h11 * sample_s_ * p1[kChannels + c];
+  const double dt = track.sample_s_;
+  const float* p0 = &hit->values[static_cast<size_t>(i - window * kW) * 2 * kC];
+  const float* p1 = p0 + 2 * kC;
+  std::array<double, kC> v{};
+  for (int c = 0; c < kC; ++c) {
+    v[c] = h00 * p0[c] + h10 * dt * p0[kC + c] + h01 * p1[c] + h11 * dt * p1[kC + c];
   }
   s.com_y_m = v[0];
   s.pitch_rad = v[1];
@@ -895,6 +966,7 @@ BodyState BodyTrack::At(double time_s) const {
   s.tail_carriage_rad = v[4 + kTailSegments];
   return s;
 }
+
 
 GaitSample TimelineSampler::At(double time_s) const { return timeline_.At(time_s); }
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -71,22 +72,53 @@ struct BodyState {
 };
 
 // The body's state over a whole script, integrated from t = 0 with the gait
-// engine's step (GaitTimeline::kStepS) and kept every kStepsPerSample steps
-// with its rates, so At() is a cubic Hermite lookup: O(1), no allocation.
+// engine's step (GaitTimeline::kStepS) and sampled every kStepsPerSample steps
+// with its rates, so a frame's state is a cubic Hermite lookup. The track
+// keeps only the integrator's whole state at the start of every window of
+// kSamplesPerWindow samples (a checkpoint, about 0.4 MB per script hour);
+// DogModel::Evaluate integrates a window's samples again from its checkpoint
+// when it needs them, into a small cache per thread. The same code from the
+// same state gives the same bits, so a frame does not depend on which windows
+// were integrated before, nor on the thread.
 class BodyTrack {
  public:
   static constexpr int kStepsPerSample = 20;  // 1/100 s
   static constexpr int kChannels = 5 + kTailSegments;
-  // State at time_s, clamped into the simulated span.
-  BodyState At(double time_s) const;
+  static constexpr int kSamplesPerWindow = 500;  // 5 s
   double end_s() const;
-  size_t MemoryBytes() const { return values_.capacity() * sizeof(float); }
+  size_t MemoryBytes() const { return checkpoints_.capacity() * sizeof(Checkpoint); }
 
  private:
   friend class DogModel;
+  // One leg's support as the integrator tracks it (the segment it is in and
+  // what its stance's force needs).
+  struct Support {
+    LegState s;
+    bool valid = false, finite = false, stand = false, has_prev = false;
+    // The paw was already down before this stance (a stop or start chaining
+    // stances) / stays down after it: the leg keeps its load across the join.
+    bool down_before = false, down_after = false;
+    double paw_x = 0, duty = 1;
+    // A moving stance's per-step terms, set when it begins: 1 / its length,
+    // its peak-to-mean thrust (weight / duty) and its filmed joint height's
+    // table (DogModel::stance_height_m_[side][height_gait]).
+    double inv_len = 0, thrust_gain = 0;
+    int side = 0, height_gait = 0;
+  };
+  // The integrator's whole state before step `step`.
+  struct Checkpoint {
+    long long step = 0;
+    double y = 0, vy = 0, th = 0, w = 0, nod = 0, nod_v = 0;
+    std::array<double, kTailSegments> tail{}, tail_v{};
+    double neck_c = 0, neck_cv = 0, tail_c = 0, tail_cv = 0;
+    // The pitch's and tail carriage's sines and cosines, turned step by step.
+    double pitch_sin = 0, pitch_cos = 1, tail_c_sin = 0, tail_c_cos = 1;
+    std::array<Support, kLegCount> support{};
+  };
   double sample_s_ = 0;
-  // Per sample: kChannels values, then their kChannels rates.
-  std::vector<float> values_;
+  long long samples_ = 0;
+  uint64_t id_ = 0;  // which Simulate() made it: the per-thread cache's key
+  std::vector<Checkpoint> checkpoints_;  // at samples 0, kSamplesPerWindow, ...
 };
 
 // One evaluated frame: root position and every joint's local angle (the BVH
@@ -198,6 +230,17 @@ class DogModel {
   // Chord pitch of the hip -> shoulder joints and the spine's bends ->
   // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
   double PelvisAngle(double rise_m, const std::array<double, 3>& bend_rad) const;
+  // Integrates the body from `state` until sample last_sample has been taken:
+  // samples first_sample.. go to `out` (kChannels values then their rates
+  // each) when it is given; with `checkpoints`, the state at the start of
+  // every window is appended.
+  void Integrate(const GaitSampler& gait, const SpeedCurve& speed, BodyTrack::Checkpoint& state,
+                 long long first_sample, long long last_sample, float* out,
+                 std::vector<BodyTrack::Checkpoint>* checkpoints) const;
+  // The integrated state at time_s (clamped into the track's span), from the
+  // calling thread's cache of windows.
+  BodyState TrackAt(const GaitSampler& gait, const SpeedCurve& speed, const BodyTrack& track,
+                    double time_s) const;
   // Spine bend of each of its three joints for an arch.
   std::array<double, 3> SpineBends(double arch_rad) const;
 
