@@ -39,6 +39,9 @@ std::vector<BadInput> Catalogue() {
   const std::string flat_chest = Replace(dog, "\nchest_m 0.075 0.115 0.03", "\nchest_m 0 0.1 0");
   const std::string old_body_key = Replace(dog, "\n[body]\n", "\n[body]\nrest_weight 0.15\n");
   const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
+  const std::string one_clearance =
+      Replace(dog, "\nfore_clearance_m 0.08 0.104 0.195", "\nfore_clearance_m 0.08");
+  const std::string scapula_follow = Replace(dog, "\nscapula_follow 0.8", "\nscapula_follow 1.5");
   std::string missing_key = dog;
   missing_key = Replace(missing_key, "top_speed_mps 9.0", "");
   const std::string missing_cycles = Replace(dog, "\nfile leg-cycles.txt", "\nfile nope.txt");
@@ -196,6 +199,14 @@ std::vector<BadInput> Catalogue() {
       {"DogNeckCarriageNeedsThreeGaits", {{"s.txt", dog_script("d.dog")}, {"d.dog", one_neck}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(one_neck, "\nneck_deg 40", 1) + ": 'neck_deg' takes 3 number(s), got 1\n"},
+      {"DogClearanceNeedsThreeGaits", {{"s.txt", dog_script("d.dog")}, {"d.dog", one_clearance}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(one_clearance, "\nfore_clearance_m 0.08", 1) +
+           ": 'fore_clearance_m' takes 3 number(s), got 1\n"},
+      {"DogScapulaFollowOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", scapula_follow}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(scapula_follow, "\nscapula_follow 1.5", 16) +
+           ": 'scapula_follow' must be between 0 and 1, got 1.5\n"},
       {"DogMissingKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", missing_key}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog: section '[gait choice]' needs 'top_speed_mps'\n"},
