@@ -95,16 +95,19 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       std::min(w / (settings.margin * framing.length_m),
                h * settings.ground_from_top * 0.75 / framing.height_m);
   const double eye_distance_m = 10 * std::max(framing.length_m, framing.height_m);
+  // The perspective cameras look at a point a little below the dog's middle
+  // and fit its bounding circle to the height (the width on tall images).
+  const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
+  const double fit = std::min(1.0, w / h);
   switch (kind) {
     case CameraKind::kFollow:
     case CameraKind::kFixed: {
       const bool fixed = kind == CameraKind::kFixed;
-      const Vec3 target{fixed ? fixed_x_m : track_x_m, 0, framing.center_z_m};
-      return Camera::Orthographic(target, {w / 2, h * settings.ground_from_top},
+      const Vec3 centre{fixed ? fixed_x_m : track_x_m, 0, framing.center_z_m};
+      return Camera::Orthographic(centre, {w / 2, h * settings.ground_from_top},
                                   fixed ? side_scale / 2 : side_scale, eye_distance_m);
     }
     case CameraKind::kThreeQuarter: {
-      const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
       const double az = Radians(settings.three_quarter_azimuth_deg);
       const double el = Radians(settings.three_quarter_elevation_deg);
       const double vfov = Radians(settings.three_quarter_vfov_deg);
@@ -112,12 +115,10 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       // height (or the width, on tall narrow images); seen from 40 deg off the side
       // the dog itself then fills about half of it.
       const double radius_m = 0.5 * std::hypot(framing.length_m, framing.height_m);
-      const double fit = std::min(1.0, w / h);
       const double distance_m = radius_m / (std::tan(vfov / 2) * fit);
       return Orbiting(target, az, el, distance_m, vfov, width_px, height_px);
     }
     case CameraKind::kFront: {
-      const Vec3 target{track_x_m, framing.height_m * 0.45, framing.center_z_m};
       const double az = Radians(settings.front_azimuth_deg);
       const double el = Radians(settings.front_elevation_deg);
       const double vfov = Radians(settings.front_vfov_deg);
@@ -127,7 +128,6 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       // width, on tall narrow images), so the head never leaves the frame and
       // the hind legs, a length farther, still read.
       const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
-      const double fit = std::min(1.0, w / h);
       const double distance_m =
           0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
       return Orbiting(target, az, el, distance_m, vfov, width_px, height_px);
