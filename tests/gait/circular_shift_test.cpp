@@ -117,7 +117,7 @@ TEST(CircularShift, WalkToTrotStretchesForeAndShrinksHindAsInThePaper) {
   ASSERT_NE(connecting, nullptr);
   EXPECT_NEAR(connecting->start_s, switch_s, 1e-3);
   for (Leg leg : testing::kLegs) {
-    const std::vector<LegSegment>& segs = tl.segments(leg);
+    const LegSegments& segs = tl.segments(leg);
     size_t entry = 0;
     while (entry < segs.size() && !(segs[entry].start_s >= connecting->start_s && !segs[entry].stance &&
                                      segs[entry].curve_gait == Gait::kTrot)) {

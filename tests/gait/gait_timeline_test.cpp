@@ -119,8 +119,9 @@ TEST(GaitTimeline, StanceFollowsSpeedInsideAGait) {
   const GaitTimeline fast = Timeline(Curve({{0.0, 2.8}}), 10.0);
   auto last_stance = [](const GaitTimeline& tl) {
     const auto& segs = tl.segments(Leg::kLF);
-    for (auto it = segs.rbegin(); it != segs.rend(); ++it) {
-      if (it->stance && !std::isinf(it->end_s) && it->start_s < 9.0) return it->end_s - it->start_s;
+    for (size_t i = segs.size(); i-- > 0;) {
+      const LegSegment s = segs[i];
+      if (s.stance && !std::isinf(s.end_s) && s.start_s < 9.0) return s.end_s - s.start_s;
     }
     return 0.0;
   };
@@ -406,7 +407,13 @@ TEST(GaitTimeline, InvariantsHoldOverRandomizedScripts) {
 TEST(GaitTimeline, StaysSmallForAnHourLongScript) {
   const GaitParams& p = DefaultParams();
   const GaitTimeline tl(p, RandomCurve(7, 3600.0, p.top_speed_mps), 3600.0);
-  EXPECT_LT(tl.MemoryBytes(), 16u << 20);
+  // A segment is its start, one phase and one byte (17 bytes), and vectors
+  // grow to at most twice what they hold.
+  size_t segments = 0;
+  for (int i = 0; i < kLegCount; ++i) segments += tl.segments(static_cast<Leg>(i)).size();
+  EXPECT_GT(segments, 40000u);  // an hour of steps
+  EXPECT_LE(tl.MemoryBytes(), 2 * (17 * segments + tl.intervals().size() * sizeof(GaitInterval)));
+  EXPECT_LT(tl.MemoryBytes(), 4u << 20);
 }
 
 TEST(GaitTimeline, FormatListsEveryInterval) {

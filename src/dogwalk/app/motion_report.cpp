@@ -89,7 +89,7 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
   r.speed_mps = (a.speed().DistanceAt(c1) - a.speed().DistanceAt(c0)) / (c1 - c0);
 
   // Per-cycle spans, averaged over the cycles.
-  const std::vector<LegSegment>& lf = a.timeline().segments(Leg::kLF);
+  const LegSegments& lf = a.timeline().segments(Leg::kLF);
   std::vector<double> cuts;
   for (const LegSegment& s : lf) {
     if (!s.stance && s.start_s >= c0 - 1e-9 && s.start_s <= c1 + 1e-9) cuts.push_back(s.start_s);
@@ -160,7 +160,7 @@ GaitMotionReport MeasureStretch(const Animation& a, Gait gait, double c0, double
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& idx = J.leg[leg];
-    const std::vector<LegSegment>& segs = a.timeline().segments(static_cast<Leg>(leg));
+    const LegSegments& segs = a.timeline().segments(static_cast<Leg>(leg));
     for (size_t k = 0; k < segs.size(); ++k) {
       const LegSegment& s = segs[k];
       if (!(s.start_s >= c0 && s.end_s <= c1)) continue;
@@ -223,7 +223,7 @@ const MotionFigure* GaitMotionReport::Find(const std::string& name) const {
 std::vector<GaitMotionReport> MeasureMotion(const Animation& animation) {
   std::vector<GaitMotionReport> out;
   const double duration = animation.script().DurationS();
-  const std::vector<LegSegment>& lf = animation.timeline().segments(Leg::kLF);
+  const LegSegments& lf = animation.timeline().segments(Leg::kLF);
   for (const GaitInterval& in : animation.timeline().intervals()) {
     if (in.connecting || in.gait == Gait::kStand) continue;
     const double end = std::min(in.end_s, duration);

@@ -37,6 +37,9 @@ size_t LastAtOrBefore(const std::vector<T>& items, double time_s, Key key) {
   return it == items.begin() ? 0 : static_cast<size_t>(it - items.begin()) - 1;
 }
 
+constexpr uint8_t kStanceBit = 1, kExtraBit = 2;
+constexpr int kGaitShift = 2;
+
 }  // namespace
 
 CircularShift CircularLeastSquaresShift(const std::array<double, kLegCount>& values) {
@@ -70,8 +73,7 @@ class TimelineBuilder {
 
   void Run() {
     for (int i = 0; i < kLegCount; ++i) {
-      out_.segments_[i].push_back({0.0, kInf, true, Gait::kStand});
-      out_.knots_[i].push_back({0.0, kInitialStandPhase});
+      out_.segments_[i].Push(0.0, true, Gait::kStand, false, kInitialStandPhase);
     }
     out_.intervals_.push_back({0.0, kInf, Gait::kStand, false, Gait::kStand});
     const double dt = GaitTimeline::kStepS;
@@ -237,10 +239,9 @@ class TimelineBuilder {
 
   void TouchDown(int i, double time_s, double clock) {
     LegSim& leg = legs_[i];
-    std::vector<LegSegment>& segs = out_.segments_[i];
+    LegSegments& segs = out_.segments_[i];
     const double phase = std::clamp(clock - leg.lift_clock, kMinKnotPhase, kMaxKnotPhase);
-    out_.knots_[i].push_back({time_s, phase});
-    segs.push_back({time_s, kInf, true, segs.back().curve_gait});
+    segs.Push(time_s, true, segs.back().curve_gait, false, phase);
     leg.stance = true;
     leg.earliest_lift_s = time_s + p_.min_stance_s;
     leg.stance_start_m = out_.speed_.DistanceAt(time_s);
@@ -294,15 +295,17 @@ class TimelineBuilder {
   // The paw lifts: ends the stance and starts a swing in `gait`.
   void Lift(int i, double time_s, Gait gait, bool extra) {
     LegSim& leg = legs_[i];
-    std::vector<LegSegment>& segs = out_.segments_[i];
-    std::vector<PhaseKnot>& knots = out_.knots_[i];
+    LegSegments& segs = out_.segments_[i];
     const bool was_standing = segs.back().curve_gait == Gait::kStand;
-    knots.push_back({time_s, was_standing ? knots.back().phase : 1.0});
-    knots.push_back({time_s, 0.0});
-    segs.back().end_s = time_s;
-    if (segs.back().start_s == time_s) segs.pop_back();  // a stand that never lasted (t = 0)
+    // The phase the stance reaches as the paw lifts; the swing restarts at 0.
+    double reached = was_standing ? segs.LastStartPhase() : 1.0;
+    if (segs.start_s_.back() == time_s) {  // a stand that never lasted (t = 0)
+      reached = segs.phase_.back();  // the piece before it ran to its phase
+      segs.PopBack();
+    }
     const double swing_s = p_[gait].swing_s;
-    segs.push_back({time_s, time_s + swing_s, false, gait, extra});
+    segs.Push(time_s, false, gait, extra, reached);
+    segs.last_end_s_ = time_s + swing_s;
     leg.stance = false;
     leg.touchdown_s = time_s + swing_s;
   }
@@ -426,18 +429,15 @@ class TimelineBuilder {
     connecting_ = false;
     clock_gait_ = Gait::kStand;
     for (int i = 0; i < kLegCount; ++i) {
-      std::vector<LegSegment>& segs = out_.segments_[i];
-      std::vector<PhaseKnot>& knots = out_.knots_[i];
+      LegSegments& segs = out_.segments_[i];
       if (segs.back().curve_gait == Gait::kStand) continue;  // never moved: already a stand
-      if (segs.back().start_s == time_s) {  // landed just now: its stance is the stand
-        segs.back().curve_gait = Gait::kStand;
+      if (segs.start_s_.back() == time_s) {  // landed just now: its stance is the stand
+        segs.info_.back() = kStanceBit | static_cast<uint8_t>(static_cast<int>(Gait::kStand) << kGaitShift);
         continue;
       }
       const double phase =
-          std::clamp(clock - legs_[i].lift_clock, knots.back().phase, kMaxKnotPhase);
-      knots.push_back({time_s, phase});
-      segs.back().end_s = time_s;
-      segs.push_back({time_s, kInf, true, Gait::kStand});
+          std::clamp(clock - legs_[i].lift_clock, segs.LastStartPhase(), kMaxKnotPhase);
+      segs.Push(time_s, true, Gait::kStand, false, phase);
     }
   }
 
@@ -491,16 +491,13 @@ GaitSample GaitTimeline::At(double time_s) const {
   s.gait = in.gait;
   s.connecting = in.connecting;
   for (int i = 0; i < kLegCount; ++i) {
-    const std::vector<LegSegment>& segs = segments_[i];
-    const LegSegment& seg =
-        segs[LastAtOrBefore(segs, t, [](const LegSegment& g) { return g.start_s; })];
-    const std::vector<PhaseKnot>& knots = knots_[i];
-    const size_t k = LastAtOrBefore(knots, t, [](const PhaseKnot& g) { return g.time_s; });
-    double phase = knots[k].phase;
-    if (k + 1 < knots.size()) {
-      const PhaseKnot& a = knots[k];
-      const PhaseKnot& b = knots[k + 1];
-      phase = a.phase + (b.phase - a.phase) * ((t - a.time_s) / (b.time_s - a.time_s));
+    const LegSegments& segs = segments_[i];
+    const size_t k = segs.IndexAt(t);
+    const LegSegment seg = segs[k];
+    double phase = seg.stance ? segs.phase_[k] : 0.0;
+    if (k + 1 < segs.size()) {
+      const double a_s = segs.start_s_[k], b_s = segs.start_s_[k + 1];
+      phase = phase + (segs.phase_[k + 1] - phase) * ((t - a_s) / (b_s - a_s));
     }
     LegState& leg = s.legs[i];
     leg.phase = phase;
@@ -517,10 +514,44 @@ GaitSample GaitTimeline::At(double time_s) const {
 
 size_t GaitTimeline::MemoryBytes() const {
   size_t bytes = intervals_.capacity() * sizeof(GaitInterval);
-  for (int i = 0; i < kLegCount; ++i) {
-    bytes += segments_[i].capacity() * sizeof(LegSegment) + knots_[i].capacity() * sizeof(PhaseKnot);
+  for (const LegSegments& segs : segments_) {
+    bytes += segs.start_s_.capacity() * sizeof(double) + segs.phase_.capacity() * sizeof(double) +
+             segs.info_.capacity();
   }
   return bytes;
+}
+
+LegSegment LegSegments::operator[](size_t i) const {
+  DOGWALK_CHECK_LT(i, size());
+  LegSegment s;
+  s.start_s = start_s_[i];
+  s.end_s = i + 1 < size() ? start_s_[i + 1] : last_end_s_;
+  s.stance = (info_[i] & kStanceBit) != 0;
+  s.extra = (info_[i] & kExtraBit) != 0;
+  s.curve_gait = static_cast<Gait>(info_[i] >> kGaitShift);
+  return s;
+}
+
+size_t LegSegments::IndexAt(double time_s) const {
+  return LastAtOrBefore(start_s_, time_s, [](double start_s) { return start_s; });
+}
+
+void LegSegments::Push(double start_s, bool stance, Gait curve_gait, bool extra, double phase) {
+  start_s_.push_back(start_s);
+  phase_.push_back(phase);
+  info_.push_back(static_cast<uint8_t>((stance ? kStanceBit : 0) | (extra ? kExtraBit : 0) |
+                                       (static_cast<int>(curve_gait) << kGaitShift)));
+  last_end_s_ = kInf;
+}
+
+void LegSegments::PopBack() {
+  start_s_.pop_back();
+  phase_.pop_back();
+  info_.pop_back();
+}
+
+double LegSegments::LastStartPhase() const {
+  return (info_.back() & kStanceBit) != 0 ? phase_.back() : 0.0;
 }
 
 std::string FormatGaitTimeline(const GaitTimeline& timeline) {

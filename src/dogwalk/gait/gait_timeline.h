@@ -6,6 +6,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -36,10 +39,57 @@ struct LegSegment {
   bool extra = false;
 };
 
-// Phase of a leg is piecewise linear between knots (docs/gait.md, "Phase").
-struct PhaseKnot {
-  double time_s = 0;
-  double phase = 0;
+// One leg's swings and stances, held compactly: a segment is its start, one
+// phase and one byte (docs/gait.md, "Memory"). It ends where the next one
+// starts. The leg's phase is piecewise linear between segment starts: a stance
+// starts at its `phase`, a swing at 0, and each piece runs to the next
+// segment's `phase` (for a swing start, the phase the stance before it
+// reached as it lifted: 1, or where a stand held it).
+class LegSegments {
+ public:
+  size_t size() const { return start_s_.size(); }
+  bool empty() const { return start_s_.empty(); }
+  LegSegment operator[](size_t i) const;
+  LegSegment front() const { return (*this)[0]; }
+  LegSegment back() const { return (*this)[size() - 1]; }
+  // The last segment starting at or before time_s (the first if none does).
+  size_t IndexAt(double time_s) const;
+
+  class Iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = LegSegment;
+    using difference_type = std::ptrdiff_t;
+    using pointer = void;
+    using reference = LegSegment;
+    Iterator(const LegSegments* segs, size_t i) : segs_(segs), i_(i) {}
+    LegSegment operator*() const { return (*segs_)[i_]; }
+    Iterator& operator++() {
+      ++i_;
+      return *this;
+    }
+    bool operator==(const Iterator& o) const { return i_ == o.i_; }
+    bool operator!=(const Iterator& o) const { return i_ != o.i_; }
+
+   private:
+    const LegSegments* segs_;
+    size_t i_;
+  };
+  Iterator begin() const { return {this, 0}; }
+  Iterator end() const { return {this, size()}; }
+
+ private:
+  friend class GaitTimeline;
+  friend class TimelineBuilder;
+  void Push(double start_s, bool stance, Gait curve_gait, bool extra, double phase);
+  void PopBack();
+  // The phase the leg has at the last segment's start (0 for a swing).
+  double LastStartPhase() const;
+
+  std::vector<double> start_s_;
+  std::vector<double> phase_;
+  std::vector<uint8_t> info_;     // bit 0 stance, bit 1 extra, bits 2.. curve_gait
+  double last_end_s_ = 0;         // the last segment's end (+inf: it never ends)
 };
 
 // Result of the circular least-squares shift (paper 5.3 step 1, on a circle).
@@ -68,12 +118,7 @@ class GaitTimeline {
   GaitSample At(double time_s) const;
 
   const std::vector<GaitInterval>& intervals() const { return intervals_; }
-  const std::vector<LegSegment>& segments(Leg leg) const {
-    return segments_[static_cast<int>(leg)];
-  }
-  const std::vector<PhaseKnot>& phase_knots(Leg leg) const {
-    return knots_[static_cast<int>(leg)];
-  }
+  const LegSegments& segments(Leg leg) const { return segments_[static_cast<int>(leg)]; }
   const GaitParams& params() const { return params_; }
   const SpeedCurve& speed() const { return speed_; }
   double duration_s() const { return duration_s_; }
@@ -86,8 +131,7 @@ class GaitTimeline {
   SpeedCurve speed_;
   double duration_s_ = 0;
   std::vector<GaitInterval> intervals_;
-  std::array<std::vector<LegSegment>, kLegCount> segments_;
-  std::array<std::vector<PhaseKnot>, kLegCount> knots_;
+  std::array<LegSegments, kLegCount> segments_;
 };
 
 // The timeline as text for `dogwalk check`: one line per interval,

@@ -974,10 +974,8 @@ LegState TimelineSampler::LegAt(int leg, double time_s) const {
   // GaitTimeline::At for one leg without its phase: the last segment that
   // starts at or before the time (times clamp to >= 0 as in At).
   const double t = std::max(time_s, 0.0);
-  const std::vector<LegSegment>& segs = timeline_.segments(static_cast<Leg>(leg));
-  auto it = std::upper_bound(segs.begin(), segs.end(), t,
-                             [](double v, const LegSegment& g) { return v < g.start_s; });
-  const LegSegment& seg = it == segs.begin() ? segs.front() : *(it - 1);
+  const LegSegments& segs = timeline_.segments(static_cast<Leg>(leg));
+  const LegSegment seg = segs[segs.IndexAt(t)];
   LegState l;
   l.stance = seg.stance;
   l.segment_start_s = seg.start_s;
