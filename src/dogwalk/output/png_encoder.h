@@ -38,7 +38,20 @@ class PngEncoder {
   static uint64_t MaxBytes(int width, int height);
 
  private:
+  // Rows [begin, end), flat (each row one colour) or not.
+  struct Band {
+    int begin, end;
+    bool flat;
+  };
+  // Splits the rows into bands; true if any is flat.
+  bool FindBands();
+  // The most bytes BandedZlib() writes for these bands.
+  size_t BandedBound() const;
+  // The zlib stream of the bands into file_ after the header; its size.
+  size_t BandedZlib();
+
   int level_;
+  std::vector<Band> bands_;
   libdeflate_compressor* compressor_ = nullptr;  // levels 1..9
   int width_ = 0, height_ = 0, channels_ = 3;
   size_t stride_ = 0;            // 1 filter byte + width * channels

@@ -1,0 +1,399 @@
+#include "dogwalk/output/deflate_bands.h"
+
+#include <array>
+#include <bit>
+#include <cstring>
+
+#include "dogwalk/common/check.h"
+
+namespace dogwalk {
+namespace {
+
+// RFC 1951, 3.2.5: length symbols 257..285, their base lengths and extra bits;
+// distance symbols' extra bits.
+constexpr std::array<uint16_t, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10,  11,  13,
+                                                  15, 17, 19, 23, 27, 31, 35, 43,  51,  59,
+                                                  67, 83, 99, 115, 131, 163, 195, 227, 258};
+constexpr std::array<uint8_t, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                                  2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+constexpr std::array<uint8_t, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
+                                                    6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+// The order code-length code lengths are sent in (3.2.7).
+constexpr std::array<uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
+                                                      11, 4,  12, 3, 13, 2, 14, 1, 15};
+constexpr int kLitLenSymbols = 286, kDistanceSymbols = 30;
+
+uint32_t Reverse(uint32_t code, int length) {
+  uint32_t r = 0;
+  for (int i = 0; i < length; ++i) r = (r << 1) | ((code >> i) & 1);
+  return r;
+}
+
+// Canonical Huffman codes (3.2.2) of `lengths`, bit-reversed for LSB-first output.
+template <size_t N>
+std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
+  std::array<int, 16> count{};
+  for (uint8_t l : lengths) ++count[l];
+  count[0] = 0;
+  std::array<uint32_t, 16> next{};
+  uint32_t code = 0;
+  for (int l = 1; l < 16; ++l) {
+    code = (code + static_cast<uint32_t>(count[l - 1])) << 1;
+    next[l] = code;
+  }
+  std::array<uint16_t, N> codes{};
+  for (size_t s = 0; s < N; ++s) {
+    if (lengths[s]) codes[s] = static_cast<uint16_t>(Reverse(next[lengths[s]]++, lengths[s]));
+  }
+  return codes;
+}
+
+// The flat-row block's fixed code. Literal/length: the 258-byte copy
+// (symbol 285) 1 bit; literals 0..226 9 bits; literals 227..255, end of block
+// and the other lengths 10 bits (1/2 + 227/512 + 58/1024 = 1: complete).
+// Distance: 3 and 4 (symbols 2, 3, RGB and RGBA pixels) 2 bits, symbols
+// 0, 1, 4, 5 5 bits, the rest 6 (2/4 + 4/32 + 24/64 = 1).
+struct FlatCode {
+  std::array<uint8_t, kLitLenSymbols> lit_len{};
+  std::array<uint16_t, kLitLenSymbols> lit_code{};
+  std::array<uint8_t, kDistanceSymbols> dist_len{};
+  std::array<uint16_t, kDistanceSymbols> dist_code{};
+  // The block header after BFINAL and BTYPE: (bits, count) pairs.
+  std::array<std::pair<uint32_t, int>, 160> header{};
+  int header_items = 0;
+  size_t header_bits = 0;
+
+  FlatCode() {
+    for (int s = 0; s < kLitLenSymbols; ++s) lit_len[s] = s <= 226 ? 9 : 10;
+    lit_len[285] = 1;
+    for (int s = 0; s < kDistanceSymbols; ++s) dist_len[s] = 6;
+    dist_len[2] = dist_len[3] = 2;
+    dist_len[0] = dist_len[1] = dist_len[4] = dist_len[5] = 5;
+    lit_code = CanonicalCodes(lit_len);
+    dist_code = CanonicalCodes(dist_len);
+    // The code-length code: 16 (repeat the previous length 3-6 times) 1 bit,
+    // 9 and 10 3 bits, 1, 2, 5, 6 4 bits (1/2 + 2/8 + 4/16 = 1).
+    std::array<uint8_t, 19> cl_len{};
+    cl_len[16] = 1;
+    cl_len[9] = cl_len[10] = 3;
+    cl_len[1] = cl_len[2] = cl_len[5] = cl_len[6] = 4;
+    const std::array<uint16_t, 19> cl_code = CanonicalCodes(cl_len);
+    int sent = 19;  // code-length code lengths sent: up to the last non-zero in kCodeLengthOrder
+    while (cl_len[kCodeLengthOrder[sent - 1]] == 0) --sent;
+    Add(kLitLenSymbols - 257, 5);
+    Add(kDistanceSymbols - 1, 5);
+    Add(static_cast<uint32_t>(sent - 4), 4);
+    for (int i = 0; i < sent; ++i) Add(cl_len[kCodeLengthOrder[i]], 3);
+    std::array<uint8_t, kLitLenSymbols + kDistanceSymbols> all{};
+    std::memcpy(all.data(), lit_len.data(), kLitLenSymbols);
+    std::memcpy(all.data() + kLitLenSymbols, dist_len.data(), kDistanceSymbols);
+    for (size_t i = 0; i < all.size();) {
+      const uint8_t v = all[i];
+      Add(cl_code[v], cl_len[v]);
+      size_t run = 1;
+      while (i + run < all.size() && all[i + run] == v) ++run;
+      size_t left = run - 1;  // copies after the literal one
+      while (left >= 3) {
+        const size_t n = left < 6 ? left : 6;
+        Add(cl_code[16], cl_len[16]);
+        Add(static_cast<uint32_t>(n - 3), 2);
+        left -= n;
+      }
+      for (; left > 0; --left) Add(cl_code[v], cl_len[v]);
+      i += run;
+    }
+  }
+  void Add(uint32_t bits, int count) {
+    DOGWALK_CHECK_LT(header_items, static_cast<int>(header.size()));
+    header[header_items++] = {bits, count};
+    header_bits += static_cast<size_t>(count);
+  }
+};
+
+const FlatCode& Flat() {
+  static const FlatCode code;
+  return code;
+}
+
+// Reads a deflate stream LSB-first from a 64-bit buffer; reading more than
+// 64 bits past its end sets `bad` (the bits there read as 0).
+class BitReader {
+ public:
+  BitReader(const uint8_t* data, size_t size) : data_(data), next_(data), end_(data + size) {
+    Refill();
+  }
+  bool bad() const { return bad_; }
+  // Bits read from the start.
+  size_t pos() const { return static_cast<size_t>(next_ - data_) * 8 + past_end_ - static_cast<size_t>(count_); }
+  bool past_end() const { return pos() > static_cast<size_t>(end_ - data_) * 8; }
+  // The next 32 bits (at least; the buffer is refilled to 56 or more).
+  uint64_t Peek() const { return buf_; }
+  void Drop(int n) {
+    buf_ >>= n;
+    count_ -= n;
+    if (count_ < 32) Refill();
+  }
+  uint32_t Take(int n) {
+    const uint32_t v = static_cast<uint32_t>(buf_ & ((uint64_t{1} << n) - 1));
+    Drop(n);
+    return v;
+  }
+  // Skips to the next byte boundary, then `bytes` whole bytes.
+  void SkipBytes(size_t bytes) {
+    const size_t at = (pos() + 7) / 8 + bytes;
+    if (at > static_cast<size_t>(end_ - data_)) {
+      bad_ = true;
+      return;
+    }
+    next_ = data_ + at, buf_ = 0, count_ = 0, past_end_ = 0;
+    Refill();
+  }
+
+ private:
+  void Refill() {
+    if constexpr (std::endian::native == std::endian::little) {
+      if (end_ - next_ >= 8) {
+        uint64_t v;
+        std::memcpy(&v, next_, 8);
+        buf_ |= v << count_;
+        next_ += (63 - count_) >> 3;
+        count_ |= 56;
+        return;
+      }
+    }
+    while (count_ <= 56) {
+      if (next_ < end_) {
+        buf_ |= static_cast<uint64_t>(*next_++) << count_;
+      } else {  // zeros past the end
+        past_end_ += 8;
+        if (past_end_ > 64) bad_ = true;
+      }
+      count_ += 8;
+    }
+  }
+
+  const uint8_t* data_;
+  const uint8_t* next_;
+  const uint8_t* end_;
+  uint64_t buf_ = 0;
+  int count_ = 0;        // bits in buf_
+  size_t past_end_ = 0;  // zero bits put in past the end
+  bool bad_ = false;
+};
+
+// A Huffman code for decoding: a table on the next kFast bits, and canonical
+// decoding bit by bit (as zlib's puff.c) for longer codes.
+struct Decoder {
+  static constexpr int kFast = 10;
+  std::array<uint16_t, 1 << kFast> fast{};  // symbol << 4 | length; 0: a longer code
+  std::array<uint16_t, 16> count{};
+  std::array<uint16_t, 320> symbol{};
+
+  bool Build(const uint8_t* lengths, int n) {
+    count.fill(0);
+    for (int s = 0; s < n; ++s) ++count[lengths[s]];
+    count[0] = 0;
+    int left = 1;
+    for (int l = 1; l < 16; ++l) {
+      left = 2 * left - count[l];
+      if (left < 0) return false;  // over-subscribed
+    }
+    std::array<uint16_t, 16> offset{};
+    for (int l = 1; l < 15; ++l) offset[l + 1] = static_cast<uint16_t>(offset[l] + count[l]);
+    for (int s = 0; s < n; ++s) {
+      if (lengths[s]) symbol[offset[lengths[s]]++] = static_cast<uint16_t>(s);
+    }
+    fast.fill(0);
+    uint32_t code = 0;
+    int index = 0;
+    for (int l = 1; l < 16; ++l) {
+      for (int k = 0; k < count[l]; ++k, ++code) {
+        const uint16_t s = symbol[index++];
+        if (l > kFast) continue;
+        for (uint32_t r = Reverse(code, l); r < fast.size(); r += 1u << l) {
+          fast[r] = static_cast<uint16_t>(s << 4 | l);
+        }
+      }
+      code <<= 1;
+    }
+    return true;
+  }
+
+  int Decode(BitReader& in) const {
+    const uint16_t e = fast[in.Peek() & (fast.size() - 1)];
+    if (e) {
+      in.Drop(e & 15);
+      return e >> 4;
+    }
+    // Longer than kFast bits: canonical decoding from the first bit.
+    const uint64_t bits = in.Peek();
+    int code = 0, first = 0, index = 0;
+    for (int l = 1; l < 16; ++l) {
+      code |= static_cast<int>((bits >> (l - 1)) & 1);
+      const int n = count[l];
+      if (code - n < first) {
+        in.Drop(l);
+        return symbol[index + (code - first)];
+      }
+      index += n;
+      first = (first + n) << 1;
+      code <<= 1;
+    }
+    return -1;
+  }
+};
+
+}  // namespace
+
+void DeflateBitWriter::Put(uint32_t bits, int count) {
+  while (count > 0) {
+    const size_t byte = bit_ >> 3;
+    const int off = static_cast<int>(bit_ & 7);
+    if (off == 0) out_[byte] = 0;
+    const int take = count < 8 - off ? count : 8 - off;
+    out_[byte] = static_cast<uint8_t>(out_[byte] | ((bits & ((1u << take) - 1)) << off));
+    bits >>= take;
+    count -= take;
+    bit_ += static_cast<size_t>(take);
+  }
+}
+
+void DeflateBitWriter::Align() { bit_ = (bit_ + 7) & ~size_t{7}; }
+
+void DeflateBitWriter::EmptyStoredBlock() {
+  Put(0, 3);  // BFINAL 0, BTYPE 00
+  Align();
+  Put(0x0000, 16);  // LEN
+  Put(0xFFFF, 16);  // NLEN
+}
+
+void DeflateBitWriter::SkipTo(size_t bit) { bit_ = bit; }
+
+size_t FlatRowsBlockBound(size_t rows, size_t row_bytes) {
+  // Per row: the filter byte and a pixel as literals (10 bits each, at most
+  // 4 bytes), a 3-bit copy per 258 bytes, and the rest (a 17-bit copy or two
+  // 10-bit literals).
+  const size_t row_bits = 10 * 5 + 3 * (row_bytes / 258 + 1) + 20;
+  return (3 + Flat().header_bits + rows * row_bits + 10) / 8 + 2;
+}
+
+void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* rows, size_t row_bytes, int channels,
+                   size_t count, bool final) {
+  DOGWALK_CHECK(channels == 3 || channels == 4);
+  DOGWALK_CHECK(row_bytes >= 1 + static_cast<size_t>(channels));
+  const FlatCode& f = Flat();
+  const auto literal = [&](uint8_t v) { out.Put(f.lit_code[v], f.lit_len[v]); };
+  out.Put(final ? 1 : 0, 1);
+  out.Put(2, 2);  // BTYPE 10: dynamic Huffman codes
+  for (int i = 0; i < f.header_items; ++i) out.Put(f.header[i].first, f.header[i].second);
+  const int dist_symbol = channels - 1;  // distances 3 and 4
+  for (size_t r = 0; r < count; ++r) {
+    const uint8_t* row = rows + r * row_bytes;
+    for (int i = 0; i <= channels; ++i) literal(row[i]);  // filter byte, first pixel
+    size_t left = row_bytes - 1 - static_cast<size_t>(channels);
+    for (; left >= 258; left -= 258) {
+      out.Put(f.lit_code[285], f.lit_len[285]);
+      out.Put(f.dist_code[dist_symbol], f.dist_len[dist_symbol]);
+    }
+    if (left >= 3) {
+      int k = 27;  // the length symbol 257 + k whose base is the largest <= left (< 258)
+      while (kLengthBase[k] > left) --k;
+      out.Put(f.lit_code[257 + k], f.lit_len[257 + k]);
+      out.Put(static_cast<uint32_t>(left - kLengthBase[k]), kLengthExtra[k]);
+      out.Put(f.dist_code[dist_symbol], f.dist_len[dist_symbol]);
+    } else {
+      for (size_t i = row_bytes - left; i < row_bytes; ++i) literal(row[i]);
+    }
+  }
+  out.Put(f.lit_code[256], f.lit_len[256]);  // end of block
+}
+
+bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
+  static const Decoder kFixedLitLen = [] {
+    std::array<uint8_t, 288> l{};
+    for (int s = 0; s < 288; ++s) l[s] = s < 144 ? 8 : s < 256 ? 9 : s < 280 ? 7 : 8;
+    Decoder d;
+    d.Build(l.data(), 288);
+    return d;
+  }();
+  static const Decoder kFixedDistance = [] {
+    std::array<uint8_t, 30> l;
+    l.fill(5);
+    Decoder d;
+    d.Build(l.data(), 30);
+    return d;
+  }();
+  BitReader in(data, size);
+  Decoder lit_len, distance;  // a dynamic block's
+  for (;;) {
+    const size_t header = in.pos();
+    const bool final = in.Take(1) != 0;
+    const uint32_t type = in.Take(2);
+    if (type == 0) {
+      in.Take(static_cast<int>((8 - in.pos() % 8) % 8));
+      const uint32_t len = in.Take(16), nlen = in.Take(16);
+      if (len != (~nlen & 0xFFFFu)) return false;
+      in.SkipBytes(len);
+      if (in.bad()) return false;
+    } else if (type == 1 || type == 2) {
+      const Decoder* ll = &kFixedLitLen;
+      const Decoder* dd = &kFixedDistance;
+      if (type == 2) {
+        const int hlit = static_cast<int>(in.Take(5)) + 257;
+        const int hdist = static_cast<int>(in.Take(5)) + 1;
+        const int hclen = static_cast<int>(in.Take(4)) + 4;
+        std::array<uint8_t, 19> cl{};
+        for (int i = 0; i < hclen; ++i) cl[kCodeLengthOrder[i]] = static_cast<uint8_t>(in.Take(3));
+        Decoder cl_code;
+        if (hlit > 286 || hdist > 30 || !cl_code.Build(cl.data(), 19)) return false;
+        std::array<uint8_t, 320> lengths{};
+        for (int i = 0; i < hlit + hdist;) {
+          const int s = cl_code.Decode(in);
+          int repeat = 1;
+          uint8_t value = 0;
+          if (s < 0 || in.bad()) return false;
+          if (s < 16) {
+            value = static_cast<uint8_t>(s);
+          } else if (s == 16) {
+            if (i == 0) return false;
+            value = lengths[i - 1];
+            repeat = 3 + static_cast<int>(in.Take(2));
+          } else if (s == 17) {
+            repeat = 3 + static_cast<int>(in.Take(3));
+          } else {
+            repeat = 11 + static_cast<int>(in.Take(7));
+          }
+          if (i + repeat > hlit + hdist) return false;
+          for (; repeat > 0; --repeat) lengths[i++] = value;
+        }
+        if (lengths[256] == 0) return false;  // no end-of-block code
+        if (!lit_len.Build(lengths.data(), hlit) || !distance.Build(lengths.data() + hlit, hdist)) {
+          return false;
+        }
+        ll = &lit_len, dd = &distance;
+      }
+      for (;;) {
+        const int s = ll->Decode(in);
+        if (s < 0 || in.bad()) return false;
+        if (s < 256) continue;
+        if (s == 256) break;
+        if (s > 285) return false;
+        in.Take(kLengthExtra[s - 257]);
+        const int d = dd->Decode(in);
+        if (d < 0 || d >= kDistanceSymbols) return false;
+        in.Take(kDistanceExtra[d]);
+      }
+    } else {
+      return false;
+    }
+    if (in.bad() || in.past_end()) return false;
+    if (final) {
+      end.final_flag_bit = header;
+      end.end_bit = in.pos();
+      return true;
+    }
+    if (in.pos() >= size * 8) return false;
+  }
+}
+
+}  // namespace dogwalk

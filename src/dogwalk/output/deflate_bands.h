@@ -1,0 +1,58 @@
+// Deflate pieces for PNG rows (docs/performance.md, "PNG: flat rows"):
+// a frame is mostly rows of one colour, which a general compressor still
+// reads byte by byte. A run of such rows is written here as one deflate block
+// of long back-references with a fixed, prebuilt code; the other rows are
+// compressed by libdeflate, and its streams are joined to these blocks.
+// Internal to the output stage.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace dogwalk {
+
+// Appends bits LSB-first (deflate's order) to a byte buffer the caller sized.
+class DeflateBitWriter {
+ public:
+  explicit DeflateBitWriter(uint8_t* out) : out_(out) {}
+  void Put(uint32_t bits, int count);  // count <= 24
+  // Pads to a byte boundary with zero bits.
+  void Align();
+  // An empty, non-final stored block: ends on a byte boundary, as another
+  // compressor's stream must start.
+  void EmptyStoredBlock();
+  // The writer moves on to `bit` (from the buffer's start), after bytes
+  // someone else wrote there; the bits of that last byte beyond `bit` are 0.
+  void SkipTo(size_t bit);
+  size_t bit() const { return bit_; }
+  size_t bytes() const { return (bit_ + 7) / 8; }
+  uint8_t* byte_end() { return out_ + bytes(); }
+
+ private:
+  uint8_t* out_;
+  size_t bit_ = 0;
+};
+
+// The most bytes FlatRowsBlock writes for `rows` rows of `row_bytes` bytes
+// (the filter byte and the pixels).
+size_t FlatRowsBlockBound(size_t rows, size_t row_bytes);
+
+// One dynamic-Huffman block holding `rows` copies of `row` (row_bytes bytes:
+// the filter byte, then pixels of `channels` bytes that all equal the first):
+// literals for the filter byte and the first pixel, then copies of the pixel
+// at distance `channels`, 258 bytes each. The code is fixed: a copy costs 3
+// bits, a 1280-pixel RGB row about 12 bytes.
+void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* row, size_t row_bytes, int channels,
+                   size_t rows, bool final);
+
+// Where a raw deflate stream's last block is: the bit of its BFINAL flag, and
+// the bit just past its end-of-block code. Found by walking the stream's
+// blocks and their codes (nothing is decompressed). False if the stream is
+// not well formed or has no final block.
+struct DeflateEnd {
+  size_t final_flag_bit = 0;
+  size_t end_bit = 0;
+};
+bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end);
+
+}  // namespace dogwalk
