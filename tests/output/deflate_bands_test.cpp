@@ -127,7 +127,7 @@ TEST(DeflateBands, BandedPngStreamsDecodeToTheRows) {
   const int w = 97, h = 90;
   for (int layout = 0; layout < 6; ++layout) {
     for (int channels : {3, 4}) {
-      for (int level : {1, 6, 9}) {
+      for (int level : {1, 3, 6}) {
         PngEncoder png(level);
         png.Begin(w, h, channels);
         std::vector<uint8_t> rows;
@@ -157,6 +157,34 @@ TEST(DeflateBands, BandedPngStreamsDecodeToTheRows) {
         }
       }
     }
+  }
+}
+
+// At the fast levels an all-flat frame is one FlatRowsBlock between the zlib
+// header and the Adler-32; from level 4 up it goes to libdeflate whole.
+TEST(DeflateBands, FlatFramesAreOneFlatBlockAtTheFastLevels) {
+  std::mt19937 rng(9);
+  const int w = 640, h = 40;
+  const std::vector<uint8_t> rows = FlatRows(w, 3, h, rng);
+  const size_t row_bytes = rows.size() / h;
+  std::vector<uint8_t> block(FlatRowsBlockBound(h, row_bytes));
+  DeflateBitWriter bw(block.data());
+  FlatRowsBlock(bw, rows.data(), row_bytes, 3, h, true);
+  bw.Align();
+  block.resize(bw.bytes());
+  for (int level : {1, 2, 3, 4, 6}) {
+    PngEncoder png(level);
+    png.Begin(w, h, 3);
+    for (int y = 0; y < h; ++y) std::memcpy(png.Row(y), &rows[y * row_bytes + 1], row_bytes - 1);
+    const std::vector<uint8_t> z = Idat(png.Finish());
+    ASSERT_GT(z.size(), 6u);
+    const std::vector<uint8_t> deflate(z.begin() + 2, z.end() - 4);
+    if (level <= 3) {
+      EXPECT_EQ(deflate, block) << level;
+    } else {
+      EXPECT_NE(deflate, block) << level;
+    }
+    EXPECT_EQ(Inflate(z.data(), z.size(), rows.size(), true), rows) << level;
   }
 }
 

@@ -44,6 +44,10 @@ void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
 // FlatRowsBlock; shorter ones stay in libdeflate's stream with their
 // neighbours (a band costs a libdeflate call and the matches across it).
 constexpr int kMinFlatRun = 8;
+// Flat bands are for the fast levels: at 4 and above libdeflate's own code
+// for a run of background is smaller than FlatRowsBlock's (a few bytes a row),
+// and whoever asks for those levels asks for small files.
+constexpr int kMaxBandedLevel = 3;
 
 }  // namespace
 
@@ -89,7 +93,7 @@ void PngEncoder::Begin(int width, int height, int channels) {
 
 std::span<const uint8_t> PngEncoder::Finish() {
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  const bool banded = compressor_ && FindBands();
+  const bool banded = compressor_ && level_ <= kMaxBandedLevel && FindBands();
   if (compressor_) {
     const size_t need =
         kHead + (banded ? BandedBound() : libdeflate_zlib_compress_bound(compressor_, raw_.size())) + kTail;
