@@ -1,6 +1,7 @@
 #include "dogwalk/output/exr_chunk_writer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include <OpenEXR/ImfIO.h>
@@ -160,8 +161,63 @@ void ExrChunkWriter::Write(const Imf::Header& header, const Image& image, const 
   file.WriteAt(table.data(), table.size(), table_at);
 }
 
+// Without compression a line's block is its channels one after another, in
+// the channel list's (alphabetical) order, each the line's values as the
+// file stores them (little-endian): what Imf::OutputFile writes, so the
+// slices can be copied straight into it when each is of its channel's type
+// and sampled 1:1. False when they are not (the caller uses OpenEXR).
+bool ExrChunkWriter::WriteUncompressedRows(const Imf::Header& header, int y0, int y1,
+                                           const ExrRows& rows, const std::vector<bool>& store,
+                                           int first_block, AtomicFile& file) {
+  if constexpr (std::endian::native != std::endian::little) return false;
+  Imf::FrameBuffer fb;
+  rows(y0, y1, fb);
+  const int w = header.dataWindow().max.x - header.dataWindow().min.x + 1;
+  struct Source {
+    const char* base;
+    size_t x_stride, y_stride, bytes;
+  };
+  std::vector<Source> sources;
+  size_t line_bytes = 0;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    const Imf::Slice* slice = fb.findSlice(it.name());
+    if (!slice || slice->type != it.channel().type || slice->xSampling != 1 || slice->ySampling != 1 ||
+        it.channel().xSampling != 1 || it.channel().ySampling != 1) {
+      return false;
+    }
+    const size_t bytes = it.channel().type == Imf::HALF ? 2 : 4;
+    sources.push_back({slice->base, slice->xStride, slice->yStride, bytes});
+    line_bytes += bytes * static_cast<size_t>(w);
+  }
+  line_.resize(8 + line_bytes);
+  for (int y = y0; y < y1; ++y) {
+    char* out = line_.data();
+    PutLe(out, static_cast<uint32_t>(y), 4);
+    PutLe(out + 4, line_bytes, 4);
+    out += 8;
+    for (const Source& src : sources) {
+      const char* in = src.base + static_cast<ptrdiff_t>(y) * static_cast<ptrdiff_t>(src.y_stride);
+      if (src.bytes == 2) {
+        for (int x = 0; x < w; ++x, out += 2, in += src.x_stride) std::memcpy(out, in, 2);
+      } else {
+        for (int x = 0; x < w; ++x, out += 4, in += src.x_stride) std::memcpy(out, in, 4);
+      }
+    }
+    const int k = y - y0;
+    offsets_[first_block + k] = file.size();
+    if (store[k]) background_blocks_.try_emplace(1, line_.begin() + 8, line_.end());
+    ++compressed_blocks_;
+    file.Append({reinterpret_cast<const uint8_t*>(line_.data()), line_.size()});
+  }
+  return true;
+}
+
 void ExrChunkWriter::CompressRows(const Imf::Header& header, int y0, int y1, const ExrRows& rows,
                                   const std::vector<bool>& store, int first_block, AtomicFile& file) {
+  if (header.compression() == Imf::NO_COMPRESSION &&
+      WriteUncompressedRows(header, y0, y1, rows, store, first_block, file)) {
+    return;
+  }
   // The same header over rows [y0, y1): OpenEXR numbers blocks from the data
   // window's top, so with y0 on a block boundary its blocks are the frame's.
   Imf::Header part(header);

@@ -59,6 +59,10 @@ class ExrChunkWriter {
   void CompressRows(const Imf::Header& header, int y0, int y1, const ExrRows& rows,
                     const std::vector<bool>& store, int first_block, AtomicFile& file);
   void AppendChunk(int y, const char* data, size_t size, AtomicFile& file);
+  // CompressRows for NO_COMPRESSION, the slices copied into the blocks
+  // directly; false (nothing written) when they cannot be.
+  bool WriteUncompressedRows(const Imf::Header& header, int y0, int y1, const ExrRows& rows,
+                             const std::vector<bool>& store, int first_block, AtomicFile& file);
 
   // What the cached blocks were compressed for.
   bool cache_valid_ = false;
@@ -72,6 +76,7 @@ class ExrChunkWriter {
 
   std::vector<uint64_t> offsets_;  // this file's line-offset table
   std::vector<char> mini_;         // an Imf::OutputFile of some blocks, in memory
+  std::vector<char> line_;         // one uncompressed line block
   long long cached_blocks_ = 0, compressed_blocks_ = 0;
 };
 
