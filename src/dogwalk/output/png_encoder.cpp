@@ -206,6 +206,9 @@ size_t PngEncoder::BandedZlib() {
     DeflateEnd end;
     DOGWALK_CHECK(FindDeflateEnd(z + 2 + at, n, end));
     if (!last) z[2 + at + end.final_flag_bit / 8] &= static_cast<uint8_t>(~(1u << (end.final_flag_bit % 8)));
+    // The next block starts in the bits after its end-of-block code, which
+    // libdeflate pads with zeros; cleared here so nothing depends on that.
+    if (end.end_bit % 8) z[2 + at + end.end_bit / 8] &= static_cast<uint8_t>((1u << (end.end_bit % 8)) - 1);
     out.SkipTo(8 * at + end.end_bit);
   }
   out.Align();
