@@ -124,10 +124,11 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
       "fore stance travel", "hind stance travel", "fore swing clearance", "hind swing clearance",
       "flight share of the stride"};
   const ReferenceCase cases[] = {
-      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
-      {Gait::kWalk, 0.9, {"pelvis rise and fall", "trunk pitch range"}},
-      {Gait::kTrot, 2.0, {}},
-      {Gait::kTrot, 2.4, {}},
+      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range",
+                          "shoulder angle swing"}},
+      {Gait::kWalk, 0.9, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
+      {Gait::kTrot, 2.0, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
+      {Gait::kTrot, 2.4, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
       {Gait::kGallop, 3.5, {"withers rise and fall", "trunk pitch range", "spine flexion range",
                             "fore paw lands ahead of the shoulder"}},
       {Gait::kGallop, 6.0, {"withers rise and fall", "trunk pitch range", "spine flexion range",
@@ -206,6 +207,59 @@ TEST(MotionReport, TheTurningScapulaBringsTheForePawsLandingNearTheShoulder) {
     }
     EXPECT_LT(swing->value, 0.5 * swing_held->value) << v;
   }
+}
+
+// docs/motion.md, "Girdles": against the same dog with rigid girdles
+// (fore_girdle_ride and hind_girdle_ride 0), the trot's hips and shoulder
+// joints sink further at each mid-stance, while the mid-back stays where the
+// rigid trunk puts it and the back's bend stays shared as the arch is.
+TEST(MotionReport, TheGirdlesRideTheirStanceLegsAndTheMidBackStays) {
+  TempDir dir;
+  std::string rigid = ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+  for (const char* key : {"\nfore_girdle_ride ", "\nhind_girdle_ride "}) {
+    const size_t at = rigid.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    rigid.replace(at, rigid.find('\n', at + 1) - at, std::string(key) + "0 0 0");
+  }
+  dir.Write("rigid.dog", rigid);
+  dir.Write("leg-cycles.txt", ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"));
+  auto load = [&](bool rigid_girdles) {
+    Script script;
+    script.path = "test.txt";
+    script.keys = {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
+                   {3, 2.0, Segment::kLinear, {}}, {10, 2.0, Segment::kLinear, {}}};
+    script.duration_s.value = 10;
+    script.duration_s.set = true;
+    if (rigid_girdles) {
+      script.dog_path.value = (dir.path() / "rigid.dog").string();
+      script.dog_path.set = true;
+    }
+    return Animation::Load(std::move(script));
+  };
+  const Animation riding = load(false), held = load(true);
+  const GaitMotionReport a = MeasureMotion(riding).back(), b = MeasureMotion(held).back();
+  const double pelvis = a.Find("pelvis rise and fall")->value, pelvis_held = b.Find("pelvis rise and fall")->value;
+  const double withers = a.Find("withers rise and fall")->value, withers_held = b.Find("withers rise and fall")->value;
+  const double pitch = a.Find("trunk pitch range")->value, pitch_held = b.Find("trunk pitch range")->value;
+  fmt::print("trot 2.0 m/s: pelvis {:.2f} cm (rigid girdles {:.2f}), withers {:.2f} ({:.2f}), pitch "
+             "{:.2f} deg ({:.2f})\n", pelvis, pelvis_held, withers, withers_held, pitch, pitch_held);
+  EXPECT_GT(pelvis, pelvis_held + 1.5);
+  EXPECT_GT(withers, withers_held + 1.0);
+  EXPECT_GT(pitch, pitch_held + 2.0);
+  EXPECT_LE(a.Find("largest share of the bend at one joint")->value, 0.45 + 1e-6);
+  const DogJoints& J = riding.body().joints();
+  MotionFrame f, g;
+  double mid_back = 0, hips = 0;
+  for (double t = 6; t < 8; t += 1 / 240.0) {
+    riding.Evaluate(t, f);
+    held.Evaluate(t, g);
+    mid_back = std::max(mid_back, std::fabs(f.world_m[J.spine].y - g.world_m[J.spine].y));
+    hips = std::max(hips, std::fabs(f.world_m[J.pelvis].y - g.world_m[J.pelvis].y));
+  }
+  fmt::print("the mid-back moves at most {:.1f} mm from the rigid girdles' (the hips {:.1f} mm)\n",
+             mid_back * 1000, hips * 1000);
+  EXPECT_LT(mid_back, 0.001);
+  EXPECT_GT(hips, 0.01);
 }
 
 TEST(MotionReport, FormatsEachStretchWithItsReferenceAndVerdict) {

@@ -63,6 +63,21 @@ TEST(BodyParamsTest, SwingClearancesAreReadPerGaitAndCheckedForRange) {
                 "scenes/dogs/x.dog:4:28: 'hind_clearance_m' must be between 0.005 and 0.5, got 0.9"}));
 }
 
+TEST(BodyParamsTest, GirdleRidesAreReadPerGaitAndCheckedForRange) {
+  const DogFile file =
+      DogFile::Parse("[body]\nfore_girdle_ride 1 0.5 0.2\nhind_girdle_ride 0 1.5 2\n", "x.dog");
+  DiagnosticList errors;
+  const RawDog raw = ReadRawDog(file, errors, kBodySections);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(raw.body.fore_girdle_ride, (std::array<double, 3>{1, 0.5, 0.2}));
+  EXPECT_EQ(raw.body.hind_girdle_ride, (std::array<double, 3>{0, 1.5, 2}));
+  EXPECT_EQ(LoadErrors("[curves]\nfile leg-cycles.txt\n[body]\nfore_girdle_ride 1 -0.5 0\n"
+                       "hind_girdle_ride 1 1\n"),
+            (std::vector<std::string>{
+                "scenes/dogs/x.dog:4:20: 'fore_girdle_ride' must be between 0 and 2, got -0.5",
+                "scenes/dogs/x.dog:5:1: 'hind_girdle_ride' takes 3 number(s), got 2"}));
+}
+
 TEST(BodyParamsTest, HullSectionsAreReadAndTheirProblemsReported) {
   const DogFile file = DogFile::Parse(
       "[hull]\nchest_m 0.08 0.12 0.01\nfore_leg_radius_m 0.05 0.03 0.02 0.01\nring_segments 8\n",

@@ -368,16 +368,18 @@ TEST(DogModelTest, GallopPitchesTheTrunkMoreThanTrotAndTheTailLagsThePelvis) {
 
 TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   // The mocap's speeds, cycles and duty factors (fore legs), steady.
-  // Bound: the measured figure (docs/motion.md: 6.1, 7.0, 11.6 deg; the trunk
+  // Bound: the measured figure (docs/motion.md: 6.7, 7.6, 11.6 deg; the trunk
   // rides the legs instead of the filmed heights, the fore legs hang from
-  // turning scapulae, the swing paws reach the real clearance) plus 0.2-1.2 deg.
+  // turning scapulae, the swing paws reach the real clearance, the girdles
+  // sink with the filmed legs' compression on top of the rigid trunk's own
+  // dip) plus 0.2-1.2 deg.
   struct Filmed {
     SteadyGait gait;
     double speed_mps;
     double bound_deg;
   };
-  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62, 6.3},
-                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96, 7.4},
+  const Filmed filmed[] = {{SteadyGait(Gait::kWalk, 0.896, 0.619, {0, 0.5, 0.82, 0.33}), 0.62, 7.0},
+                           {SteadyGait(Gait::kTrot, 0.489, 0.318, {0, 0.5, 0.5, 0}), 1.96, 7.9},
                            {SteadyGait(Gait::kGallop, 0.444, 0.177, {0, 0.21, 0.82, 0.68}), 2.96, 12.8}};
   for (const Filmed& f : filmed) {
     const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});

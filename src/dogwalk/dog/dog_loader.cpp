@@ -42,7 +42,7 @@ const Schema& DogSchema() {
     s["curves"] = {"file"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
-                 "max_elbow_deg", "max_stifle_deg", "scapula_follow", "fore_clearance_m",
+                 "fore_girdle_ride", "hind_girdle_ride", "max_elbow_deg", "max_stifle_deg", "scapula_follow", "fore_clearance_m",
                  "hind_clearance_m", "arch_per_gather_deg_per_m",
                  "max_arch_deg", "spine_bend_share", "neck_deg", "skull_deg",
                  "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
@@ -210,6 +210,8 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
   b.max_elbow_deg = file.NumberOr(s, "max_elbow_deg", b.max_elbow_deg, 100, 179, errors);
   b.max_stifle_deg = file.NumberOr(s, "max_stifle_deg", b.max_stifle_deg, 100, 179, errors);
   b.scapula_follow = file.NumberOr(s, "scapula_follow", b.scapula_follow, 0, 1, errors);
+  three("fore_girdle_ride", b.fore_girdle_ride, 0, 2);
+  three("hind_girdle_ride", b.hind_girdle_ride, 0, 2);
   three("fore_clearance_m", b.fore_clearance_m, 0.005, 0.5);
   three("hind_clearance_m", b.hind_clearance_m, 0.005, 0.5);
   b.arch_per_gather_deg_per_m =

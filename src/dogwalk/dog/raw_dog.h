@@ -133,6 +133,13 @@ struct BodyParams {
   double pivot_above_com_m = 0.1;  // ground forces point at this point above the centre of mass
   double pitch_hold_hz = 2.5;      // the legs' posture servo on the pitch, critically damped
   double height_hold_hz = 1.0;     // and on the height
+  // Each girdle rides on its stance legs: the share of the filmed stance
+  // leg's compression (its shortening from the chord of its touch-down and
+  // lift-off lengths) by which the shoulder joints (fore) and the hips
+  // (hind) sink below the rigid trunk, per gait (walk, trot, gallop); the
+  // mid-back stays on the rigid trunk (docs/motion.md, "Girdles").
+  std::array<double, 3> fore_girdle_ride{{0.9, 0.6, 0.0}};
+  std::array<double, 3> hind_girdle_ride{{1.0, 1.0, 1.0}};
   // Legs: largest included elbow / stifle angle, degrees (never fully straight).
   double max_elbow_deg = 150;
   double max_stifle_deg = 140;

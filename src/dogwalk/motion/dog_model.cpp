@@ -130,6 +130,9 @@ struct DogModel::LegCurvePose {
 struct DogModel::Trunk {
   double hip_y = 0, shoulder_y = 0;
   std::array<double, 3> bend_rad{};  // lumbar, spine, thorax
+  // How far each girdle rides with its stance legs' compression below the
+  // rigid trunk (TrunkPose): hips and shoulder joints, m, + = up.
+  double hip_ride = 0, shoulder_ride = 0;
 };
 
 struct DogModel::LegTargets {
@@ -184,6 +187,17 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 0.0), x0, y);
       LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), fore, true, 1.0), x1, y);
       m.stance_sweep_m_[leg][g] = std::max(0.01, x0 - x1);
+    }
+  }
+  // The filmed stance leg's length (joint to paw) at touch-down and lift-off.
+  for (int side = 0; side < 2; ++side) {
+    const auto& len = proportions.leg_m[side];
+    for (int g = 0; g < kMovingGaits; ++g) {
+      for (int end = 0; end < 2; ++end) {
+        double x = 0, y = 0;
+        LegEnd(len, m.curves_.AnglesRad(static_cast<Gait>(g + 1), side == 0, true, end), x, y);
+        m.stance_leg_m_[side][g][end] = std::hypot(x, y);
+      }
     }
   }
   // Swing clearance: the fitted swing's lift above its own chord (lift-off to
@@ -274,6 +288,43 @@ double DogModel::PelvisAngle(double rise_m, const std::array<double, 3>& bend_ra
   }
   const double len = std::hypot(vx, vy);
   return std::asin(std::clamp(rise_m / len, -0.8, 0.8)) - std::atan2(vy, vx);
+}
+
+double DogModel::PoseBack(const Trunk& trunk, double hip_y, double shoulder_y,
+                          std::array<double, kMaxDogJoints>& local) const {
+  const DogJoints& J = joints_;
+  const auto spine = J.spine_bend();
+  const double pelvis = PelvisAngle(shoulder_y - hip_y, trunk.bend_rad);
+  for (int k = 0; k < 3; ++k) local[spine[k]] = trunk.bend_rad[k];
+  local[J.pelvis] = pelvis;
+  if (trunk.hip_ride == 0 && trunk.shoulder_ride == 0) return hip_y;
+  // The girdles ride their legs (TrunkPose) while the mid-back (the `spine`
+  // joint) stays where the rigid trunk puts it (docs/motion.md, "Girdles"):
+  // the pelvis turns by p and the back bends by k more, shared by its three
+  // joints as the arch is (spine_bend_share). A turn d at a joint raises a
+  // point ahead of it by d times the point's forward distance from it, so
+  // (p, k) solve two linear equations: the mid-back rises -hip_ride over the
+  // hips, the shoulder joint shoulder_ride - hip_ride.
+  auto forward = [&](double angle, int joint) {
+    const Vec3& o = skeleton_.joints[joint].offset_m;
+    return std::cos(angle) * o.x - std::sin(angle) * o.y;
+  };
+  const double a0 = pelvis + trunk.bend_rad[0], a1 = a0 + trunk.bend_rad[1], a2 = a1 + trunk.bend_rad[2];
+  const double to_lumbar = forward(pelvis, J.lumbar), to_spine = forward(a0, J.spine);
+  const double thorax_to_j0 = forward(a2, J.withers) + forward(a2, J.scapula[0]) + forward(a2, J.leg[0][0]);
+  const double spine_to_j0 = forward(a1, J.thorax) + thorax_to_j0;
+  const double lumbar_to_j0 = to_spine + spine_to_j0;
+  const std::array<double, 3> w = SpineBends(-1.0);  // the arch's shares, summing to 1
+  const double m11 = to_lumbar + to_spine, m12 = w[0] * to_spine;
+  const double m21 = to_lumbar + lumbar_to_j0,
+               m22 = w[0] * lumbar_to_j0 + w[1] * spine_to_j0 + w[2] * thorax_to_j0;
+  const double det = m11 * m22 - m12 * m21;
+  if (!(std::fabs(det) > 1e-6)) return hip_y;
+  const double r1 = -trunk.hip_ride, r2 = trunk.shoulder_ride - trunk.hip_ride;
+  const double p = (r1 * m22 - m12 * r2) / det, k = (m11 * r2 - m21 * r1) / det;
+  local[J.pelvis] = pelvis + p;
+  for (int j = 0; j < 3; ++j) local[spine[j]] += k * w[j];
+  return hip_y + trunk.hip_ride;
 }
 
 DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, const LegState& s,
@@ -435,6 +486,25 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
       body_.arch_per_gather_deg_per_m * kDeg * (hind_x - fore_x - stand_gather), -max_arch, max_arch);
   trunk.bend_rad = SpineBends(arch);
 
+  // Each girdle rides on its stance legs (docs/motion.md, "Girdles"): as a
+  // planted leg's curve shortens from the chord between its filmed lengths
+  // at touch-down and lift-off (the real leg's compression under load), its
+  // joint sinks with it by the dog's share for the gait, windowed by
+  // sin^2(pi u) so the ride starts and ends at rest with no kink; a girdle
+  // with both legs down takes both.
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegState& s = sample.legs[leg];
+    if (!s.stance || s.curve_gait == Gait::kStand || !Finite(s.segment_end_s)) continue;
+    const int side = IsFore(static_cast<Leg>(leg)) ? 0 : 1;
+    const auto& ends = stance_leg_m_[side][static_cast<int>(s.curve_gait) - 1];
+    const double u = std::clamp(s.u, 0.0, 1.0), w = std::sin(std::numbers::pi * u);
+    const double shortening =
+        std::hypot(legs[leg].rx, legs[leg].ry) - ((1 - u) * ends[0] + u * ends[1]);
+    const int g = static_cast<int>(s.curve_gait) - 1;
+    const double share = side == 0 ? body_.fore_girdle_ride[g] : body_.hind_girdle_ride[g];
+    (side == 0 ? trunk.shoulder_ride : trunk.hip_ride) += share * w * w * shortening;
+  }
+
   // Lower the trunk where a planted paw would be out of reach: each leg
   // limits the height of its j0 over the ground; a swing leg eases from the
   // limit of the plant it left to the limit of the plant it is heading for.
@@ -572,13 +642,12 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   const DogJoints& J = joints_;
   auto& local = out.local_angle_rad;
   local.fill(0);
-  local[J.pelvis] = PelvisAngle(trunk.shoulder_y - trunk.hip_y, trunk.bend_rad);
+  out.root_m = {dist, PoseBack(trunk, trunk.hip_y, trunk.shoulder_y, local), 0};
   const auto spine = J.spine_bend();
   double withers_rad = local[J.pelvis];
-  for (int k = 0; k < 3; ++k) local[spine[k]] = trunk.bend_rad[k], withers_rad += trunk.bend_rad[k];
+  for (int k = 0; k < 3; ++k) withers_rad += local[spine[k]];
   // The scapulae turn with the curves' humerus until the IK poses it (LegsIk).
   for (int f = 0; f < 2; ++f) local[J.scapula[f]] = ScapulaTurn(legs[f].angle[0], withers_rad);
-  out.root_m = {dist, trunk.hip_y, 0};
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
   // The reach limit above places the joints at rest; pitch and spine bend move
   // them. Lower each end of the trunk once more where a planted paw is still
@@ -628,8 +697,7 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
     }
     if (shoulder_drop > 0 || hip_drop > 0) {
       const double hip_y = trunk.hip_y - hip_drop, shoulder_y = trunk.shoulder_y - shoulder_drop;
-      local[J.pelvis] = PelvisAngle(shoulder_y - hip_y, trunk.bend_rad);
-      out.root_m = {dist, hip_y, 0};
+      out.root_m = {dist, PoseBack(trunk, hip_y, shoulder_y, local), 0};
       ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
     }
   }

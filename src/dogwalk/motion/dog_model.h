@@ -230,6 +230,11 @@ class DogModel {
   // Chord pitch of the hip -> shoulder joints and the spine's bends ->
   // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
   double PelvisAngle(double rise_m, const std::array<double, 3>& bend_rad) const;
+  // The back's local angles (pelvis and spine bends) for the rigid trunk's
+  // hip and shoulder joint heights with the girdles riding their legs;
+  // returns the hips' height.
+  double PoseBack(const Trunk& trunk, double hip_y, double shoulder_y,
+                  std::array<double, kMaxDogJoints>& local) const;
   // Integrates the body from `state` until sample last_sample has been taken:
   // samples first_sample.. go to `out` (kChannels values then their rates
   // each) when it is given; with `checkpoints`, the state at the start of
@@ -262,6 +267,9 @@ class DogModel {
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};
   std::array<std::array<double, kMovingGaits>, kLegCount> stance_sweep_m_{};  // filmed paw travel
+  // Per fore/hind and gait: the filmed stance leg's length, joint to paw, at
+  // touch-down and lift-off: the ends of the girdle ride's chord (TrunkPose).
+  std::array<std::array<std::array<double, 2>, kMovingGaits>, 2> stance_leg_m_{};
   // Per fore/hind and gait: the extra mid-swing lift that raises the fitted
   // swing's highest point to the dog's clearance (SwingLift in dog_model.cpp).
   std::array<std::array<double, kMovingGaits>, 2> swing_extra_lift_{};
