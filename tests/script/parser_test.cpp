@@ -261,7 +261,7 @@ TEST(ParserErrorTest, KeyShape) {
   EXPECT_EQ(Errors("0 0\n1   # no speed\n"),
             "walk.txt:2:2: keyframe needs a speed after the time, e.g. '1.5 1.0'");
   EXPECT_EQ(Errors("0 0\n1 1 fast\n"),
-            "walk.txt:2:5: unexpected 'fast' after the keyframe, expected ease, hold, linear or "
+            "walk.txt:2:5: unexpected 'fast' after the keyframe, expected turn, ease, hold, linear or "
             "the end of the line");
   EXPECT_EQ(Errors("0 0\n1 1 ease 3\n"),
             "walk.txt:2:10: unexpected '3' after the keyframe, expected the end of the line or a "
@@ -596,6 +596,29 @@ TEST(ParserPropertyTest, RandomScriptsKeepTheRules) {
   std::printf("%d of 5000 random scripts parsed\n", parsed);
   EXPECT_GT(parsed, 500);  // both outcomes are exercised
   EXPECT_LT(parsed, 4500);
+}
+
+}  // namespace
+}  // namespace dogwalk
+
+namespace dogwalk {
+namespace {
+
+TEST(ParserTurnTest, ATurnRateIsKeptWithItsKeyAndPosition) {
+  const Script s = ParseScript("0 0\n1 1.2 turn 30 deg/s ease\n2 1.2 turn -0.5rad/s\n3 1.2\n",
+                               "walk.txt");
+  ASSERT_EQ(s.keys.size(), 4u);
+  ASSERT_EQ(s.turns.size(), 2u);
+  EXPECT_EQ(s.turns[0].key_index, 1u);
+  EXPECT_DOUBLE_EQ(s.turns[0].rate_radps, 30 * 3.14159265358979323846 / 180);
+  EXPECT_EQ(s.turns[0].at.line, 2);
+  EXPECT_EQ(s.turns[0].at.column, 12);
+  EXPECT_EQ(s.keys[1].to_next, Segment::kEase);  // the segment word after the rate
+  EXPECT_EQ(s.turns[1].key_index, 2u);
+  EXPECT_EQ(s.turns[1].rate_radps, -0.5);
+  // A zero rate is no turn: the script stays a straight one.
+  EXPECT_TRUE(ParseScript("0 0\n1 1 turn 0\n", "walk.txt").turns.empty());
+  EXPECT_EQ(sizeof(SpeedKey), 40u);  // the turn channel lives beside the keys
 }
 
 }  // namespace

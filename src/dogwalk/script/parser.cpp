@@ -74,6 +74,8 @@ struct Unit {
 };
 constexpr std::array<Unit, 3> kTimeUnits{{{"s", 1.0}, {"ms", 0.001}, {"min", 60.0}}};
 constexpr std::array<Unit, 3> kSpeedUnits{{{"m/s", 1.0}, {"km/h", 1.0 / 3.6}, {"mph", 0.44704}}};
+// Turn rates, to radians per second.
+constexpr std::array<Unit, 2> kTurnUnits{{{"deg/s", 3.14159265358979323846 / 180}, {"rad/s", 1.0}}};
 
 template <size_t N>
 const Unit* FindUnit(const std::array<Unit, N>& units, std::string_view name) {
@@ -313,9 +315,31 @@ class Parser {
       speed_ok = false;
     }
 
-    Segment segment = Segment::kLinear;
+    // `turn RATE [UNIT]`, optional, before the segment word.
+    bool turn_ok = true, has_turn = false;
+    double turn_radps = 0;
+    TextPos turn_at{};
     Word segment_word;
-    if (words.Next(&segment_word)) {
+    bool more = words.Next(&segment_word);
+    if (more && segment_word.text == "turn") {
+      Word rate_word;
+      if (!words.Next(&rate_word)) {
+        Error(words.EndColumn(), "turn needs a rate after it, e.g. 'turn 30 deg/s'");
+        return;
+      }
+      turn_ok = Quantity(rate_word, words, kTurnUnits, "turn rate", "in deg/s", &turn_radps);
+      const double turn_degps = turn_radps * 180 / 3.14159265358979323846;
+      if (turn_ok && !(std::abs(turn_degps) <= kMaxTurnRateDegps)) {
+        Error(rate_word.column, "turn rate must be between -{} and {} deg/s, got '{}'",
+              kMaxTurnRateDegps, kMaxTurnRateDegps, Shown(rate_word.text));
+        turn_ok = false;
+      }
+      has_turn = true;
+      turn_at = {line_, rate_word.column};
+      more = words.Next(&segment_word);
+    }
+    Segment segment = Segment::kLinear;
+    if (more) {
       if (segment_word.text == "linear") {
         segment = Segment::kLinear;
       } else if (segment_word.text == "ease") {
@@ -324,14 +348,17 @@ class Parser {
         segment = Segment::kHold;
       } else {
         Error(segment_word.column,
-              "unexpected '{}' after the keyframe, expected ease, hold, linear or the end of the "
-              "line",
-              Shown(segment_word.text));
+              "unexpected '{}' after the keyframe, expected {}ease, hold, linear or the end of "
+              "the line",
+              Shown(segment_word.text), has_turn ? "" : "turn, ");
         return;
       }
       ExpectEnd(words, "the keyframe");
     }
-    if (ok && speed_ok) {
+    if (ok && speed_ok && turn_ok) {
+      if (has_turn && turn_radps != 0) {
+        script_.turns.push_back({script_.keys.size(), turn_radps, turn_at});
+      }
       script_.keys.push_back({time_s, speed_mps, segment, at, {line_, speed_word.column}});
     }
   }

@@ -36,6 +36,17 @@ struct SpeedKey {
   TextPos speed_at{};    // where its speed was written
 };
 
+// A keyframe's turn rate (`TIME SPEED turn RATE`, docs/script-format.md):
+// the heading's rate at that key, radians per second, + turning the dog to its
+// left (counter-clockwise seen from above), - to its right. Kept apart from
+// SpeedKey because most keys have none: a key without `turn` has rate 0, so
+// scripts without any turn keep their meaning (a straight line along +x).
+struct TurnKey {
+  size_t key_index = 0;   // the SpeedKey it belongs to (Script::keys)
+  double rate_radps = 0;  // |rate| <= kMaxTurnRateDegps
+  TextPos at;             // where the rate was written
+};
+
 // What is behind the dog (script `background`, `render --background`;
 // docs/render.md, "Background and alpha").
 struct Background {
@@ -75,6 +86,7 @@ struct Script {
   Setting<DrawStyle> style{DrawStyle::kHull, {}};  // hull, skeleton or both
   Setting<Background> background;       // default: the opaque default colour
   std::vector<SpeedKey> keys;           // sorted by time_s
+  std::vector<TurnKey> turns;           // keys with `turn`, in key order; empty: straight
 
   // A position in this script's file, for messages.
   FileLoc Loc(TextPos pos) const { return {path, pos.line, pos.column}; }
@@ -93,6 +105,9 @@ struct Script {
 
 // Highest speed a script may ask for, m/s, when no dog limit is known.
 inline constexpr double kMaxScriptSpeedMps = 20.0;
+// Fastest turn rate a key may ask for, degrees per second either way (two
+// turns a second); the dog's own limit is its minimum radius (motion/path.h).
+inline constexpr double kMaxTurnRateDegps = 720.0;
 // Longest line accepted, in bytes (line ending excluded).
 inline constexpr size_t kMaxLineBytes = 4096;
 // Highest and lowest fps accepted (script or --fps). The floor keeps a frame

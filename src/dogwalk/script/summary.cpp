@@ -1,5 +1,7 @@
 #include "dogwalk/script/summary.h"
 
+#include "dogwalk/script/speed_curve.h"
+
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -58,6 +60,21 @@ SummaryRows ScriptSummaryRows(const Script& script) {
                                            max_mps, min_mps * kKmhPerMps, max_mps * kKmhPerMps));
   }
   rows.emplace_back("keyframes", fmt::format("{}", script.keys.size()));
+  if (!script.turns.empty()) {
+    // Only a turning script has this row, so other summaries read as before.
+    constexpr double kDeg = 180 / 3.14159265358979323846;
+    std::vector<SpeedKey> rate = script.keys;
+    for (SpeedKey& k : rate) k.speed_mps = 0;
+    double lo = 0, hi = 0;
+    for (const TurnKey& t : script.turns) {
+      rate[t.key_index].speed_mps = t.rate_radps;
+      lo = std::min(lo, t.rate_radps * kDeg), hi = std::max(hi, t.rate_radps * kDeg);
+    }
+    const double heading_deg = SpeedCurve(rate).DistanceAt(script.DurationS()) * kDeg;
+    rows.emplace_back("turn", fmt::format("{:.4g} to {:.4g} deg/s (+ = left) at {} key(s); "
+                                          "heading {:.4g} deg at the end",
+                                          lo, hi, script.turns.size(), heading_deg));
+  }
   return rows;
 }
 
