@@ -40,6 +40,7 @@ const Schema& DogSchema() {
                      "tail_base_back_m", "tail_base_up_m", "tail_segment_m",
                      "pelvis_length_m", "pelvis_deg", "sternum_depth_m", "jaw_m", "ear_m"};
     s["curves"] = {"file"};
+    s["turn"] = {"friction", "min_radius_m"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
                  "max_elbow_deg", "max_stifle_deg", "scapula_follow", "fore_clearance_m",
@@ -333,6 +334,23 @@ RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors) {
   return raw;
 }
 
+static void ReadTurn(const DogFile& file, TurnLimits& t, DiagnosticList& errors) {
+  const std::string s = "turn";
+  t.loc = file.HasSection(s) ? file.SectionLoc(s) : FileLoc{file.path(), 0, 0};
+  if (!file.HasSection(s)) return;
+  t.friction = file.NumberOr(s, "friction", t.friction, 0.05, 3.0, errors);
+  if (file.Find(s, "min_radius_m") != nullptr) {
+    const std::vector<double> r = file.Numbers(s, "min_radius_m", kMovingGaits, 0.05, 100.0, errors);
+    for (size_t k = 0; k < r.size() && k < t.min_radius_m.size(); ++k) t.min_radius_m[k] = r[k];
+  }
+}
+
+double TurnLimits::MinRadiusM(Gait gait, double speed_mps) const {
+  const int g = gait == Gait::kStand ? 0 : static_cast<int>(gait) - (kGaitCount - kMovingGaits);
+  return std::max(min_radius_m[std::clamp(g, 0, kMovingGaits - 1)],
+                  speed_mps * speed_mps / (friction * 9.81));
+}
+
 RawDog ReadRawDog(const DogFile& file, DiagnosticList& errors, unsigned which) {
   RawDog raw;
   raw.source = SourceMapOf(file);
@@ -341,6 +359,7 @@ RawDog ReadRawDog(const DogFile& file, DiagnosticList& errors, unsigned which) {
   if (which & kBodySections) ReadBody(file, raw.body, errors);
   if (which & kCurvesSection) ReadCurves(file, raw.cycles, errors);
   if (which & kHullSection) ReadHull(file, raw.hull, errors);
+  ReadTurn(file, raw.turn, errors);
   CheckKnownKeys(file, DogSchema(), errors);
   return raw;
 }

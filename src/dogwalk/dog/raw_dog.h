@@ -232,8 +232,23 @@ struct RawLegCycles {
 };
 
 // A whole dog definition.
+// How tightly the dog can turn (`[turn]`, optional; docs/dog-format.md,
+// docs/motion.md "Turning"). At speed v in gait g the smallest radius is
+// max(min_radius_m[g], v^2 / (friction * g0)): a fixed floor per gait and the
+// centripetal limit of paws that grip with `friction`. A script's turn
+// tighter than that is refused (app/animation.h).
+struct TurnLimits {
+  double friction = 0.7;  // paw-ground friction coefficient mu, 0.05 .. 3
+  // walk, trot, gallop (the stand uses the walk's), metres, 0.05 .. 100
+  std::array<double, kMovingGaits> min_radius_m{{0.4, 0.8, 1.5}};
+  FileLoc loc;  // `[turn]` (or the file) for messages
+  // Smallest radius at speed_mps in `gait`, metres.
+  double MinRadiusM(Gait gait, double speed_mps) const;
+};
+
 struct RawDog {
   RawGait gait;
+  TurnLimits turn;
   SkeletonProportions skeleton;
   BodyParams body;
   HullParams hull;

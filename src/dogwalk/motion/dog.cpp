@@ -49,7 +49,8 @@ void Validate(const RawDog& raw, DiagnosticList& errors) {
 }
 
 Dog BuildDog(const RawDog& raw) {
-  return Dog{BuildGaitParams(raw), DogModel::Build(raw.skeleton, raw.cycles, raw.body), raw.hull};
+  return Dog{BuildGaitParams(raw), DogModel::Build(raw.skeleton, raw.cycles, raw.body), raw.hull,
+             raw.turn};
 }
 
 Dog LoadDog(const std::string& path) {

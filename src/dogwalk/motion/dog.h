@@ -18,6 +18,7 @@ struct Dog {
   GaitParams gait;  // timing, gait choice, stance-travel caps
   DogModel body;    // skeleton, curves and body motion
   HullParams hull;  // the body hull's sizes, for the renderer
+  TurnLimits turn;  // how tightly it can turn ([turn])
 };
 
 // Every rule across keys, each problem at the key to fix, each step only
