@@ -42,6 +42,8 @@ std::vector<BadInput> Catalogue() {
   const std::string one_clearance =
       Replace(dog, "\nfore_clearance_m 0.08 0.104 0.195", "\nfore_clearance_m 0.08");
   const std::string scapula_follow = Replace(dog, "\nscapula_follow 0.8", "\nscapula_follow 1.5");
+  const std::string no_grip = Replace(dog, "\nfriction 0.7", "\nfriction 0");
+  const std::string one_radius = Replace(dog, "\nmin_radius_m 0.4 0.8 1.5", "\nmin_radius_m 0.4");
   std::string missing_key = dog;
   missing_key = Replace(missing_key, "top_speed_mps 9.0", "");
   const std::string missing_cycles = Replace(dog, "\nfile leg-cycles.txt", "\nfile nope.txt");
@@ -103,8 +105,30 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt:1:12: background must be #rrggbb (an sRGB colour in hex, e.g. #336699), "
        "transparent or default, got 'blue'\n"},
       {"UnknownSegment", {{"s.txt", "0 0 wobble\n1 1\n"}}, {"render", "@/s.txt"}, 2,
-       "@/s.txt:1:5: unexpected 'wobble' after the keyframe, expected ease, hold, linear or "
+       "@/s.txt:1:5: unexpected 'wobble' after the keyframe, expected turn, ease, hold, linear or "
        "the end of the line\n"},
+      // --- turning (docs/script-format.md, "Turning") ---------------------
+      {"TurnWithoutRate", {{"s.txt", "0 0\n1 1 turn\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:9: turn needs a rate after it, e.g. 'turn 30 deg/s'\n"},
+      {"TurnRateNotANumber", {{"s.txt", "0 0\n1 1 turn left\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:10: turn rate must be a number in deg/s, got 'left'\n"},
+      {"TurnRateUnknownUnit", {{"s.txt", "0 0\n1 1 turn 30rpm\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:12: unknown turn rate unit 'rpm' in '30rpm', expected deg/s or rad/s\n"},
+      {"TurnRateTooFast", {{"s.txt", "0 0\n1 1 turn 800\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:10: turn rate must be between -720 and 720 deg/s, got '800'\n"},
+      {"TurnWordAfterSegment", {{"s.txt", "0 0\n1 1 turn 30 fast\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:2:13: unexpected 'fast' after the keyframe, expected ease, hold, linear or the "
+       "end of the line\n"},
+      {"TurnTooTight", {{"s.txt", "0 6 turn 90 deg/s\n2 6 turn 90 deg/s\n"}}, {"render", "@/s.txt"}, 2,
+       "@/s.txt:1:10: turn 90 deg/s at 6 m/s is a radius of 3.82 m (at 0 s, gallop), tighter "
+       "than the 5.24 m the dog can turn at that speed ([turn] of its dog file), expected at "
+       "most 65.58 deg/s\n"},
+      {"TurnTooTightForTheGait",
+       {{"s.txt", "duration 6\n0 0\n2 2.4 turn 4.8 rad/s ease\n6 2.4 turn 4.8 rad/s\n"}},
+       {"render", "@/s.txt"}, 2,
+       "@/s.txt:3:12: turn 160.9 deg/s at 1.404 m/s is a radius of 0.5 m (at 1.17 s, trot), "
+       "tighter than the 0.8 m the dog can turn at that speed ([turn] of its dog file), "
+       "expected at most 100.6 deg/s\n"},
       {"WordAfterSegment", {{"s.txt", "0 0 ease extra\n1 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:10: unexpected 'extra' after the keyframe, expected the end of the line or a "
        "'#' comment\n"},
@@ -207,6 +231,14 @@ std::vector<BadInput> Catalogue() {
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(scapula_follow, "\nscapula_follow 1.5", 16) +
            ": 'scapula_follow' must be between 0 and 1, got 1.5\n"},
+      {"DogTurnFrictionOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", no_grip}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(no_grip, "\nfriction 0", 10) +
+           ": 'friction' must be between 0.05 and 3, got 0\n"},
+      {"DogTurnRadiusNeedsThreeGaits", {{"s.txt", dog_script("d.dog")}, {"d.dog", one_radius}, {"leg-cycles.txt", cycles}},
+       {"render", "@/s.txt"}, 2,
+       "@/d.dog:" + PositionOf(one_radius, "\nmin_radius_m 0.4", 1) +
+           ": 'min_radius_m' takes 3 number(s), got 1\n"},
       {"DogMissingKey", {{"s.txt", dog_script("d.dog")}, {"d.dog", missing_key}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog: section '[gait choice]' needs 'top_speed_mps'\n"},

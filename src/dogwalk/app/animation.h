@@ -11,6 +11,7 @@
 #include "dogwalk/gait/gait.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "dogwalk/motion/dog_model.h"
+#include "dogwalk/motion/path.h"
 #include "dogwalk/script/script.h"
 #include "dogwalk/script/speed_curve.h"
 #include "dogwalk/skeleton/skeleton.h"
@@ -41,26 +42,45 @@ class Animation final : public FrameSource {
   // The trunk, head and tail integrated over the script (motion/dog_model.h).
   const BodyTrack& track() const { return track_; }
   // Posed skeleton at a frame (world metres).
+  // Posed skeleton at a frame (world metres). A turning script's frame is
+  // posed in path coordinates and mapped onto its path (motion/path.h).
   Pose PoseAt(long long frame) const override {
-    return body_.PoseAt(timeline_, speed(), track_, FrameTimeS(frame));
+    if (!path_.turns()) return body_.PoseAt(timeline_, speed(), track_, FrameTimeS(frame));
+    MotionFrame f;
+    Evaluate(FrameTimeS(frame), f);
+    Pose pose;
+    pose.world_m.assign(f.world_m.begin(), f.world_m.begin() + body_.skeleton().joints.size());
+    return pose;
   }
-  // The frame with its channels (BVH, motion report). Allocates nothing.
+  // The frame with its channels (BVH, motion report). Allocates nothing. On
+  // a turning script world_m and root_m are the world's, the angles the
+  // path coordinates' (the sagittal model's).
   void Evaluate(double time_s, MotionFrame& out) const {
     body_.Evaluate(timeline_, speed(), track_, time_s, out);
+    if (path_.turns()) MapFrameToPath(path_, body_, time_s, out);
   }
+  // The root's path; turns() is false for a script without turn keys.
+  const GroundPath& path() const { return path_; }
+  bool Turns() const override { return path_.turns(); }
+  PathPlace PlaceAt(long long frame) const override {
+    if (!path_.turns()) return FrameSource::PlaceAt(frame);
+    return path_.PlaceAt(FrameTimeS(frame));
+  }
+  std::vector<Vec3> GroundTrackM() const override { return path_.Track(0.05, 20000); }
   GaitSample GaitAt(long long frame) const override { return timeline_.At(FrameTimeS(frame)); }
   double TravelM(long long frame) const override { return speed().DistanceAt(FrameTimeS(frame)); }
   const HullParams& hull() const override { return hull_; }
 
  private:
   Animation(Script script, std::vector<std::string> inputs, GaitTimeline timeline, DogModel body,
-            BodyTrack track, HullParams hull)
+            BodyTrack track, HullParams hull, GroundPath path)
       : script_(std::move(script)),
         inputs_(std::move(inputs)),
         timeline_(std::move(timeline)),
         body_(std::move(body)),
         track_(std::move(track)),
-        hull_(hull) {}
+        hull_(hull),
+        path_(std::move(path)) {}
 
   Script script_;
   std::vector<std::string> inputs_;  // script, dog definition, leg cycles
@@ -68,7 +88,12 @@ class Animation final : public FrameSource {
   DogModel body_;
   BodyTrack track_;  // integrated from t = 0 over the whole script
   HullParams hull_;
+  GroundPath path_;  // empty unless the script turns
 };
+
+// The heading rate of every key as a curve (rad/s in SpeedCurve's speeds):
+// the key's `turn`, 0 for keys without, with the keys' segment words.
+SpeedCurve TurnCurve(const Script& script);
 
 // Path of the default dog definition, scenes/dogs/default.dog in the data
 // folder FindDataDir() finds for this process (data_dir.h): the source tree

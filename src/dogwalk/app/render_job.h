@@ -11,6 +11,7 @@
 
 #include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/gait/gait.h"
+#include "dogwalk/motion/path.h"
 #include "dogwalk/output/frame_writer.h"
 #include "dogwalk/output/path_pattern.h"
 #include "dogwalk/render/camera.h"
@@ -33,6 +34,16 @@ class FrameSource {
   // Distance travelled along x at a frame, metres; the cameras track it (it is
   // smoother than any joint, which surges and bobs within a stride).
   virtual double TravelM(long long frame) const = 0;
+  // A turning script's root on its path (motion/path.h): the cameras follow
+  // it and the ground shows its track. Straight sources keep these defaults:
+  // the travel along +x, heading 0, no track.
+  virtual bool Turns() const { return false; }
+  virtual PathPlace PlaceAt(long long frame) const {
+    const double travel = TravelM(frame);
+    return {travel, travel, 0, 0};
+  }
+  // The root's whole ground track, world metres (empty when straight).
+  virtual std::vector<Vec3> GroundTrackM() const { return {}; }
   // The body hull's sizes (dog/raw_dog.h); a skeleton without the dog's
   // joint names gets no hull whatever these are.
   virtual const HullParams& hull() const {

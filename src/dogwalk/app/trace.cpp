@@ -64,7 +64,19 @@ TraceColumnGroup LegColumns() {
   return group;
 }
 
+// A turning script's root on its path (motion/path.h), after the joints; a
+// straight script has none, so its trace is as before turning existed.
+TraceColumnGroup PathColumns() {
+  return {{"root_x", "root_z", "heading_deg"}, [](const TraceFrame& f, TraceCells& cells) {
+            const PathPlace p = f.animation.PlaceAt(f.frame);
+            cells.Number(p.x_m);
+            cells.Number(p.z_m);
+            cells.Number(p.heading_rad * 180 / 3.14159265358979323846);
+          }};
+}
+
 std::vector<TraceColumnGroup> TraceColumns(const Animation& animation) {
+  if (animation.Turns()) return {GaitColumns(), LegColumns(), JointColumns(animation), PathColumns()};
   return {GaitColumns(), LegColumns(), JointColumns(animation)};
 }
 

@@ -1,0 +1,239 @@
+#include "dogwalk/motion/path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dogwalk/common/check.h"
+#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/motion/leg_ik.h"
+
+namespace dogwalk {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// sin(x) / x, with its series near 0 so a straight step stays exact.
+double Sinc(double x) {
+  if (std::abs(x) < 1e-4) return 1 - x * x / 6;
+  return std::sin(x) / x;
+}
+
+// The displacement along an arc of length l starting at heading h with
+// curvature c: l sinc(c l / 2) in the direction h + c l / 2 (exact).
+void Arc(double h, double c, double l, double& dx, double& dz) {
+  const double chord = l * Sinc(0.5 * c * l);
+  const double mid = h + 0.5 * c * l;
+  dx = chord * std::cos(mid);
+  dz = chord * std::sin(mid);
+}
+
+double BankTarget(double speed_mps, double turn_radps) {
+  return std::atan(speed_mps * turn_radps / GroundPath::kGravityMps2);
+}
+
+}  // namespace
+
+GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& turn_radps, double end_s)
+    : speed_(speed), turn_(turn_radps), end_s_(end_s) {
+  const long long n = static_cast<long long>(std::ceil(end_s / kSampleS)) + 2;
+  s_.resize(n), x_.resize(n), z_.resize(n), heading_.resize(n), bank_.resize(n);
+  bank_rate_.resize(n);
+  const double w = 2 * kPi * kBankHz, h = kSampleS / kSubsteps;
+  double x = 0, z = 0, bank = BankTarget(speed_.SpeedAt(0), turn_.SpeedAt(0)), bank_v = 0;
+  for (long long k = 0; k < n; ++k) {
+    const double t = k * kSampleS;
+    s_[k] = speed_.DistanceAt(t);
+    heading_[k] = turn_.DistanceAt(t);
+    if (k > 0) {
+      const double ds = s_[k] - s_[k - 1];
+      const double c = ds > 0 ? (heading_[k] - heading_[k - 1]) / ds : 0;
+      double dx = 0, dz = 0;
+      Arc(heading_[k - 1], c, ds, dx, dz);
+      x += dx, z += dz;
+      // The bank follower, semi-implicit Euler on the sample's substeps
+      // (the gait engine's step), so its state is the same whatever is asked.
+      for (int j = 1; j <= kSubsteps; ++j) {
+        const double tj = t - kSampleS + j * h;
+        const double target = BankTarget(speed_.SpeedAt(tj), turn_.SpeedAt(tj));
+        bank_v += h * (w * w * (target - bank) - 2 * w * bank_v);
+        bank += h * bank_v;
+      }
+    }
+    x_[k] = x, z_[k] = z, bank_[k] = bank, bank_rate_[k] = bank_v;
+  }
+}
+
+PathPlace GroundPath::PlaceAt(double time_s) const {
+  PathPlace p;
+  p.travel_m = speed_.DistanceAt(time_s);
+  Vec3 point;
+  double heading = 0;
+  At(p.travel_m, point, heading);
+  p.x_m = point.x, p.z_m = point.z;
+  p.heading_rad = HeadingAt(time_s);
+  return p;
+}
+
+void GroundPath::At(double s_m, Vec3& point, double& heading_rad, double* curvature) const {
+  DOGWALK_CHECK(turns());
+  if (curvature != nullptr) *curvature = 0;
+  if (!(s_m > s_.front())) {  // before the start: straight back along +x
+    point = {s_m, 0, 0};
+    heading_rad = heading_.front();
+    return;
+  }
+  // The last sample at or before s; the next one is past it.
+  const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
+  const double l = s_m - s_[k];
+  double c = 0;
+  if (k + 1 < s_.size()) c = (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]);
+  double dx = 0, dz = 0;
+  Arc(heading_[k], c, l, dx, dz);
+  point = {x_[k] + dx, 0, z_[k] + dz};
+  heading_rad = heading_[k] + c * l;
+  if (curvature != nullptr) *curvature = c;
+}
+
+double GroundPath::BankTargetAt(double time_s) const {
+  return BankTarget(speed_.SpeedAt(time_s), turn_.SpeedAt(time_s));
+}
+
+double GroundPath::BankAt(double time_s) const {
+  DOGWALK_CHECK(turns());
+  const double u = std::max(0.0, time_s) / kSampleS;
+  const size_t last = bank_.size() - 1;
+  size_t k = static_cast<size_t>(std::min(u, static_cast<double>(last)));
+  if (k >= last) return bank_[last];
+  // Cubic Hermite between the two samples, with the follower's rates.
+  const double t = u - k, t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * bank_[k] + (t3 - 2 * t2 + t) * kSampleS * bank_rate_[k] +
+         (3 * t2 - 2 * t3) * bank_[k + 1] + (t3 - t2) * kSampleS * bank_rate_[k + 1];
+}
+
+std::vector<Vec3> GroundPath::Track(double step_m, size_t max_points) const {
+  std::vector<Vec3> out;
+  if (!turns() || max_points < 2) return out;
+  const double length = s_.back();
+  const double step = std::max(step_m, length / static_cast<double>(max_points - 1));
+  const size_t n = static_cast<size_t>(std::floor(length / step)) + 1;
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 p;
+    double h = 0;
+    At(i * step, p, h);
+    out.push_back(p);
+  }
+  Vec3 p;
+  double h = 0;
+  At(length, p, h);
+  out.push_back(p);
+  return out;
+}
+
+namespace {
+
+// Maps a point of path coordinates (s, y, z) to the world.
+Vec3 Map(const GroundPath& path, double s, double y, double z) {
+  Vec3 p;
+  double h = 0;
+  path.At(s, p, h);
+  return {p.x - z * std::sin(h), y, p.z + z * std::cos(h)};
+}
+
+}  // namespace
+
+void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s,
+                    MotionFrame& frame) {
+  const DogJoints& j = model.joints();
+  const size_t n = model.skeleton().joints.size();
+  DOGWALK_CHECK_LE(n, static_cast<size_t>(kMaxDogJoints));
+  // Which joints the leg solve places: elbows / stifles, carpi / hocks, paws.
+  std::array<bool, kMaxDogJoints> leg_joint{};
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int k = 1; k < 4; ++k) leg_joint[j.leg[leg][k]] = true;
+  }
+  const std::array<Vec3, kMaxDogJoints> posed = frame.world_m;  // path coordinates
+
+  const double bank = path.BankAt(time_s);
+  const double cb = std::cos(bank), sb = std::sin(bank);
+
+  // The trunk, head, tail, scapulae, hips and shoulders, one bone at a time
+  // down the parent array (FK on the path): each bone's posed offset turned
+  // to the path's heading at the bone's middle (the chord's direction on an
+  // arc) and rolled into the turn, so every bone keeps its length and the
+  // spine bends with the path. The root is rolled about the ground line.
+  const Skeleton& skeleton = model.skeleton();
+  for (size_t i = 0; i < n; ++i) {
+    if (leg_joint[i]) continue;
+    const int parent = skeleton.joints[i].parent;
+    const Vec3& p = posed[i];
+    if (parent < 0) {
+      frame.world_m[i] = Map(path, p.x, p.y * cb - p.z * sb, p.z * cb + p.y * sb);
+      continue;
+    }
+    const Vec3& q = posed[parent];
+    Vec3 unused;
+    double h = 0;
+    path.At(0.5 * (p.x + q.x), unused, h);
+    const Vec3 d = p - q;
+    const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
+    frame.world_m[i] = frame.world_m[parent] + Vec3{std::cos(h), 0, std::sin(h)} * d.x +
+                       Vec3{0, dy, 0} + Vec3{-std::sin(h), 0, std::cos(h)} * dz;
+  }
+  // The paws, unbanked: a planted paw keeps its (s, z) and so its place.
+  std::array<Vec3, kLegCount> paw{};
+  std::array<double, kLegCount> reach{};
+  double drop = 0;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const Vec3& p3 = posed[j.leg[leg][3]];
+    paw[leg] = Map(path, p3.x, p3.y, p3.z);
+    reach[leg] = Length(posed[j.leg[leg][0]] - p3);
+    // The drop that keeps this leg no longer than it was posed.
+    const Vec3 d = frame.world_m[j.leg[leg][0]] - paw[leg];
+    const double horizontal2 = d.x * d.x + d.z * d.z;
+    const double rise = reach[leg] * reach[leg] > horizontal2
+                            ? std::sqrt(reach[leg] * reach[leg] - horizontal2)
+                            : 0.0;
+    drop = std::max(drop, d.y - rise);
+  }
+  if (drop > 0) {
+    for (size_t i = 0; i < n; ++i) {
+      if (!leg_joint[i]) frame.world_m[i].y -= drop;
+    }
+  }
+
+  // Each leg again, from its banked root to its paw.
+  const BodyParams& body = model.body();
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const auto& idx = j.leg[leg];
+    const bool fore = IsFore(static_cast<Leg>(leg));
+    LegIkInput in;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = posed[idx[k]], b = posed[idx[k + 1]];
+      in.length_m[k] = std::hypot(b.x - a.x, b.y - a.y);
+      in.curve_rad[k] = std::atan2(b.x - a.x, -(b.y - a.y));
+    }
+    in.bend = fore ? 1 : -1;
+    in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;
+    Vec3 unused;
+    double heading = 0;
+    path.At(posed[idx[3]].x, unused, heading);
+    const Vec3 f{std::cos(heading), 0, std::sin(heading)};
+    const Vec3 root = frame.world_m[idx[0]];
+    const Vec3 d = root - paw[leg];
+    Vec3 u = d - f * Dot(d, f);
+    const double up = Length(u);
+    u = up > 0 ? u * (1 / up) : Vec3{0, 1, 0};
+    in.j0_x = Dot(d, f);
+    in.j0_y = up;
+    const LegIkResult r = SolveLegIk(in);
+    double x = in.j0_x, y = in.j0_y;
+    for (int k = 0; k < 3; ++k) {
+      x += in.length_m[k] * std::sin(r.angle_rad[k]);
+      y -= in.length_m[k] * std::cos(r.angle_rad[k]);
+      frame.world_m[idx[k + 1]] = paw[leg] + f * x + u * y;
+    }
+  }
+  frame.root_m = frame.world_m[j.pelvis];
+}
+
+}  // namespace dogwalk

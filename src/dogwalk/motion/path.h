@@ -1,0 +1,93 @@
+// Turning (docs/motion.md, "Turning"): the ground path a turning script's
+// root follows, and the stage after forward kinematics that carries a frame
+// posed in path coordinates onto it.
+//
+// The body model poses the dog in *path coordinates*: x = arc length s along
+// the root's path (the script's distance), y up, z to the dog's left. The
+// path maps them to the world, W(s, y, z) = P(s) + z N(s) + y up, with P the
+// integrated root path and N its left normal. A planted paw has constant
+// (s, z), so it stays exactly planted; a stride at lateral offset z is
+// scaled by (1 - kappa z), the inner and outer legs' ratio. MapFrameToPath
+// also banks the trunk into the turn and re-solves each leg, in the world,
+// from its banked hip or shoulder to its mapped paw, so bones keep their
+// lengths. A script without turns has no path and is not mapped at all.
+#pragma once
+
+#include <vector>
+
+#include "dogwalk/common/vec3.h"
+#include "dogwalk/script/speed_curve.h"
+
+namespace dogwalk {
+
+class DogModel;
+struct MotionFrame;
+
+// Where the root is on the path at a time: what cameras and traces read.
+struct PathPlace {
+  double travel_m = 0;     // arc length from t = 0 (the script's distance)
+  double x_m = 0, z_m = 0;  // the root's ground point, world metres
+  double heading_rad = 0;  // direction of travel from +x, + toward +z (the dog's left)
+};
+
+// The root's path, a pure function of the script: heading theta(t) = integral
+// of the turn rate (exact, SpeedCurve::DistanceAt of the rate curve), arc
+// length s(t) = the speed's exact distance, and the ground point integrated
+// on a fixed step from t = 0 (kSampleS), each step an arc of the curvature
+// that turns the step's heading change over its length (exact on a circle).
+// Stored per step: about 17 MB per script hour, only for scripts that turn.
+class GroundPath {
+ public:
+  static constexpr double kSampleS = 0.01;   // 20 gait-engine steps
+  static constexpr int kSubsteps = 20;       // bank follower steps per sample
+  static constexpr double kBankHz = 1.6;     // bank follower's natural frequency
+  static constexpr double kGravityMps2 = 9.81;
+
+  GroundPath() = default;  // no path: straight along +x, nothing mapped
+  // turn_radps: the heading rate as a curve (SpeedKey speeds in rad/s);
+  // covers t in [0, end_s] and holds after.
+  GroundPath(const SpeedCurve& speed, const SpeedCurve& turn_radps, double end_s);
+
+  bool turns() const { return !s_.empty(); }
+  double HeadingAt(double time_s) const { return turn_.DistanceAt(time_s); }
+  double TurnRateAt(double time_s) const { return turn_.SpeedAt(time_s); }
+  // The root's place at a time (s = the speed's distance).
+  PathPlace PlaceAt(double time_s) const;
+  // The path point and heading at arc length s; before 0 and past the end it
+  // runs straight on. curvature (1/m, + = turning left) of the step there.
+  void At(double s_m, Vec3& point, double& heading_rad, double* curvature = nullptr) const;
+  // The trunk's roll into the turn, radians (+ = top toward +z): a critically
+  // damped follower of atan(v * turn rate / g) = atan(v^2 / (g r)), the lean
+  // that balances the centripetal acceleration, integrated from t = 0.
+  double BankAt(double time_s) const;
+  // The lean the follower tracks at a time: atan(v omega / g).
+  double BankTargetAt(double time_s) const;
+  // The root's ground track every step_m of travel (at most max_points), for
+  // drawing and framing.
+  std::vector<Vec3> Track(double step_m, size_t max_points) const;
+  double end_s() const { return end_s_; }
+  size_t MemoryBytes() const { return s_.capacity() * sizeof(double) * 6; }
+
+ private:
+  SpeedCurve speed_{std::vector<SpeedKey>{}}, turn_{std::vector<SpeedKey>{}};
+  double end_s_ = 0;
+  // Per sample k (t = k kSampleS): arc length, ground point, heading, bank and its rate.
+  std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
+};
+
+// The stage after forward kinematics for a turning script: maps `frame`
+// (posed in path coordinates by DogModel::Evaluate at time_s) to the world.
+// The root maps through W(s, y, z) after rolling into the turn by BankAt
+// about the ground line; every other joint but the legs' elbows, carpi,
+// stifles, hocks and paws follows its parent by its posed offset, turned to
+// the path's heading at the bone's middle and rolled likewise (bones keep
+// their lengths, the spine bends with the path); the trunk then drops so no
+// leg needs to be longer than posed. The paws map unbanked (a planted paw
+// stays planted) and each leg is solved again (motion/leg_ik.h) from its
+// banked hip or shoulder to its paw, in the plane through them that holds the
+// path's tangent at the paw (its abduction or adduction). Only world_m and
+// root_m change. Allocates nothing.
+void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s,
+                    MotionFrame& frame);
+
+}  // namespace dogwalk

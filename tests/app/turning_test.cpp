@@ -1,0 +1,306 @@
+// Turning (issue 14, docs/motion.md "Turning"): the root follows its path
+// exactly, the trunk banks with the centripetal acceleration, inner and outer
+// strides scale with their distance from the turn's centre, planted paws stay
+// planted, a turn too tight is refused at its key, and a script without turns
+// is posed exactly as before.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dogwalk/app/animation.h"
+#include "dogwalk/common/diagnostic.h"
+#include "dogwalk/motion/dog_model.h"
+#include "dogwalk/script/script.h"
+#include "motion/motion_fixture.h"
+
+namespace dogwalk::testing {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kG = 9.81;
+
+Animation LoadText(const std::string& text, const std::string& path = "turn.txt") {
+  return Animation::Load(ParseScript(text, path));
+}
+
+// A steady circle: easing in from a stand with the turn in proportion, so the
+// radius is speed / rate from the first step, then held.
+std::string Circle(double speed_mps, double radius_m, double ease_s, double duration_s) {
+  const double rate = speed_mps / radius_m;
+  return fmt::format("duration {}\n0 0\n{} {} turn {} rad/s ease\n{} {} turn {} rad/s\n",
+                     duration_s, ease_s, speed_mps, rate, duration_s, speed_mps, rate);
+}
+
+double Dist(const Vec3& a, const Vec3& b) { return Length(a - b); }
+
+TEST(Turning, ACircleLapEndsWhereItStartedAndStaysOnItsRadius) {
+  const double v = 2.4, r = 2.0, w = v / r;
+  const Animation a = LoadText(Circle(v, r, 2, 12));
+  ASSERT_TRUE(a.Turns());
+  const GroundPath& path = a.path();
+  const double t0 = 3.0, lap_s = 2 * kPi / w;
+  const PathPlace p0 = path.PlaceAt(t0), p1 = path.PlaceAt(t0 + lap_s);
+  const double miss_m = std::hypot(p1.x_m - p0.x_m, p1.z_m - p0.z_m);
+  const double heading_err_deg = std::abs((p1.heading_rad - p0.heading_rad) - 2 * kPi) * 180 / kPi;
+  // The centre is r to the left of the root; every point of the lap is r from it.
+  const double cx = p0.x_m - r * std::sin(p0.heading_rad), cz = p0.z_m + r * std::cos(p0.heading_rad);
+  double radius_err_m = 0, heading_track_err_deg = 0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = t0 + lap_s * i / 1000;
+    const PathPlace p = path.PlaceAt(t);
+    radius_err_m = std::max(radius_err_m, std::abs(std::hypot(p.x_m - cx, p.z_m - cz) - r));
+    heading_track_err_deg = std::max(
+        heading_track_err_deg, std::abs(p.heading_rad - p0.heading_rad - w * (t - t0)) * 180 / kPi);
+  }
+  fmt::print("circle r = {} m at {} m/s: lap miss {:.3g} mm, heading error {:.3g} deg, "
+             "radius error {:.3g} mm, heading vs omega t {:.3g} deg\n",
+             r, v, miss_m * 1e3, heading_err_deg, radius_err_m * 1e3, heading_track_err_deg);
+  EXPECT_LT(miss_m, 1e-3);
+  EXPECT_LT(heading_err_deg, 0.1);
+  EXPECT_LT(radius_err_m, 1e-3);
+  EXPECT_LT(heading_track_err_deg, 0.1);
+}
+
+// Roll of the line between the hip joints (the trunk's) into a left turn
+// (the outer, right hip above the inner, left one), averaged over [t0, t1].
+double MeanHipRollRad(const Animation& a, double t0, double t1) {
+  const DogJoints& j = a.body().joints();
+  MotionFrame f;
+  double sum = 0;
+  const int n = 300;
+  for (int i = 0; i <= n; ++i) {
+    a.Evaluate(t0 + (t1 - t0) * i / n, f);
+    const Vec3 l = f.world_m[j.leg[static_cast<int>(Leg::kLH)][0]];
+    const Vec3 rr = f.world_m[j.leg[static_cast<int>(Leg::kRH)][0]];
+    sum += std::atan2(rr.y - l.y, std::hypot(l.x - rr.x, l.z - rr.z));
+  }
+  return sum / (n + 1);
+}
+
+TEST(Turning, TheTrunkBanksWithTheCentripetalAccelerationAtTrotAndGallop) {
+  struct Case {
+    const char* gait;
+    double v, r;
+  };
+  for (const Case c : {Case{"trot", 2.4, 2.0}, Case{"gallop", 6.0, 8.0}}) {
+    const Animation a = LoadText(Circle(c.v, c.r, 3, 12));
+    const double expected = std::atan(c.v * c.v / (kG * c.r));
+    const double measured = MeanHipRollRad(a, 6, 11);
+    fmt::print("{} {} m/s round r = {} m: bank {:.2f} deg, atan(v^2 / (g r)) = {:.2f} deg "
+               "({:+.1f} %)\n",
+               c.gait, c.v, c.r, measured * 180 / kPi, expected * 180 / kPi,
+               (measured / expected - 1) * 100);
+    EXPECT_EQ(GaitName(a.timeline().At(8).gait), c.gait);
+    EXPECT_NEAR(measured / expected, 1.0, 0.2) << c.gait;
+  }
+}
+
+// Each plant of a leg: its paw's place at its stance's middle, for stances
+// inside [t0, t1].
+std::vector<Vec3> Plants(const Animation& a, int leg, double t0, double t1) {
+  const int paw = a.body().joints().leg[leg][3];
+  std::vector<Vec3> plants;
+  MotionFrame f;
+  const double dt = 1.0 / 1000;
+  double start = -1;
+  for (double t = t0; t <= t1; t += dt) {
+    const bool stance = a.timeline().At(t).legs[leg].stance;
+    if (stance && start < 0) start = t;
+    if (!stance && start >= 0) {
+      if (start > t0) {
+        a.Evaluate(0.5 * (start + t), f);
+        plants.push_back(f.world_m[paw]);
+      }
+      start = -1;
+    }
+  }
+  return plants;
+}
+
+double MeanStrideM(const std::vector<Vec3>& plants) {
+  double sum = 0;
+  for (size_t i = 1; i < plants.size(); ++i) sum += Dist(plants[i], plants[i - 1]);
+  return sum / static_cast<double>(plants.size() - 1);
+}
+
+TEST(Turning, InnerLegsTakeShorterStridesThanOuterInProportionToTheirRadius) {
+  const double v = 2.4, r = 2.0;
+  const Animation a = LoadText(Circle(v, r, 2, 12));
+  const SkeletonProportions& p = a.body().proportions();
+  struct Pair {
+    const char* name;
+    Leg inner, outer;
+    double half_width_m;
+  };
+  for (const Pair pair : {Pair{"hind", Leg::kLH, Leg::kRH, p.hip_half_width_m},
+                          Pair{"fore", Leg::kLF, Leg::kRF, p.shoulder_half_width_m}}) {
+    const double inner = MeanStrideM(Plants(a, static_cast<int>(pair.inner), 4, 11));
+    const double outer = MeanStrideM(Plants(a, static_cast<int>(pair.outer), 4, 11));
+    const double w = 2 * pair.half_width_m;
+    const double expected = (r - w / 2) / (r + w / 2);
+    fmt::print("{} strides round r = {} m: inner {:.4f} m, outer {:.4f} m, ratio {:.4f}, "
+               "(r - w/2) / (r + w/2) = {:.4f} (w = {} m)\n",
+               pair.name, r, inner, outer, inner / outer, expected, w);
+    EXPECT_NEAR(inner / outer, expected, 0.1 * expected);
+  }
+}
+
+// Largest horizontal travel of a planted paw within one stance, and the
+// lowest paw, over [0, duration]: every stance of every leg sampled 33 times.
+struct Slide {
+  double max_m = 0, min_y_m = 1;
+  int stances = 0;
+};
+Slide MeasureSlide(const Animation& a, double duration_s) {
+  Slide out;
+  MotionFrame f;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const int paw = a.body().joints().leg[leg][3];
+    double start = -1;
+    const double dt = 1.0 / 500;
+    for (double t = 0; t <= duration_s; t += dt) {
+      const LegState s = a.timeline().At(t).legs[leg];
+      if (s.stance && start < 0) start = t;
+      if ((!s.stance || t + dt > duration_s) && start >= 0) {
+        const double end = t - dt;
+        Vec3 first{};
+        for (int i = 0; i <= 32; ++i) {
+          a.Evaluate(start + (end - start) * i / 32, f);
+          const Vec3 q = f.world_m[paw];
+          if (i == 0) first = q;
+          out.max_m = std::max(out.max_m, std::hypot(q.x - first.x, q.z - first.z));
+          out.min_y_m = std::min(out.min_y_m, q.y);
+        }
+        ++out.stances;
+        start = -1;
+      }
+    }
+  }
+  return out;
+}
+
+// Random speeds (the motion tests' RandomKeys) with a random turn at every
+// key, each within the dog's limits with a margin: radius at least 1.3 times
+// max(1.5 m, v^2 / (mu g)).
+Script RandomTurningScript(unsigned seed, double duration_s) {
+  static const DefaultDog dog;
+  Script script;
+  script.path = fmt::format("random-{}.txt", seed);
+  script.keys = RandomKeys(seed, duration_s, dog.gait.top_speed_mps);
+  script.duration_s.value = duration_s;
+  script.duration_s.set = true;
+  std::mt19937 rng(seed * 7919u);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (size_t i = 0; i < script.keys.size(); ++i) {
+    const double v = script.keys[i].speed_mps;
+    const double r_min = 1.3 * std::max(1.5, v * v / (0.7 * kG));
+    const double rate = v / r_min * unit(rng);
+    if (rate != 0) script.turns.push_back({i, rate, {}});
+  }
+  return script;
+}
+
+TEST(Turning, PlantedPawsStayPlantedOnEveryTurningScript) {
+  std::vector<std::pair<std::string, Animation>> cases;
+  cases.emplace_back("trot circle", LoadText(Circle(2.4, 2.0, 2, 10)));
+  cases.emplace_back("gallop circle", LoadText(Circle(6.0, 8.0, 3, 10)));
+  cases.emplace_back("walk circle", LoadText(Circle(0.9, 0.6, 2, 10)));
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    cases.emplace_back(fmt::format("random {}", seed),
+                       Animation::Load(RandomTurningScript(seed, 12)));
+  }
+  double worst = 0;
+  for (const auto& [name, a] : cases) {
+    ASSERT_TRUE(a.Turns()) << name;
+    const Slide s = MeasureSlide(a, a.script().DurationS());
+    fmt::print("{}: {} stances, max slide {:.4f} mm, lowest paw {:.4f} mm\n", name, s.stances,
+               s.max_m * 1e3, s.min_y_m * 1e3);
+    EXPECT_GT(s.stances, 20) << name;
+    EXPECT_LT(s.max_m, 1e-3) << name;
+    EXPECT_GT(s.min_y_m, -1e-3) << name;
+    worst = std::max(worst, s.max_m);
+  }
+  fmt::print("worst stance slide on the turning scripts: {:.4f} mm\n", worst * 1e3);
+}
+
+TEST(Turning, BonesKeepTheirLengthsOnTheCurve) {
+  // W(s, y, z) alone would shorten along-path bones by (1 - kappa z); the
+  // stage follows each bone from its parent and solves the legs again.
+  const Animation a = LoadText(Circle(2.4, 2.0, 2, 8));
+  const Animation straight = LoadText("duration 8\n0 0\n2 2.4 ease\n8 2.4\n");
+  const Skeleton& sk = a.skeleton();
+  MotionFrame f, g;
+  double worst_m = 0;
+  std::string worst_joint;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 3 + 4.0 * i / 200;
+    a.Evaluate(t, f);
+    straight.Evaluate(t, g);
+    for (size_t k = 1; k < sk.joints.size(); ++k) {
+      const int pk = sk.joints[k].parent;
+      const double d = std::abs(Dist(f.world_m[k], f.world_m[pk]) - Dist(g.world_m[k], g.world_m[pk]));
+      if (d > worst_m) worst_m = d, worst_joint = sk.joints[k].name;
+    }
+  }
+  fmt::print("largest bone length change on a 2 m circle: {:.3f} mm ({})\n", worst_m * 1e3,
+             worst_joint);
+  EXPECT_LT(worst_m, 1e-6);
+}
+
+TEST(Turning, ATurnTighterThanTheDogCanMakeIsRefusedAtItsKey) {
+  // Galloping at 6 m/s the paws' grip (mu 0.7) allows no radius under
+  // 36 / (0.7 * 9.81) = 5.24 m; 90 deg/s at 6 m/s is 3.82 m.
+  try {
+    LoadText("0 6 turn 90 deg/s\n2 6 turn 90 deg/s\n", "tight.txt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "tight.txt:1:10: turn 90 deg/s at 6 m/s is a radius of 3.82 m (at 0 s, gallop), "
+                 "tighter than the 5.24 m the dog can turn at that speed ([turn] of its dog "
+                 "file), expected at most 65.58 deg/s");
+  }
+  // The per-gait floor: a 0.5 m circle at a trot (the default dog's least is 0.8 m).
+  try {
+    LoadText("duration 6\n0 0\n2 2.4 turn 4.8 rad/s ease\n6 2.4 turn 4.8 rad/s\n", "tight.txt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("tight.txt:3:12: turn ", 0), 0u) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;  // one stretch, one message
+    EXPECT_NE(what.find("is a radius of 0.5 m"), std::string::npos) << what;
+    EXPECT_NE(what.find("tighter than the 0.8 m the dog can turn"), std::string::npos) << what;
+  }
+}
+
+TEST(Turning, AScriptWithoutTurnsIsPosedExactlyAsBefore) {
+  const Animation a = LoadText("duration 6\n0 0\n1 2.4 turn 0 deg/s ease\n6 2.4\n");
+  EXPECT_FALSE(a.Turns());  // a zero rate is no turn
+  EXPECT_TRUE(a.script().turns.empty());
+  for (long long k = 0; k < a.FrameCount(); k += 7) {
+    const Pose mine = a.PoseAt(k);
+    const Pose model = a.body().PoseAt(a.timeline(), a.speed(), a.track(), a.FrameTimeS(k));
+    ASSERT_EQ(mine.world_m.size(), model.world_m.size());
+    for (size_t j = 0; j < mine.world_m.size(); ++j) EXPECT_EQ(mine.world_m[j], model.world_m[j]);
+    const PathPlace p = a.PlaceAt(k);
+    EXPECT_EQ(p.heading_rad, 0);
+    EXPECT_EQ(p.x_m, a.TravelM(k));
+  }
+}
+
+TEST(Turning, FramesArePureFunctionsOfTheirTime) {
+  const Animation a = LoadText(Circle(2.4, 2.0, 2, 8));
+  MotionFrame f, g;
+  a.Evaluate(7.3, f);
+  for (double t : {0.5, 3.0, 7.9}) a.Evaluate(t, g);
+  a.Evaluate(7.3, g);
+  for (int j = 0; j < kMaxDogJoints; ++j) EXPECT_EQ(f.world_m[j], g.world_m[j]);
+}
+
+}  // namespace
+}  // namespace dogwalk::testing
