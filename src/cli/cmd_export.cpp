@@ -82,7 +82,7 @@ int RunExport(const ExportOptions& o) {
   const Animation a = Animation::Load(script);
   const CameraTrack track(a, settings.camera, settings.width_px, settings.height_px);
   const auto camera_at = [&a, &track](long long k) {
-    return PoseOfCamera(track.At(a.TravelM(k)), track.width_px(), track.height_px());
+    return PoseOfCamera(track.At(a.PlaceAt(k)), track.width_px(), track.height_px());
   };
   const auto motion = [&a](long long k, MotionFrame& frame) {
     ThrowIfInterrupted();  // SIGINT between frames: nothing is left behind

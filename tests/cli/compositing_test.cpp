@@ -192,7 +192,7 @@ TEST_F(CompositingTest, ExrCameraMatricesPutJointsWhereTheyAreDrawn) {
         EXPECT_NEAR(z_cam, camera.DepthM(w), 1e-4) << sk.joints[j].name;
         // Nothing at the pixel is behind the joint's own dot.
         EXPECT_LE(e.At("Z", x, y), z_cam + 1e-3f) << sk.joints[j].name;
-        if (sk.joints[j].side == camera.NearSide(0) && sk.joints[j].name.find("_j") != std::string::npos) {
+        if (sk.joints[j].side == camera.NearSide(Vec3{}) && sk.joints[j].name.find("_j") != std::string::npos) {
           ++near_joints;
           // Z is sampled at the pixel's centre, up to 0.71 px from the joint,
           // where a bone meeting the joint may be nearer by its depth slope

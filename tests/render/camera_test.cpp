@@ -37,7 +37,7 @@ TEST(Camera, FollowPutsTheTrackedPointAtTheCentreOnTheGroundLine) {
   // z does not move an orthographic side view, only its depth.
   EXPECT_NEAR(c.ToPixel({12.5, 0, 0.3}).x, p.x, 1e-9);
   EXPECT_LT(c.DepthM({0, 0, 0.3}), c.DepthM({0, 0, -0.3}));
-  EXPECT_EQ(c.NearSide(0), BodySide::kLeft);
+  EXPECT_EQ(c.NearSide(Vec3{}), BodySide::kLeft);
 }
 
 TEST(Camera, FixedDoesNotMoveAndShowsTwiceAsMuch) {
@@ -55,7 +55,7 @@ TEST(Camera, ThreeQuarterLooksAtTheDogFromFrontLeftAbove) {
   EXPECT_GT(c.eye().x, 3);   // in front of the dog
   EXPECT_GT(c.eye().y, 0.3); // above it
   EXPECT_GT(c.eye().z, 0);   // on its left
-  EXPECT_EQ(c.NearSide(0), BodySide::kLeft);
+  EXPECT_EQ(c.NearSide(Vec3{}), BodySide::kLeft);
   const Vec2 target = c.ToPixel({3, 0.6 * 0.45, 0});
   EXPECT_NEAR(target.x, 160, 1e-9);
   EXPECT_NEAR(target.y, 90, 1e-9);
@@ -78,7 +78,7 @@ TEST(Camera, FrontLooksAtTheDogFromAheadSlightlyLeftAndAbove) {
   EXPECT_NEAR(std::atan2(to_eye.x, to_eye.z) * 180 / std::numbers::pi, s.front_azimuth_deg, 1e-9);
   EXPECT_NEAR(std::asin(to_eye.y / Length(to_eye)) * 180 / std::numbers::pi,
               s.front_elevation_deg, 1e-9);
-  EXPECT_EQ(c.NearSide(0), BodySide::kLeft);
+  EXPECT_EQ(c.NearSide(Vec3{}), BodySide::kLeft);
   const Vec2 target = c.ToPixel({3, target_y, 0});
   EXPECT_NEAR(target.x, 160, 1e-9);
   EXPECT_NEAR(target.y, 90, 1e-9);

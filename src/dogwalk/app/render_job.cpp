@@ -174,13 +174,17 @@ RenderJobResult RunRenderJob(const FrameSource& source, const RenderJobOptions& 
   std::atomic<bool> cancelled{false};
   tbb::enumerable_thread_specific<Worker> workers(options.encode);
 
+  const std::vector<Vec3> ground_track = source.GroundTrackM();
   auto render_one = [&](long long frame) {
     Worker& w = workers.local();
     w.image.Resize(options.width_px, options.height_px,
                    options.encode.format == ImageFormat::kExr);
     const Pose pose = source.PoseAt(frame);
-    const Camera camera = cameras.At(source.TravelM(frame));
-    if (!w.painter) w.painter.emplace(source.skeleton(), source.hull());
+    const Camera camera = cameras.At(source.PlaceAt(frame));
+    if (!w.painter) {
+      w.painter.emplace(source.skeleton(), source.hull());
+      w.painter->SetGroundTrack(ground_track);
+    }
     w.painter->Paint(pose.world_m, camera, style, w.image);
     if (options.labels) {
       const std::vector<JointLabel> labels =

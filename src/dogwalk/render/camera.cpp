@@ -82,8 +82,22 @@ double Camera::PixelsPerMetreAt(double depth_m) const {
   return orthographic_ ? scale_ : scale_ / depth_m;
 }
 
-BodySide Camera::NearSide(double dog_center_z_m) const {
-  return eye_.z >= dog_center_z_m ? BodySide::kLeft : BodySide::kRight;
+BodySide Camera::NearSide(Vec3 dog_center_m) const {
+  return Dot(eye_ - dog_center_m, dog_left_) >= 0 ? BodySide::kLeft : BodySide::kRight;
+}
+
+Camera Camera::OrthographicFrom(Vec3 left, Vec3 target_m, Vec2 target_px, double pixels_per_m,
+                                double eye_distance_m) {
+  Camera c;
+  c.orthographic_ = true;
+  c.forward_ = left * -1;
+  c.right_ = {left.z, 0, -left.x};  // the heading: left turned a right angle clockwise
+  c.up_ = {0, 1, 0};
+  c.eye_ = target_m + left * eye_distance_m;
+  c.center_px_ = target_px;
+  c.scale_ = pixels_per_m;
+  c.dog_left_ = left;
+  return c;
 }
 
 Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, double fixed_x_m,
@@ -134,6 +148,68 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
     }
   }
   return Camera::Orthographic({}, {w / 2, h / 2}, side_scale, eye_distance_m);
+}
+
+Camera MakePathCamera(CameraKind kind, const Framing& framing, const PathCameraPlace& place,
+                      int width_px, int height_px, const CameraSettings& settings) {
+  const double w = width_px, h = height_px;
+  const Vec3 heading{std::cos(place.heading_rad), 0, std::sin(place.heading_rad)};
+  const Vec3 left{-heading.z, 0, heading.x};
+  const Vec3 root{place.x_m, 0, place.z_m};
+  const Vec3 centre = root + heading * place.along_m + left * framing.center_z_m;
+  const double eye_distance_m = 10 * std::max(framing.length_m, framing.height_m);
+  const double fit = std::min(1.0, w / h);
+  const double extent_x = place.max_x_m - place.min_x_m, extent_z = place.max_z_m - place.min_z_m;
+  const Vec3 box_centre{(place.min_x_m + place.max_x_m) / 2, 0,
+                        (place.min_z_m + place.max_z_m) / 2};
+  Camera c = Camera::Orthographic({}, {w / 2, h / 2}, 1, eye_distance_m);
+  switch (kind) {
+    case CameraKind::kFollow: {
+      const double scale = std::min(w / (settings.margin * framing.length_m),
+                                    h * settings.ground_from_top * 0.75 / framing.height_m);
+      c = Camera::OrthographicFrom(left, centre, {w / 2, h * settings.ground_from_top}, scale,
+                                   eye_distance_m);
+      break;
+    }
+    case CameraKind::kFixed: {
+      // The side view of the whole track, the dog's length spare at each end.
+      const double scale = std::min(w / (1.1 * (extent_x + 2 * framing.length_m)),
+                                    h * settings.ground_from_top * 0.75 / framing.height_m);
+      c = Camera::OrthographicFrom({0, 0, 1}, box_centre, {w / 2, h * settings.ground_from_top},
+                                   scale, eye_distance_m + extent_z / 2);
+      break;
+    }
+    case CameraKind::kThreeQuarter: {
+      const double az = Radians(settings.three_quarter_azimuth_deg);
+      const double el = Radians(settings.three_quarter_elevation_deg);
+      const double vfov = Radians(settings.three_quarter_vfov_deg);
+      // The track's bounding circle across the width, seen from el above
+      // it (its depth foreshortened by sin el) with the dog's height.
+      const double radius_m = 0.5 * std::hypot(extent_x, extent_z) + 0.5 * framing.length_m;
+      const double tan_half = std::tan(vfov / 2);
+      const double distance_m =
+          1.1 * std::max(radius_m / (tan_half * (w / h)),
+                         (radius_m * std::sin(el) + framing.height_m) / tan_half);
+      c = Orbiting(box_centre + Vec3{0, framing.height_m * 0.45, 0}, az, el, distance_m, vfov,
+                   width_px, height_px);
+      break;
+    }
+    case CameraKind::kFront: {
+      const double az = Radians(settings.front_azimuth_deg);
+      const double el = Radians(settings.front_elevation_deg);
+      const double vfov = Radians(settings.front_vfov_deg);
+      const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
+      const double distance_m =
+          0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
+      const Vec3 target = centre + Vec3{0, framing.height_m * 0.45, 0};
+      const Vec3 dir = heading * (std::cos(el) * std::sin(az)) + left * (std::cos(el) * std::cos(az)) +
+                       Vec3{0, std::sin(el), 0};
+      c = Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
+      break;
+    }
+  }
+  c.SetDogLeft(left);
+  return c;
 }
 
 }  // namespace dogwalk

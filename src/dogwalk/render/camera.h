@@ -46,13 +46,22 @@ class Camera {
   double PixelsPerMetreAt(double depth_m) const;
   bool orthographic() const { return orthographic_; }
   Vec3 eye() const { return eye_; }
-  // The side of the dog nearer the camera (left when the eye is at +z).
-  BodySide NearSide(double dog_center_z_m) const;
+  Vec3 right() const { return right_; }  // the image's +x direction in the world
+  // The side of the dog nearer the camera: left when the eye is on the dog's
+  // left of its centre (+z, or the turning dog's left, SetDogLeft).
+  BodySide NearSide(Vec3 dog_center_m) const;
+  // The dog's left, a unit horizontal vector (default +z): a turning dog's.
+  void SetDogLeft(Vec3 left) { dog_left_ = left; }
+  // Orthographic like Orthographic(), looking along -left (left = the dog's
+  // left, horizontal unit), the image's right along the dog's heading.
+  static Camera OrthographicFrom(Vec3 left, Vec3 target_m, Vec2 target_px, double pixels_per_m,
+                                 double eye_distance_m);
 
  private:
   Camera() = default;
   bool orthographic_ = true;
   Vec3 eye_, right_, up_, forward_;
+  Vec3 dog_left_{0, 0, 1};
   Vec2 center_px_;
   double scale_ = 1;  // pixels per metre (ortho) or focal length in pixels
 };
@@ -75,5 +84,20 @@ struct CameraSettings {
 // fixed camera looks.
 Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, double fixed_x_m,
                   int width_px, int height_px, const CameraSettings& settings = {});
+
+// A turning dog's place for its cameras (docs/render.md, "Turning"): the
+// root's ground point and heading (+ from +x toward +z), and the box of the
+// root's whole ground track.
+struct PathCameraPlace {
+  double x_m = 0, z_m = 0, heading_rad = 0;
+  double along_m = 0;  // the framing's centre ahead of the root along the heading
+  double min_x_m = 0, max_x_m = 0, min_z_m = 0, max_z_m = 0;
+};
+// The camera of `kind` for a turning script: follow and front keep their view
+// of the dog (from its left, from ahead) and turn with its heading; fixed
+// (side view) and three-quarter (perspective, from the settings' azimuth and
+// elevation in the world) stand still and frame the whole track.
+Camera MakePathCamera(CameraKind kind, const Framing& framing, const PathCameraPlace& place,
+                      int width_px, int height_px, const CameraSettings& settings = {});
 
 }  // namespace dogwalk

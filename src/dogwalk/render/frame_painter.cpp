@@ -32,6 +32,27 @@ void PaintGround(const Camera& camera, const FrameStyle& style, double center_x_
                  double center_z_m, const DepthTest* test, Image& image) {
   const double w = image.width();
   const double line_px = std::max(1.0, style.line_width_px * 0.5);
+  if (camera.orthographic() && !(camera.right() == Vec3{1, 0, 0})) {
+    // A side view turned with a turning dog's heading: the ground line runs
+    // along the image through the dog, its ruler marks at whole multiples of
+    // the mark spacing along that direction, so they pass as the dog moves.
+    const Vec3 right = camera.right();
+    const double ppm = camera.PixelsPerMetreAt(1);
+    const Vec3 c0{center_x_m, 0, center_z_m};
+    const double u0 = Dot(c0, right);
+    const double half_m = (w / 2 + 2) / ppm + std::abs(camera.ToPixel(c0).x - w / 2) / ppm;
+    auto at = [&](double u) { return c0 + right * (u - u0); };
+    DrawWorldLine(image, camera, at(u0 - half_m), at(u0 + half_m), line_px, style.ground, test);
+    const long long first = static_cast<long long>(std::floor((u0 - half_m) / style.ground_tick_m));
+    const long long last = static_cast<long long>(std::ceil((u0 + half_m) / style.ground_tick_m));
+    const long long per_metre = std::max(1LL, std::llround(1.0 / style.ground_tick_m));
+    for (long long k = first; k <= last; ++k) {
+      const Vec3 p = at(k * style.ground_tick_m);
+      const double len_m = (k % per_metre == 0 ? 0.08 : 0.035) * (image.height() / ppm) / 2.0;
+      DrawWorldLine(image, camera, p, p + Vec3{0, -len_m, 0}, line_px, style.ground, test);
+    }
+    return;
+  }
   if (camera.orthographic()) {
     // Side view: the ground is edge-on, a line with ruler marks below it.
     const double ppm = camera.PixelsPerMetreAt(1);
@@ -127,9 +148,18 @@ void FramePainter::Paint(std::span<const Vec3> world_m, const Camera& camera,
     if (hull_.depth_test().depth != nullptr) test = &hull_.depth_test();
   }
   PaintGround(camera, style, center_x, center_z, test, image);
+  if (!camera.orthographic() && track_m_.size() > 1) {
+    // The track the root runs along, a faint line on the ground.
+    Rgba c = style.ground;
+    c.a = 0.45f;
+    const double line_px = std::max(1.0, style.line_width_px * 0.5);
+    for (size_t i = 1; i < track_m_.size(); ++i) {
+      DrawWorldLine(image, camera, track_m_[i - 1], track_m_[i], line_px, c, test);
+    }
+  }
   PaintShadow(camera, style, world_m, image);
 
-  const BodySide near = camera.NearSide(center_z);
+  const BodySide near = camera.NearSide({center_x, 0, center_z});
   const BodySide far = near == BodySide::kLeft ? BodySide::kRight : BodySide::kLeft;
   // Over a transparent background the far side mixes towards the default
   // colour, so the dog's colours are the opaque frame's wherever it is drawn.

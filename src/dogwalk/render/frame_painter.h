@@ -10,6 +10,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "dogwalk/common/vocabulary.h"
 #include "dogwalk/dog/raw_dog.h"
@@ -52,11 +53,15 @@ class FramePainter {
   // must already have its size; clears it first.
   void Paint(std::span<const Vec3> world_m, const Camera& camera, const FrameStyle& style,
              Image& image);
+  // A turning dog's ground track (world points on y = 0), drawn on the ground
+  // of perspective views; empty (the default): none.
+  void SetGroundTrack(std::vector<Vec3> track_m) { track_m_ = std::move(track_m); }
 
  private:
   const Skeleton* skeleton_;
   HullLayout layout_;
   HullFrame hull_;
+  std::vector<Vec3> track_m_;
 };
 
 }  // namespace dogwalk
