@@ -38,6 +38,23 @@ void BM_PoseAt(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseAt);
 
+// A turning script (scenes/figure-eight.txt, 390 frames): the same
+// evaluation plus the map onto the path (motion/path.h).
+void BM_PoseEvaluateTurning(benchmark::State& state) {
+  static const Animation a = [] {
+    const std::string path = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
+    return Animation::Load(ParseScript(ReadTextFile(path), path));
+  }();
+  MotionFrame frame;
+  long long k = 0;
+  for (auto _ : state) {
+    a.Evaluate(a.FrameTimeS(k++ % a.FrameCount()), frame);
+    benchmark::DoNotOptimize(frame.world_m[0]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PoseEvaluateTurning);
+
 }  // namespace
 }  // namespace dogwalk
 

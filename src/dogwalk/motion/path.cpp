@@ -94,6 +94,14 @@ void GroundPath::At(double s_m, Vec3& point, double& heading_rad, double* curvat
   if (curvature != nullptr) *curvature = c;
 }
 
+double GroundPath::HeadingAtS(double s_m) const {
+  DOGWALK_CHECK(turns());
+  if (!(s_m > s_.front())) return heading_.front();
+  const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
+  if (k + 1 >= s_.size()) return heading_[k];
+  return heading_[k] + (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]) * (s_m - s_[k]);
+}
+
 double GroundPath::BankTargetAt(double time_s) const {
   return BankTarget(speed_.SpeedAt(time_s), turn_.SpeedAt(time_s));
 }
@@ -171,9 +179,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
       continue;
     }
     const Vec3& q = posed[parent];
-    Vec3 unused;
-    double h = 0;
-    path.At(0.5 * (p.x + q.x), unused, h);
+    const double h = path.HeadingAtS(0.5 * (p.x + q.x));
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
     frame.world_m[i] = frame.world_m[parent] + Vec3{std::cos(h), 0, std::sin(h)} * d.x +
@@ -214,9 +220,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     }
     in.bend = fore ? 1 : -1;
     in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;
-    Vec3 unused;
-    double heading = 0;
-    path.At(posed[idx[3]].x, unused, heading);
+    const double heading = path.HeadingAtS(posed[idx[3]].x);
     const Vec3 f{std::cos(heading), 0, std::sin(heading)};
     const Vec3 root = frame.world_m[idx[0]];
     const Vec3 d = root - paw[leg];

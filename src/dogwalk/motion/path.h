@@ -56,6 +56,8 @@ class GroundPath {
   // The path point and heading at arc length s; before 0 and past the end it
   // runs straight on. curvature (1/m, + = turning left) of the step there.
   void At(double s_m, Vec3& point, double& heading_rad, double* curvature = nullptr) const;
+  // The heading alone at arc length s (At without the point: no arc to sum).
+  double HeadingAtS(double s_m) const;
   // The trunk's roll into the turn, radians (+ = top toward +z): a critically
   // damped follower of atan(v * turn rate / g) = atan(v^2 / (g r)), the lean
   // that balances the centripetal acceleration, integrated from t = 0.
