@@ -80,6 +80,15 @@ int RunExport(const ExportOptions& o) {
   std::optional<CameraFileFormat> camera_format;
   if (!o.camera_file.empty()) camera_format = CameraFileFormatOf(o.camera_file);
   const Animation a = Animation::Load(script);
+  if (a.Turns()) {
+    // The exports' channels are the sagittal model's; a turning dog's bend,
+    // bank and leg planes are made after them (motion/path.h), so a BVH or
+    // glTF of it would not be the motion rendered. Refused, not approximated.
+    const TurnKey& first = a.script().turns.front();
+    throw InputError(a.script().Loc(first.at),
+                     "export does not carry turns yet (BVH and glTF hold the straight motion "
+                     "only, docs/motion.md \"Turning\"); render or trace a turning script");
+  }
   const CameraTrack track(a, settings.camera, settings.width_px, settings.height_px);
   const auto camera_at = [&a, &track](long long k) {
     return PoseOfCamera(track.At(a.PlaceAt(k)), track.width_px(), track.height_px());
