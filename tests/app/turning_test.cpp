@@ -13,7 +13,11 @@
 
 #include <fmt/format.h>
 
+#include <sstream>
+
 #include "dogwalk/app/animation.h"
+#include "dogwalk/app/camera_track.h"
+#include "dogwalk/app/trace.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/script.h"
@@ -219,14 +223,14 @@ TEST(Turning, PlantedPawsStayPlantedOnEveryTurningScript) {
   for (const auto& [name, a] : cases) {
     ASSERT_TRUE(a.Turns()) << name;
     const Slide s = MeasureSlide(a, a.script().DurationS());
-    fmt::print("{}: {} stances, max slide {:.4f} mm, lowest paw {:.4f} mm\n", name, s.stances,
+    fmt::print("{}: {} stances, max slide {:.3g} mm, lowest paw {:.3g} mm\n", name, s.stances,
                s.max_m * 1e3, s.min_y_m * 1e3);
     EXPECT_GT(s.stances, 20) << name;
     EXPECT_LT(s.max_m, 1e-3) << name;
     EXPECT_GT(s.min_y_m, -1e-3) << name;
     worst = std::max(worst, s.max_m);
   }
-  fmt::print("worst stance slide on the turning scripts: {:.4f} mm\n", worst * 1e3);
+  fmt::print("worst stance slide on the turning scripts: {:.3g} mm\n", worst * 1e3);
 }
 
 TEST(Turning, BonesKeepTheirLengthsOnTheCurve) {
@@ -248,7 +252,7 @@ TEST(Turning, BonesKeepTheirLengthsOnTheCurve) {
       if (d > worst_m) worst_m = d, worst_joint = sk.joints[k].name;
     }
   }
-  fmt::print("largest bone length change on a 2 m circle: {:.3f} mm ({})\n", worst_m * 1e3,
+  fmt::print("largest bone length change on a 2 m circle: {:.3g} mm ({})\n", worst_m * 1e3,
              worst_joint);
   EXPECT_LT(worst_m, 1e-6);
 }
@@ -300,6 +304,63 @@ TEST(Turning, FramesArePureFunctionsOfTheirTime) {
   for (double t : {0.5, 3.0, 7.9}) a.Evaluate(t, g);
   a.Evaluate(7.3, g);
   for (int j = 0; j < kMaxDogJoints; ++j) EXPECT_EQ(f.world_m[j], g.world_m[j]);
+}
+
+TEST(Turning, TheTraceGainsTheRootAndHeadingOnlyWhenTheScriptTurns) {
+  const Animation turning = LoadText(Circle(2.4, 2.0, 2, 4));
+  std::ostringstream out;
+  WriteTrace(turning, {0, 90}, out);
+  const std::string text = out.str();
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_NE(header.find(",RF_scapula_z,root_x,root_z,heading_deg"), std::string::npos) << header;
+  // Frame 90 (3 s): the last three cells are the path's place.
+  const PathPlace p = turning.PlaceAt(90);
+  const std::string row = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  EXPECT_NE(row.find(fmt::format(",{:.6f},{:.6f},{:.6f}\n", p.x_m, p.z_m,
+                                 p.heading_rad * 180 / kPi)),
+            std::string::npos)
+      << row;
+  const Animation straight = LoadText("duration 4\n0 0\n2 2.4 ease\n");
+  std::ostringstream plain;
+  WriteTrace(straight, {0}, plain);
+  EXPECT_EQ(plain.str().find("root_x"), std::string::npos);
+  EXPECT_EQ(plain.str().substr(0, plain.str().find('\n')).size(),
+            header.size() - std::string(",root_x,root_z,heading_deg").size());
+}
+
+TEST(Turning, FixedAndThreeQuarterCamerasFrameTheWholeTrackAndFollowKeepsTheDogCentred) {
+  const Animation a = LoadText(
+      "duration 13\n0 0\n1.5 2.0 turn 1.3333 rad/s ease\n5.31 2.0 turn 1.3333 rad/s\n"
+      "5.91 2.0 turn -1.3333 rad/s\n10.32 2.0 turn -1.3333 rad/s\n10.92 2.0 ease\n12.5 0\n");
+  const int w = 640, h = 360;
+  const std::vector<Vec3> track = a.GroundTrackM();
+  ASSERT_GT(track.size(), 100u);
+  for (CameraKind kind : {CameraKind::kFixed, CameraKind::kThreeQuarter}) {
+    const CameraTrack cameras(a, kind, w, h);
+    for (long long k : {0LL, 150LL, 300LL, a.FrameCount() - 1}) {
+      const Camera c = cameras.At(a.PlaceAt(k));
+      for (const Vec3& p : track) {
+        const Vec2 px = c.ToPixel(p);
+        EXPECT_TRUE(px.x >= 0 && px.x <= w && px.y >= 0 && px.y <= h)
+            << static_cast<int>(kind) << " frame " << k << ": " << px.x << ", " << px.y;
+      }
+      // The whole dog too.
+      for (const Vec3& p : a.PoseAt(k).world_m) {
+        const Vec2 px = c.ToPixel(p);
+        EXPECT_TRUE(px.x >= 0 && px.x <= w && px.y >= 0 && px.y <= h) << static_cast<int>(kind);
+      }
+    }
+  }
+  // Follow: from the dog's left whatever its heading, the root's ground point
+  // a fixed offset from the image's centre line.
+  const CameraTrack follow(a, CameraKind::kFollow, w, h);
+  const double x0 = follow.At(a.PlaceAt(0)).ToPixel({a.PlaceAt(0).x_m, 0, a.PlaceAt(0).z_m}).x;
+  for (long long k = 0; k < a.FrameCount(); k += 13) {
+    const PathPlace p = a.PlaceAt(k);
+    const Camera c = follow.At(p);
+    EXPECT_NEAR(c.ToPixel({p.x_m, 0, p.z_m}).x, x0, 1e-6);
+    EXPECT_EQ(c.NearSide({p.x_m, 0.3, p.z_m}), BodySide::kLeft);
+  }
 }
 
 }  // namespace
