@@ -363,5 +363,44 @@ TEST(Turning, FixedAndThreeQuarterCamerasFrameTheWholeTrackAndFollowKeepsTheDogC
   }
 }
 
+// Largest frame-to-frame change of a joint's velocity (second difference at
+// 30 fps) over the script, legs below the shoulder and hip left out (a swing
+// paw's is its flight's).
+double LargestJerkM(const Animation& a) {
+  const DogJoints& j = a.body().joints();
+  std::array<bool, kMaxDogJoints> leg{};
+  for (int l = 0; l < kLegCount; ++l) {
+    for (int k = 1; k < 4; ++k) leg[j.leg[l][k]] = true;
+  }
+  std::vector<MotionFrame> f(3);
+  double worst = 0;
+  for (long long k = 0; k < a.FrameCount(); ++k) {
+    a.Evaluate(a.FrameTimeS(k), f[k % 3]);
+    if (k < 2) continue;
+    const MotionFrame &c = f[k % 3], &b = f[(k + 2) % 3], &p = f[(k + 1) % 3];
+    for (size_t i = 0; i < a.skeleton().joints.size(); ++i) {
+      if (!leg[i]) worst = std::max(worst, Length(c.world_m[i] - b.world_m[i] * 2 + p.world_m[i]));
+    }
+  }
+  return worst;
+}
+
+TEST(Turning, TheFigureOfEightsReversalsAddNoJumps) {
+  const std::string keys[] = {"1.5 2.0 turn 1.3333 rad/s ease", "5.31 2.0 turn 1.3333 rad/s",
+                              "5.91 2.0 turn -1.3333 rad/s", "10.32 2.0 turn -1.3333 rad/s"};
+  std::string turning = "duration 13\n0 0\n", straight = turning;
+  for (const std::string& k : keys) {
+    turning += k + "\n";
+    straight += k.substr(0, k.find(" turn")) + (k.find("ease") != std::string::npos ? " ease" : "") + "\n";
+  }
+  turning += "10.92 2.0 ease\n12.5 0\n";
+  straight += "10.92 2.0 ease\n12.5 0\n";
+  const double bent = LargestJerkM(LoadText(turning)), flat = LargestJerkM(LoadText(straight));
+  fmt::print("largest frame-to-frame velocity change of a trunk, head or tail joint: figure of "
+             "eight {:.2f} cm, the same speeds straight {:.2f} cm\n",
+             bent * 100, flat * 100);
+  EXPECT_LT(bent, 1.1 * flat);
+}
+
 }  // namespace
 }  // namespace dogwalk::testing
