@@ -73,5 +73,43 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// Turning scenes (docs/motion.md, "Turning"): the path-following cameras
+// (follow and front turn with the heading; three-quarter and fixed frame the
+// whole track, its line drawn on the ground), the bank and the bent spine.
+struct TurnCase {
+  const char* name;
+  const char* script;
+  const char* frame;
+  const char* camera;
+};
+void PrintTo(const TurnCase& c, std::ostream* os) { *os << c.name; }
+
+class TurnGolden : public ::testing::TestWithParam<TurnCase> {};
+
+TEST_P(TurnGolden, MatchesReference) {
+  const TurnCase& c = GetParam();
+  const std::string out = (fs::path(GoldenOutputDir()) / c.name).string();
+  const RunResult r = RunDogwalk({"render", c.script, "--frames", c.frame, "--size", "320x180",
+                                  "--camera", c.camera, "--output", out, "--overwrite",
+                                  "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(CompareToGolden(out, c.name), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Turning, TurnGolden,
+    ::testing::Values(TurnCase{"turn_circle_trot_follow.png", "scenes/circle-trot.txt", "150", "follow"},
+                      TurnCase{"turn_circle_gallop_front.png", "scenes/circle-gallop.txt", "240", "front"},
+                      TurnCase{"turn_eight_three_quarter.png", "scenes/figure-eight.txt", "120",
+                               "three-quarter"},
+                      TurnCase{"turn_eight_fixed.png", "scenes/figure-eight.txt", "230", "fixed"},
+                      TurnCase{"turn_slalom_front.png", "scenes/slalom.txt", "190", "front"}),
+    [](const auto& info) {
+      std::string name = info.param.name;
+      for (char& ch : name) if (ch == '.') ch = '_';
+      return name;
+    });
+
 }  // namespace
 }  // namespace dogwalk::testing
