@@ -62,14 +62,15 @@ Projected Project(const FrameSource& source, const Camera& camera, const FrameSt
   Projected p;
   p.frame = frame;
   const Pose pose = source.PoseAt(frame);
-  double lo = pose.world_m[0].x, hi = lo, z = 0;
+  double lo = pose.world_m[0].x, hi = lo, x = 0, z = 0;
   for (const Vec3& q : pose.world_m) {
     p.joints_px.push_back(camera.ToPixel(q));
     lo = std::min(lo, q.x), hi = std::max(hi, q.x);
-    z += q.z;
+    x += q.x, z += q.z;
   }
+  x /= static_cast<double>(pose.world_m.size());
   z /= static_cast<double>(pose.world_m.size());
-  p.near = camera.NearSide(z);
+  p.near = camera.NearSide({x, 0, z});
   // Ground (side views): the line and the marks frame_painter.cpp draws.
   const double ppm = camera.PixelsPerMetreAt(1);
   const double origin_px = camera.ToPixel({0, 0, z}).x;
