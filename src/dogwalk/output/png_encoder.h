@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "dogwalk/common/uninitialized.h"
+
 struct libdeflate_compressor;
 
 namespace dogwalk {
@@ -55,7 +57,9 @@ class PngEncoder {
   libdeflate_compressor* compressor_ = nullptr;  // levels 1..9
   int width_ = 0, height_ = 0, channels_ = 3;
   size_t stride_ = 0;            // 1 filter byte + width * channels
-  std::vector<uint8_t> raw_;     // the filtered rows, height * stride_
+  // The filtered rows, height * stride_: every byte is written by Begin
+  // (the filter bytes) and Row() before Finish() reads it.
+  UninitializedVector<uint8_t> raw_;
   // The PNG file: signature, IHDR, the IDAT header, then the zlib stream is
   // compressed straight into it, then its CRC and IEND. Not value-initialised:
   // the compression bound is reserved but only what is written is touched.

@@ -18,6 +18,8 @@
 #include <span>
 #include <vector>
 
+#include "dogwalk/common/uninitialized.h"
+
 namespace dogwalk {
 
 // A linear-light colour (not sRGB); components 0..1.
@@ -117,8 +119,8 @@ class Image {
   uint32_t used_ = 0;
   std::vector<uint32_t> owners_;
   uint32_t capacity_ = 0;
-  std::vector<float> pool_;
-  std::vector<float> depth_pool_;
+  UninitializedVector<float> pool_;        // each chunk is filled by NewChunk
+  UninitializedVector<float> depth_pool_;
 };
 
 inline uint32_t Image::ChunkOf(int x, int y) {
