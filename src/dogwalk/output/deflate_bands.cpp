@@ -185,11 +185,18 @@ class BitReader {
 // decoding bit by bit (as zlib's puff.c) for longer codes.
 struct Decoder {
   static constexpr int kFast = 10;
-  std::array<uint16_t, 1 << kFast> fast{};  // symbol << 4 | length; 0: a longer code
+  // symbol << 5 | the bits it takes (its code and its extra bits); 0: a code
+  // longer than kFast bits.
+  std::array<uint16_t, 1 << kFast> fast{};
   std::array<uint16_t, 16> count{};
   std::array<uint16_t, 320> symbol{};
+  std::array<uint8_t, 320> extra{};  // the extra bits after each symbol's code
 
-  bool Build(const uint8_t* lengths, int n) {
+  // `extra_bits`, if given, holds how many extra bits follow each symbol's
+  // code (lengths and distances): Decode skips them too, since only where
+  // the stream ends is wanted, not what it says.
+  bool Build(const uint8_t* lengths, int n, const uint8_t* extra_bits = nullptr) {
+    for (int s = 0; s < n; ++s) extra[s] = extra_bits ? extra_bits[s] : 0;
     count.fill(0);
     for (int s = 0; s < n; ++s) ++count[lengths[s]];
     count[0] = 0;
@@ -211,7 +218,7 @@ struct Decoder {
         const uint16_t s = symbol[index++];
         if (l > kFast) continue;
         for (uint32_t r = Reverse(code, l); r < fast.size(); r += 1u << l) {
-          fast[r] = static_cast<uint16_t>(s << 4 | l);
+          fast[r] = static_cast<uint16_t>(s << 5 | (l + extra[s]));
         }
       }
       code <<= 1;
@@ -222,8 +229,8 @@ struct Decoder {
   int Decode(BitReader& in) const {
     const uint16_t e = fast[in.Peek() & (fast.size() - 1)];
     if (e) {
-      in.Drop(e & 15);
-      return e >> 4;
+      in.Drop(e & 31);
+      return e >> 5;
     }
     // Longer than kFast bits: canonical decoding from the first bit.
     const uint64_t bits = in.Peek();
@@ -232,8 +239,9 @@ struct Decoder {
       code |= static_cast<int>((bits >> (l - 1)) & 1);
       const int n = count[l];
       if (code - n < first) {
-        in.Drop(l);
-        return symbol[index + (code - first)];
+        const int s = symbol[index + (code - first)];
+        in.Drop(l + extra[s]);
+        return s;
       }
       index += n;
       first = (first + n) << 1;
@@ -308,19 +316,37 @@ void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* rows, size_t row_bytes,
   out.Put(f.lit_code[256], f.lit_len[256]);  // end of block
 }
 
+// Extra bits after each literal/length symbol and each distance symbol.
+const std::array<uint8_t, 320>& LitLenExtra() {
+  static const std::array<uint8_t, 320> extra = [] {
+    std::array<uint8_t, 320> e{};
+    for (int s = 257; s <= 285; ++s) e[s] = kLengthExtra[s - 257];
+    return e;
+  }();
+  return extra;
+}
+const std::array<uint8_t, 32>& DistanceExtra() {
+  static const std::array<uint8_t, 32> extra = [] {
+    std::array<uint8_t, 32> e{};
+    for (int s = 0; s < kDistanceSymbols; ++s) e[s] = kDistanceExtra[s];
+    return e;
+  }();
+  return extra;
+}
+
 bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
   static const Decoder kFixedLitLen = [] {
     std::array<uint8_t, 288> l{};
     for (int s = 0; s < 288; ++s) l[s] = s < 144 ? 8 : s < 256 ? 9 : s < 280 ? 7 : 8;
     Decoder d;
-    d.Build(l.data(), 288);
+    d.Build(l.data(), 288, LitLenExtra().data());
     return d;
   }();
   static const Decoder kFixedDistance = [] {
     std::array<uint8_t, 30> l;
     l.fill(5);
     Decoder d;
-    d.Build(l.data(), 30);
+    d.Build(l.data(), 30, DistanceExtra().data());
     return d;
   }();
   BitReader in(data, size);
@@ -367,7 +393,8 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
           for (; repeat > 0; --repeat) lengths[i++] = value;
         }
         if (lengths[256] == 0) return false;  // no end-of-block code
-        if (!lit_len.Build(lengths.data(), hlit) || !distance.Build(lengths.data() + hlit, hdist)) {
+        if (!lit_len.Build(lengths.data(), hlit, LitLenExtra().data()) ||
+            !distance.Build(lengths.data() + hlit, hdist, DistanceExtra().data())) {
           return false;
         }
         ll = &lit_len, dd = &distance;
@@ -377,11 +404,9 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
         if (s < 0 || in.bad()) return false;
         if (s < 256) continue;
         if (s == 256) break;
-        if (s > 285) return false;
-        in.Take(kLengthExtra[s - 257]);
+        if (s > 285) return false;  // its extra bits are taken with its code
         const int d = dd->Decode(in);
         if (d < 0 || d >= kDistanceSymbols) return false;
-        in.Take(kDistanceExtra[d]);
       }
     } else {
       return false;
