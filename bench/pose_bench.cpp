@@ -13,9 +13,8 @@
 namespace dogwalk {
 namespace {
 
-// The demo script's 480 frames in turn (stand, walk, trot, gallop, transitions).
-void BM_PoseEvaluate(benchmark::State& state) {
-  const Animation& a = DemoAnimation();
+// Evaluates the animation's frames in turn, one a benchmark iteration.
+void EvaluateFramesInTurn(benchmark::State& state, const Animation& a) {
   MotionFrame frame;
   long long k = 0;
   for (auto _ : state) {
@@ -24,6 +23,9 @@ void BM_PoseEvaluate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+// The demo script's 480 frames in turn (stand, walk, trot, gallop, transitions).
+void BM_PoseEvaluate(benchmark::State& state) { EvaluateFramesInTurn(state, DemoAnimation()); }
 BENCHMARK(BM_PoseEvaluate);
 
 // The same through PoseAt (one allocation for the returned Pose).
@@ -45,13 +47,7 @@ void BM_PoseEvaluateTurning(benchmark::State& state) {
     const std::string path = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
     return Animation::Load(ParseScript(ReadTextFile(path), path));
   }();
-  MotionFrame frame;
-  long long k = 0;
-  for (auto _ : state) {
-    a.Evaluate(a.FrameTimeS(k++ % a.FrameCount()), frame);
-    benchmark::DoNotOptimize(frame.world_m[0]);
-  }
-  state.SetItemsProcessed(state.iterations());
+  EvaluateFramesInTurn(state, a);
 }
 BENCHMARK(BM_PoseEvaluateTurning);
 

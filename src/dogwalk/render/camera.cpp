@@ -22,6 +22,18 @@ Camera Orbiting(const Vec3& target, double az, double el, double distance_m, dou
   return Camera::Perspective(target + dir * distance_m, target, vfov, width_px, height_px);
 }
 
+// The front camera's distance from its target: the dog seen from ahead is
+// its height by its width, and its front (the head) is half a length nearer
+// than the target. At that depth the front view's bounding circle spans
+// front_fill of the height (or of the width, on tall narrow images, `fit`),
+// so the head never leaves the frame and the hind legs, a length farther,
+// still read.
+double FrontDistanceM(const Framing& framing, const CameraSettings& settings, double fit) {
+  const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
+  return 0.5 * framing.length_m +
+         radius_m / (std::tan(Radians(settings.front_vfov_deg) / 2) * settings.front_fill * fit);
+}
+
 }  // namespace
 
 Framing FramingOf(const Pose& pose) {
@@ -136,15 +148,8 @@ Camera MakeCamera(CameraKind kind, const Framing& framing, double track_x_m, dou
       const double az = Radians(settings.front_azimuth_deg);
       const double el = Radians(settings.front_elevation_deg);
       const double vfov = Radians(settings.front_vfov_deg);
-      // The dog seen from ahead is its height by its width; its front (the
-      // head) is half a length nearer than the target. At that depth the
-      // front view's bounding circle spans front_fill of the height (or of the
-      // width, on tall narrow images), so the head never leaves the frame and
-      // the hind legs, a length farther, still read.
-      const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
-      const double distance_m =
-          0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
-      return Orbiting(target, az, el, distance_m, vfov, width_px, height_px);
+      return Orbiting(target, az, el, FrontDistanceM(framing, settings, fit), vfov, width_px,
+                      height_px);
     }
   }
   return Camera::Orthographic({}, {w / 2, h / 2}, side_scale, eye_distance_m);
@@ -198,9 +203,7 @@ Camera MakePathCamera(CameraKind kind, const Framing& framing, const PathCameraP
       const double az = Radians(settings.front_azimuth_deg);
       const double el = Radians(settings.front_elevation_deg);
       const double vfov = Radians(settings.front_vfov_deg);
-      const double radius_m = 0.5 * std::hypot(framing.width_m, framing.height_m);
-      const double distance_m =
-          0.5 * framing.length_m + radius_m / (std::tan(vfov / 2) * settings.front_fill * fit);
+      const double distance_m = FrontDistanceM(framing, settings, fit);
       const Vec3 target = centre + Vec3{0, framing.height_m * 0.45, 0};
       const Vec3 dir = heading * (std::cos(el) * std::sin(az)) + left * (std::cos(el) * std::cos(az)) +
                        Vec3{0, std::sin(el), 0};
