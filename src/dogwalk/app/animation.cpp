@@ -1,5 +1,7 @@
 #include "dogwalk/app/animation.h"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -96,9 +98,9 @@ Animation Animation::Load(Script script) {
   DiagnosticList errors;
   const RawDog raw = ReadRawDog(LoadDogFile(script, dog_path), errors);
   errors.ThrowIfAny();
-  Validate(raw, errors);
+  std::optional<Dog> built = ValidateAndBuild(raw, errors);
   errors.ThrowIfAny();
-  Dog dog = BuildDog(raw);
+  Dog dog = std::move(*built);
   const GaitParams& gait = dog.gait;
   for (const SpeedKey& key : script.keys) {
     if (key.speed_mps > gait.top_speed_mps) {

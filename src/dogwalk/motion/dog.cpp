@@ -1,5 +1,7 @@
 #include "dogwalk/motion/dog.h"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -38,15 +40,20 @@ void CheckStandingPose(const RawDog& raw, const Dog& dog, DiagnosticList& errors
 
 }  // namespace
 
-void Validate(const RawDog& raw, DiagnosticList& errors) {
+std::optional<Dog> ValidateAndBuild(const RawDog& raw, DiagnosticList& errors) {
   ValidateGaitSections(raw, errors);
   ValidateSkeleton(raw.skeleton, raw.source, errors);  // runs only on no errors so far
-  if (!errors.empty()) return;
+  if (!errors.empty()) return std::nullopt;
   // The gait choice uses what is derived from the skeleton (hip height, reach).
   ValidateGaitChoice(raw, errors);
-  if (!errors.empty()) return;  // the pose needs a dog that builds
-  CheckStandingPose(raw, BuildDog(raw), errors);
+  if (!errors.empty()) return std::nullopt;  // the pose needs a dog that builds
+  Dog dog = BuildDog(raw);
+  CheckStandingPose(raw, dog, errors);
+  if (!errors.empty()) return std::nullopt;
+  return dog;
 }
+
+void Validate(const RawDog& raw, DiagnosticList& errors) { ValidateAndBuild(raw, errors); }
 
 Dog BuildDog(const RawDog& raw) {
   return Dog{BuildGaitParams(raw), DogModel::Build(raw.skeleton, raw.cycles, raw.body), raw.hull,
@@ -56,9 +63,9 @@ Dog BuildDog(const RawDog& raw) {
 Dog LoadDog(const std::string& path) {
   const RawDog raw = LoadRawDog(path);
   DiagnosticList errors;
-  Validate(raw, errors);
+  std::optional<Dog> dog = ValidateAndBuild(raw, errors);
   errors.ThrowIfAny();
-  return BuildDog(raw);
+  return std::move(*dog);
 }
 
 }  // namespace dogwalk

@@ -5,6 +5,7 @@
 // is derived here once.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "dogwalk/common/diagnostic.h"
@@ -27,6 +28,9 @@ struct Dog {
 // (ValidateGaitChoice); nothing of the standing dog below the ground. Run only
 // on a dog read without errors.
 void Validate(const RawDog& raw, DiagnosticList& errors);
+// The same, and the dog it built to check the standing pose (BuildDog's),
+// so a loader need not build it twice; nothing when there were errors.
+std::optional<Dog> ValidateAndBuild(const RawDog& raw, DiagnosticList& errors);
 
 // Builds a validated dog; pure, no checks.
 Dog BuildDog(const RawDog& raw);
