@@ -1,8 +1,11 @@
 // PNG encoding without a PNG library: 8-bit RGB or RGBA, not interlaced, every row
 // unfiltered (filter type 0), the pixels one zlib stream in one IDAT chunk.
-// libdeflate compresses the whole image in one call, which for dogwalk's
-// frames (flat background, thin lines) is faster than zlib at level 1 and
-// smaller (docs/performance.md). Internal to the output stage.
+// At levels 1-3 runs of rows of one colour are written as dogwalk's own
+// deflate blocks and libdeflate compresses the other rows (deflate_bands.h);
+// from level 4 up libdeflate compresses the whole image in one call. For
+// dogwalk's frames (flat background, thin lines) that is faster than zlib at
+// level 1 and smaller (docs/performance.md, "PNG: flat rows"). Internal to
+// the output stage.
 #pragma once
 
 #include <cstddef>
