@@ -69,6 +69,21 @@ TEST(DeflateBands, FlatRowsBlockDecodesToItsRows) {
   }
 }
 
+TEST(DeflateBands, AdlerOfFlatRowsIsLibdeflatesAdler32) {
+  std::mt19937 rng(10);
+  for (int channels : {3, 4}) {
+    for (int width : {1, 2, 7, 1280, 3840, 10000}) {
+      const std::vector<uint8_t> data = FlatRows(width, channels, 5, rng);
+      const size_t row_bytes = data.size() / 5;
+      for (uint32_t start : {1u, 0xFFF0FFF0u, libdeflate_adler32(1, data.data(), 17)}) {
+        EXPECT_EQ(AdlerOfFlatRows(start, data.data(), row_bytes, channels, 5),
+                  libdeflate_adler32(start, data.data(), data.size()))
+            << width << " px, " << channels << " channels";
+      }
+    }
+  }
+}
+
 TEST(DeflateBands, AFlatRowCostsAFewBytes) {
   std::mt19937 rng(6);
   const std::vector<uint8_t> data = FlatRows(1280, 3, 100, rng);

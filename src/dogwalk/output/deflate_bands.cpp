@@ -316,6 +316,31 @@ void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* rows, size_t row_bytes,
   out.Put(f.lit_code[256], f.lit_len[256]);  // end of block
 }
 
+uint32_t AdlerOfFlatRows(uint32_t adler, const uint8_t* rows, size_t row_bytes, int channels,
+                         size_t count) {
+  constexpr uint64_t kMod = 65521;
+  DOGWALK_CHECK(channels == 3 || channels == 4);
+  const uint64_t c = static_cast<uint64_t>(channels);
+  DOGWALK_CHECK_EQ((row_bytes - 1) % c, 0u);
+  const uint64_t n = row_bytes, w = (row_bytes - 1) / c;
+  uint64_t a = adler & 0xFFFF, b = adler >> 16;
+  for (size_t r = 0; r < count; ++r) {
+    const uint8_t* row = rows + r * row_bytes;
+    // The filter byte (weight n), then pixel byte j of repeat k at 1-based
+    // position 2 + k c + j, weight n - 1 - k c - j: summed over k, w (c (w + 1) / 2 - j)
+    // times the byte, which is whole since c w (w + 1) / 2 = c * (w (w + 1) / 2).
+    uint64_t sum = row[0], weighted = n * row[0];
+    for (uint64_t j = 0; j < c; ++j) {
+      const uint64_t v = row[1 + j];
+      sum += w * v;
+      weighted += v * (c * (w * (w + 1) / 2) - w * j);
+    }
+    b = (b + n % kMod * a + weighted) % kMod;
+    a = (a + sum) % kMod;
+  }
+  return static_cast<uint32_t>(b << 16 | a);
+}
+
 // Extra bits after each literal/length symbol and each distance symbol.
 const std::array<uint8_t, 320>& LitLenExtra() {
   static const std::array<uint8_t, 320> extra = [] {

@@ -45,6 +45,13 @@ size_t FlatRowsBlockBound(size_t rows, size_t row_bytes);
 void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* row, size_t row_bytes, int channels,
                    size_t rows, bool final);
 
+// The Adler-32 of `adler` followed by `count` flat rows (as FlatRowsBlock's),
+// in closed form: for bytes d_1..d_n, a grows by their sum and b by n times
+// the old a plus the sum of (n - i + 1) d_i, which for a repeated pixel is a
+// sum over its channels. The same value as libdeflate_adler32 over the rows.
+uint32_t AdlerOfFlatRows(uint32_t adler, const uint8_t* rows, size_t row_bytes, int channels,
+                         size_t count);
+
 // Where a raw deflate stream's last block is: the bit of its BFINAL flag, and
 // the bit just past its end-of-block code. Found by walking the stream's
 // blocks and their codes (nothing is decompressed). False if the stream is

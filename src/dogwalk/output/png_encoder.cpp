@@ -188,6 +188,7 @@ size_t PngEncoder::BandedZlib() {
   const size_t capacity = file_capacity_ - kHead - kTail;
   z[0] = 0x78, z[1] = 0x01;  // deflate, 32 KB window, fastest (0x7801 % 31 == 0)
   DeflateBitWriter out(z + 2);
+  uint32_t adler = 1;  // of the rows so far
   for (size_t i = 0; i < bands_.size(); ++i) {
     const Band& b = bands_[i];
     const bool last = i + 1 == bands_.size();
@@ -196,8 +197,10 @@ size_t PngEncoder::BandedZlib() {
     if (b.flat) {
       DOGWALK_CHECK_LE(2 + out.bytes() + FlatRowsBlockBound(count, stride_), capacity);
       FlatRowsBlock(out, rows, stride_, channels_, count, last);
+      adler = AdlerOfFlatRows(adler, rows, stride_, channels_, count);
       continue;
     }
+    adler = libdeflate_adler32(adler, rows, count * stride_);
     if (out.bit() > 0) out.EmptyStoredBlock();
     const size_t at = out.bytes();
     const size_t n = libdeflate_deflate_compress(compressor_, rows, count * stride_, z + 2 + at,
@@ -214,7 +217,7 @@ size_t PngEncoder::BandedZlib() {
   out.Align();
   size_t size = 2 + out.bytes();
   DOGWALK_CHECK_LE(size + 4, capacity);
-  PutBe32(z + size, libdeflate_adler32(1, raw_.data(), raw_.size()));
+  PutBe32(z + size, adler);
   return size + 4;
 }
 
