@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/cli_output.h"
 #include "cli/commands.h"
@@ -18,6 +19,7 @@
 #include "dogwalk/common/interrupt.h"
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/motion/bvh_writer.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/output/camera_export.h"
 #include "dogwalk/output/gltf_writer.h"
 #include "dogwalk/render/hull.h"
@@ -80,15 +82,6 @@ int RunExport(const ExportOptions& o) {
   std::optional<CameraFileFormat> camera_format;
   if (!o.camera_file.empty()) camera_format = CameraFileFormatOf(o.camera_file);
   const Animation a = Animation::Load(script);
-  if (a.Turns()) {
-    // The exports' channels are the sagittal model's; a turning dog's bend,
-    // bank and leg planes are made after them (motion/path.h), so a BVH or
-    // glTF of it would not be the motion rendered. Refused, not approximated.
-    const TurnKey& first = a.script().turns.front();
-    throw InputError(a.script().Loc(first.at),
-                     "export does not carry turns yet (BVH and glTF hold the straight motion "
-                     "only, docs/motion.md \"Turning\"); render or trace a turning script");
-  }
   const CameraTrack track(a, settings.camera, settings.width_px, settings.height_px);
   const auto camera_at = [&a, &track](long long k) {
     return PoseOfCamera(track.At(a.PlaceAt(k)), track.width_px(), track.height_px());
@@ -96,6 +89,13 @@ int RunExport(const ExportOptions& o) {
   const auto motion = [&a](long long k, MotionFrame& frame) {
     ThrowIfInterrupted();  // SIGINT between frames: nothing is left behind
     a.Evaluate(a.FrameTimeS(k), frame);
+  };
+  // A turning script's joints turn in three dimensions (docs/interchange.md,
+  // "Turning scripts"): the exports carry every joint's full rotation.
+  const std::vector<int> main_child = MainChildren(a.skeleton());
+  const auto joint_frames = [&a, &main_child](long long k, JointFrames& frames) {
+    ThrowIfInterrupted();
+    a.EvaluateJointFrames(a.FrameTimeS(k), main_child, frames);
   };
 
   const InterruptScope interruptible;
@@ -112,13 +112,19 @@ int RunExport(const ExportOptions& o) {
   }
   AtomicTextFile file(o.output.path, rules);
   if (format == ExportFormat::kBvh) {
-    WriteBvh(a.skeleton(), a.FrameCount(), 1.0 / a.script().fps.value, motion, file.stream());
+    if (a.Turns()) {
+      WriteTurningBvh(a.skeleton(), a.FrameCount(), 1.0 / a.script().fps.value, joint_frames,
+                      file.stream());
+    } else {
+      WriteBvh(a.skeleton(), a.FrameCount(), 1.0 / a.script().fps.value, motion, file.stream());
+    }
   } else {
     GltfExportInput in;
     in.skeleton = &a.skeleton();
     in.frame_count = a.FrameCount();
     in.fps = a.Fps();
     in.motion = motion;
+    if (a.Turns()) in.joint_frames = joint_frames;
     const HullMesh mesh = o.no_mesh ? HullMesh{}
                                     : BuildHullMesh(BuildHullLayout(a.skeleton(), a.hull()),
                                                     a.skeleton());
@@ -178,6 +184,8 @@ void AddExportCommand(CLI::App& app, CommandRunner& run) {
       "paw), plus helper joints NAME_to_CHILD where a joint branches (docs/motion.md).\n"
       "Channels: root Xposition Yposition Zposition Zrotation Xrotation Yrotation, others\n"
       "Zrotation Xrotation Yrotation; metres and degrees; x forward, y up, z to the dog's left.\n"
+      "A turning script's joints turn in 3D, and the joints hung from helpers also carry\n"
+      "Xposition Yposition Zposition (docs/interchange.md, \"Turning scripts\").\n"
       "glTF: one node per joint (same names), a skin, one animation sampled at every frame,\n"
       "the render camera 'dogwalk_camera' and the body hull 'dogwalk_body', a mesh skinned\n"
       "to the joints (--no-mesh leaves it out) (docs/interchange.md).\n"

@@ -1,7 +1,8 @@
 // The glTF, the BVH and the camera script imported into Debian's Blender,
 // headless, as docs/interchange.md tells users to (tests/blender/roundtrip.py):
 // joint positions against the trace, fps and frame count, the imported
-// cameras against the renderer's pixels, and no stub bones.
+// cameras against the renderer's pixels, and no stub bones; and a turning
+// script's glTF and BVH against its trace.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -27,12 +28,18 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
   testing::TempDir dir;
   constexpr const char* kScript = "duration 2\nsize 640x360\n0 0.4\n1 1.2\n2 2.6\n";
   const std::string script = dir.Write("s.txt", kScript);
+  // Trotting into a left turn of 1.9 m radius, rolling into the bank.
+  constexpr const char* kTurnScript = "duration 2\nsize 640x360\n0 1.2\n0.5 2 turn 60 ease\n2 2 turn 60\n";
+  const std::string turn_script = dir.Write("turn.txt", kTurnScript);
   const auto path = [&dir](const char* name) { return (dir.path() / name).string(); };
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"export", script, "-o", path("dog.glb"), "--camera", "three-quarter"},
         std::vector<std::string>{"export", script, "-o", path("dog.bvh"), "--camera", "follow",
                                  "--camera-file", path("camera.py")},
-        std::vector<std::string>{"trace", script, "-o", path("trace.csv")}}) {
+        std::vector<std::string>{"trace", script, "-o", path("trace.csv")},
+        std::vector<std::string>{"export", turn_script, "-o", path("turn.glb")},
+        std::vector<std::string>{"export", turn_script, "-o", path("turn.bvh")},
+        std::vector<std::string>{"trace", turn_script, "-o", path("turn.csv")}}) {
     const auto r = RunDogwalk(args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
@@ -69,6 +76,7 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
   const std::string expected = dir.Write(
       "expected.json",
       fmt::format("{{\"fps\":{},\"frames\":{},\"width\":640,\"height\":360,\"check_frames\":[{}],"
+                  "\"turn_check_frames\":[0,20,45,59],"
                   "\"joints\":[{}],\"branching\":[{}],\"gltf_pixels\":[{}],"
                   "\"script_pixels\":[{}],\"mesh_vertices\":{}}}",
                   a.Fps(), a.FrameCount(), check_frames, joints, branching, gltf_pixels,
@@ -84,7 +92,8 @@ TEST(BlenderRoundTrip, GltfBvhAndCameraScriptMatchTheTraceAndTheRenderer) {
       "/usr/bin/blender",
       {"-b", "--factory-startup", "--python-exit-code", "1", "--python",
        DOGWALK_SOURCE_DIR "/tests/blender/roundtrip.py", "--", path("dog.glb"), path("dog.bvh"),
-       path("camera.py"), path("trace.csv"), expected},
+       path("camera.py"), path("trace.csv"), expected, path("turn.glb"), path("turn.bvh"),
+       path("turn.csv")},
       options);
   const size_t at = r.out.find("ROUNDTRIP ");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;

@@ -1,11 +1,13 @@
 # Run by tests/blender/blender_roundtrip_test.cpp inside headless Blender:
 #   blender -b --factory-startup --python-exit-code 1 --python roundtrip.py -- \
-#       DOG.glb DOG.bvh CAMERA.py TRACE.csv EXPECTED.json
+#       DOG.glb DOG.bvh CAMERA.py TRACE.csv EXPECTED.json TURN.glb TURN.bvh TURN.csv
 # Imports the glTF and the BVH as a user would (docs/interchange.md), and
 # checks joint positions against the trace, the fps and frame count, and that
 # the imported glTF camera and the camera script put joints on the
 # renderer's pixels (the glTF's perspective camera, the script's orthographic
-# one). Prints one line of figures; any failure raises.
+# one); then a turning script's glTF and BVH (full joint rotations, side
+# branches that move) against its trace. Prints one line of figures; any
+# failure raises.
 import builtins
 import csv
 import json
@@ -15,12 +17,15 @@ import bpy
 from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Vector
 
-glb, bvh, camera_py, trace_csv, expected_json = sys.argv[sys.argv.index('--') + 1:]
+(glb, bvh, camera_py, trace_csv, expected_json, turn_glb, turn_bvh,
+ turn_csv) = sys.argv[sys.argv.index('--') + 1:]
 expected = json.load(open(expected_json))
 fps, frames = expected['fps'], expected['frames']
 width, height = expected['width'], expected['height']
 with open(trace_csv, newline='') as f:
     trace = list(csv.DictReader(f))
+with open(turn_csv, newline='') as f:
+    turn_trace = list(csv.DictReader(f))
 assert len(trace) == frames, (len(trace), frames)
 check_frames = expected['check_frames']
 
@@ -37,16 +42,28 @@ def armature():
     return arms[0]
 
 
-def worst_joint_error(arm, frame_offset):
+def worst_joint_error(arm, frame_offset, rows=None, frames_to_check=None):
+    rows = trace if rows is None else rows
     worst = 0.0
     names = [b.name for b in arm.pose.bones]
-    for k in check_frames:
+    for k in check_frames if frames_to_check is None else frames_to_check:
         bpy.context.scene.frame_set(k + frame_offset)
         for name in expected['joints']:
             assert name in names, (name, names)
             got = arm.matrix_world @ arm.pose.bones[name].head
-            worst = max(worst, (got - blender_point(trace[k], name)).length)
+            worst = max(worst, (got - blender_point(rows[k], name)).length)
     return worst
+
+
+def import_bvh(path):
+    # Blender 3.4 on Python 3.11 (docs/interchange.md): its importer opens
+    # files with mode 'rU', which Python 3.11 refuses.
+    real_open = builtins.open
+    builtins.open = lambda file, mode='r', *a, **k: real_open(file, mode.replace('U', ''), *a, **k)
+    try:
+        bpy.ops.import_anim.bvh(filepath=path, update_scene_fps=True, update_scene_duration=True)
+    finally:
+        builtins.open = real_open
 
 
 def worst_pixel_error(cam, pixels):
@@ -98,16 +115,10 @@ offset_for_camera = gltf_offset
 assert cam.data.type == 'PERSP', cam.data.type
 gltf_px = worst_pixel_error(cam, expected['gltf_pixels'])
 
-# BVH, with the workaround for Blender 3.4 on Python 3.11 (docs/interchange.md):
-# its importer opens files with mode 'rU', which Python 3.11 refuses.
+# BVH, with the workaround for Blender 3.4 on Python 3.11.
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
-real_open = builtins.open
-builtins.open = lambda file, mode='r', *a, **k: real_open(file, mode.replace('U', ''), *a, **k)
-try:
-    bpy.ops.import_anim.bvh(filepath=bvh, update_scene_fps=True, update_scene_duration=True)
-finally:
-    builtins.open = real_open
+import_bvh(bvh)
 assert abs(scene.render.fps / scene.render.fps_base - fps) < 1e-6, (scene.render.fps, fps)
 arm = armature()
 # BVH frame 0 lands on Blender frame 1. (update_scene_duration only lengthens
@@ -133,8 +144,36 @@ cam = bpy.data.objects['dogwalk_camera']
 assert cam.data.type == 'ORTHO', cam.data.type
 script_px = worst_pixel_error(cam, expected['script_pixels'])
 
+# A turning script: the glTF and the BVH carry every joint's full rotation
+# and the side branches' moves; both must land on its trace.
+turn_frames = expected['turn_check_frames']
+bpy.ops.wm.read_factory_settings(use_empty=True)
+scene = bpy.context.scene
+scene.render.fps, scene.render.fps_base = round(fps), round(fps) / fps
+bpy.ops.import_scene.gltf(filepath=turn_glb)
+arm = armature()
+turn_gltf_offset = round(arm.animation_data.action.frame_range[0])
+turn_gltf_error = worst_joint_error(arm, turn_gltf_offset, turn_trace, turn_frames)
+body = bpy.data.objects['dogwalk_body']
+turn_paw_gap = 0.0
+for k in turn_frames:
+    scene.frame_set(k + turn_gltf_offset)
+    posed = body.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+    points = [body.matrix_world @ v.co for v in posed.vertices]
+    for leg in ('LF', 'RF', 'LH', 'RH'):
+        paw = blender_point(turn_trace[k], leg + '_j3')
+        turn_paw_gap = max(turn_paw_gap, min((p - paw).length for p in points))
+bpy.ops.wm.read_factory_settings(use_empty=True)
+import_bvh(turn_bvh)
+turn_bvh_error = worst_joint_error(armature(), 1, turn_trace, turn_frames)
+
 print('ROUNDTRIP gltf_m=%.3g gltf_px=%.3g bvh_m=%.3g camera_script_px=%.3g gltf_first_frame=%d '
-      'mesh_paw_gap_m=%.3g' % (gltf_error, gltf_px, bvh_error, script_px, gltf_offset, paw_gap))
+      'mesh_paw_gap_m=%.3g turn_gltf_m=%.3g turn_bvh_m=%.3g turn_mesh_paw_gap_m=%.3g'
+      % (gltf_error, gltf_px, bvh_error, script_px, gltf_offset, paw_gap, turn_gltf_error,
+         turn_bvh_error, turn_paw_gap))
+assert turn_gltf_error < 1e-4, turn_gltf_error
+assert turn_bvh_error < 1e-4, turn_bvh_error
+assert turn_paw_gap < 0.03, turn_paw_gap
 assert paw_gap < 0.03, paw_gap  # a paw's cap is a paw radius (15 mm) from its joint
 assert gltf_error < 1e-4, gltf_error
 assert bvh_error < 1e-4, bvh_error

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "test_util.h"
 #include "dogwalk/app/animation.h"
 #include "dogwalk/common/text_file.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/skeleton/dog_skeleton.h"
 
 namespace dogwalk {
@@ -108,7 +110,11 @@ std::vector<Vec3> BvhPositions(const Bvh& bvh, const std::vector<double>& row) {
   size_t c = 0;
   for (size_t j = 0; j < bvh.joints.size(); ++j) {
     const BvhJoint& joint = bvh.joints[j];
-    Vec3 p{joint.offset[0], joint.offset[1], joint.offset[2]};
+    // Position channels stand for the OFFSET, as Blender reads them (the
+    // root's OFFSET is 0, so for it they are also added to it).
+    const bool moves = std::find(joint.channels.begin(), joint.channels.end(), "Xposition") !=
+                       joint.channels.end();
+    Vec3 p = moves ? Vec3{} : Vec3{joint.offset[0], joint.offset[1], joint.offset[2]};
     Mat r = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     for (const std::string& ch : joint.channels) {
       const double v = row[c++];
@@ -199,6 +205,86 @@ TEST(BvhExportTest, BranchingJointsPointAtOneChildSoBlenderImportsNoStubs) {
   for (const Joint& joint : a.skeleton().joints) {
     EXPECT_NE(out.str().find(" " + joint.name + "\n"), std::string::npos) << joint.name;
   }
+}
+
+// A turning script (docs/interchange.md, "Turning scripts"): the BVH's own
+// FK of its rotations and the side branches' positions puts every joint of
+// every frame of the figure of eight where the renderer poses it, the root
+// turned to the path's heading and rolled by its bank.
+TEST(BvhExportTest, TurningScriptReproducesTheRenderedPosesOfTheFigureOfEight) {
+  testing::TempDir dir;
+  const std::string script = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
+  const std::string bvh_path = (dir.path() / "eight.bvh").string();
+  const testing::RunResult r = testing::RunDogwalk({"export", script, "-o", bvh_path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Bvh bvh = ParseBvh(ReadTextFile(bvh_path));
+  const Animation a = Animation::Load(ParseScript(ReadTextFile(script), script));
+  ASSERT_TRUE(a.Turns());
+  ASSERT_EQ(bvh.frames, a.FrameCount());
+  ASSERT_EQ(static_cast<long long>(bvh.motion.size()), a.FrameCount());
+  // The children hung from helpers move; every other joint only turns.
+  for (size_t j = 1; j < bvh.joints.size(); ++j) {
+    const bool under_helper = bvh.joints[bvh.joints[j].parent].name.find("_to_") != std::string::npos;
+    EXPECT_EQ(bvh.joints[j].channels.size(), under_helper ? 6u : 3u) << bvh.joints[j].name;
+  }
+  double worst = 0, worst_bank = 0, worst_heading = 0;
+  for (long long f = 0; f < a.FrameCount(); ++f) {
+    const std::vector<Vec3> got = BvhPositions(bvh, bvh.motion[f]);
+    const Pose want = a.PoseAt(f);
+    for (size_t j = 0; j < bvh.joints.size(); ++j) {
+      const int k = a.skeleton().Find(bvh.joints[j].name);
+      if (k >= 0) worst = std::max(worst, Length(got[j] - want.world_m[k]));
+    }
+    // The root's channels: Rz Rx Ry of its Z, X, Y rotations (degrees).
+    const std::vector<double>& row = bvh.motion[f];
+    const Mat root = Mul(Mul(Rot('Z', row[3]), Rot('X', row[4])), Rot('Y', row[5]));
+    // Its z axis (to the dog's left) is the path's left normal rolled by the
+    // bank: (-sin h cos b, -sin b, cos h cos b).
+    const Vec3 left{root[0][2], root[1][2], root[2][2]};
+    const double t = a.FrameTimeS(f);
+    worst_bank = std::max(worst_bank, std::abs(std::asin(-left.y) - a.path().BankAt(t)));
+    // The heading at the middle of the pelvis's bone to the spine, within a
+    // few degrees of the root's own (the path bends over those 15 cm).
+    const double h = std::atan2(-left.x, left.z);
+    const double d = std::remainder(h - a.PlaceAt(f).heading_rad, 2 * std::numbers::pi);
+    worst_heading = std::max(worst_heading, std::abs(d));
+  }
+  std::printf("figure of eight: worst joint %.3g m, bank %.3g rad, heading %.3g rad from the root's\n",
+              worst, worst_bank, worst_heading);
+  EXPECT_LT(worst, 1e-3);  // the brief's 1 mm; six decimals give micrometres
+  EXPECT_LT(worst, 5e-5);
+  EXPECT_LT(worst_bank, 1e-6);
+  EXPECT_LT(worst_heading, 0.1);
+}
+
+// The rotations are the renderer's frames: before a turning script's first
+// turn (heading and bank still 0, the whole dog on the straight part of the
+// path) they are the straight script's sagittal rotations Rz(world angle).
+TEST(BvhExportTest, BeforeItsFirstTurnATurningScriptExportsTheStraightChannels) {
+  const Animation straight = Animation::Load(
+      ParseScript("duration 3\n0 0\n1 1.2\n2.5 2.4\n3 2.4\n", "s.txt"));
+  // The rate rises from 0 at 2.5 s, 2 m of travel after the last time asked.
+  const Animation turning = Animation::Load(
+      ParseScript("duration 3\n0 0\n1 1.2\n2.5 2.4\n3 2.4 turn 5\n", "t.txt"));
+  ASSERT_TRUE(turning.Turns());
+  const std::vector<int> main_child = MainChildren(turning.skeleton());
+  double worst = 0;
+  for (double t : {0.2, 0.5, 0.9, 1.3}) {
+    MotionFrame f;
+    straight.Evaluate(t, f);
+    JointFrames frames;
+    turning.EvaluateJointFrames(t, main_child, frames);
+    for (size_t j = 0; j < straight.skeleton().joints.size(); ++j) {
+      const Basis want = RotationZ(f.world_angle_rad[j]);
+      for (const auto& [a, b] : {std::pair{want.x, frames.rotation[j].x},
+                                 std::pair{want.y, frames.rotation[j].y},
+                                 std::pair{want.z, frames.rotation[j].z}}) {
+        worst = std::max(worst, Length(a - b));
+      }
+      worst = std::max(worst, Length(frames.world_m[j] - f.world_m[j]));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(BvhExportTest, UnwritableOutputFailsWithoutLeavingAFile) {

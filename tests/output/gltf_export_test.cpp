@@ -26,6 +26,7 @@
 #include "dogwalk/common/text_file.h"
 #include "dogwalk/common/diagnostic.h"
 #include "dogwalk/output/camera_export.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/output/gltf_writer.h"
 #include "dogwalk/render/hull.h"
 #include "test_util.h"
@@ -391,6 +392,87 @@ TEST_F(GltfExport, BodyMeshIsTheHullSkinnedToTheJoints) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(Path("m.bvh")));
+}
+
+// A turning script (docs/interchange.md, "Turning scripts"): FK of the
+// glTF's node transforms puts every joint of every frame of the figure of
+// eight where the renderer poses it; only the side branches' translations
+// are animated besides the root's; the skinned body follows the hull.
+TEST_F(GltfExport, TurningScriptReproducesTheRenderedPosesOfTheFigureOfEight) {
+  const std::string script = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
+  const std::string path = Path("eight.glb");
+  const auto r = RunDogwalk({"export", script, "-o", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const tinygltf::Model m = Load(path);
+  const Animation a = Animation::Load(ParseScript(ReadTextFile(script), script));
+  ASSERT_TRUE(a.Turns());
+  const std::vector<int> main_child = MainChildren(a.skeleton());
+  std::vector<std::string> moving, want_moving;
+  for (const tinygltf::AnimationChannel& c : m.animations.at(0).channels) {
+    const std::string& name = m.nodes.at(c.target_node).name;
+    if (c.target_path == "translation" && name != "pelvis" && name != "dogwalk_camera") {
+      moving.push_back(name);
+    }
+  }
+  for (size_t j = 1; j < a.skeleton().joints.size(); ++j) {
+    if (main_child[a.skeleton().joints[j].parent] != static_cast<int>(j)) {
+      want_moving.push_back(a.skeleton().joints[j].name);
+    }
+  }
+  EXPECT_EQ(moving, want_moving);
+  EXPECT_GE(moving.size(), 8u);  // hips, tail, pelvis bone, sternum, scapulae, jaw, ears
+
+  double worst = 0;
+  for (long long k = 0; k < a.FrameCount(); ++k) {
+    std::vector<Vec3> pos;
+    std::vector<std::array<double, 4>> rot;
+    WorldOf(m, NodesAt(m, k, a.Fps()), pos, rot);
+    const Pose want = a.PoseAt(k);
+    for (size_t j = 0; j < a.skeleton().joints.size(); ++j) {
+      worst = std::max(worst, Length(pos[j] - want.world_m[j]));
+    }
+  }
+  std::printf("figure of eight: worst joint %.3g m from the renderer's\n", worst);
+  EXPECT_LT(worst, 1e-3);  // the brief's 1 mm; 32-bit floats give micrometres
+  EXPECT_LT(worst, 2e-5);
+
+  // The body mesh skinned by the file's joints against the hull the renderer
+  // poses, as BodyMeshIsTheHullSkinnedToTheJoints does for a straight script.
+  const HullLayout layout = BuildHullLayout(a.skeleton(), a.hull());
+  const int body = NodeNamed(m, "dogwalk_body");
+  ASSERT_GE(body, 0);
+  const tinygltf::Primitive& p = m.meshes.at(m.nodes[body].mesh).primitives.at(0);
+  const std::vector<float> pos = Values<float>(m, p.attributes.at("POSITION"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<uint16_t> jnt =
+      Values<uint16_t>(m, p.attributes.at("JOINTS_0"), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  const std::vector<float> wgt = Values<float>(m, p.attributes.at("WEIGHTS_0"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<float> ibm = Floats(m, m.skins[0].inverseBindMatrices);
+  const std::vector<int>& joints = m.skins[0].joints;
+  HullFrame hull;
+  double worst_skin = 0;
+  for (long long k : {0LL, 60LL, 120LL, 170LL, 230LL, 290LL, a.FrameCount() - 1}) {
+    std::vector<Vec3> wp;
+    std::vector<std::array<double, 4>> wr;
+    WorldOf(m, NodesAt(m, k, a.Fps()), wp, wr);
+    hull.Build(layout, a.PoseAt(k).world_m, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
+    for (size_t v = 0; v < pos.size() / 3; ++v) {
+      const Vec3 rest{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
+      Vec3 got{};
+      for (int i = 0; i < 4; ++i) {
+        const int j = jnt[4 * v + i];
+        const float* b = &ibm[16 * j];
+        const Vec3 local{b[0] * rest.x + b[4] * rest.y + b[8] * rest.z + b[12],
+                         b[1] * rest.x + b[5] * rest.y + b[9] * rest.z + b[13],
+                         b[2] * rest.x + b[6] * rest.y + b[10] * rest.z + b[14]};
+        const int n = joints.at(j);
+        got = got + (wp[n] + Rotate(wr[n], local)) * wgt[4 * v + i];
+      }
+      worst_skin = std::max(worst_skin, Length(got - hull.world()[v]));
+    }
+  }
+  std::printf("figure of eight's body mesh skinned by the file's joints: worst %.3f mm from the hull\n",
+              worst_skin * 1e3);
+  EXPECT_LT(worst_skin, kHullSkinningBoundM);
 }
 
 // The camera CSV for BVH users: its pose and projection put joints on the

@@ -129,10 +129,6 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt:3:12: turn 160.9 deg/s at 1.404 m/s is a radius of 0.5 m (at 1.17 s, trot), "
        "tighter than the 0.8 m the dog can turn at that speed ([turn] of its dog file), "
        "expected at most 100.6 deg/s\n"},
-      {"TurnNotExported", {{"s.txt", "duration 4\n0 0\n2 2 turn 1 rad/s ease\n"}},
-       {"export", "@/s.txt", "-o", "@/m.bvh"}, 2,
-       "@/s.txt:3:10: export does not carry turns yet (BVH and glTF hold the straight motion "
-       "only, docs/motion.md \"Turning\"); render or trace a turning script\n"},
       {"WordAfterSegment", {{"s.txt", "0 0 ease extra\n1 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:10: unexpected 'extra' after the keyframe, expected the end of the line or a "
        "'#' comment\n"},

@@ -4,6 +4,7 @@
 // and give the same result. It is the renderer's FrameSource (render_job.h).
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,17 @@ class Animation final : public FrameSource {
   void Evaluate(double time_s, MotionFrame& out) const {
     body_.Evaluate(timeline_, speed(), track_, time_s, out);
     if (path_.turns()) MapFrameToPath(path_, body_, time_s, out);
+  }
+  // A turning script's frame as every joint's world position and orientation
+  // (motion/path.h, TurnedJointFrames), for BVH and glTF. main_child is
+  // MainChildren(skeleton()). Allocates nothing.
+  void EvaluateJointFrames(double time_s, std::span<const int> main_child,
+                           JointFrames& out) const {
+    MotionFrame posed;
+    body_.Evaluate(timeline_, speed(), track_, time_s, posed);
+    MotionFrame mapped = posed;
+    MapFrameToPath(path_, body_, time_s, mapped);
+    TurnedJointFrames(path_, body_, time_s, posed, mapped, main_child, out);
   }
   // The root's path; turns() is false for a script without turn keys.
   const GroundPath& path() const { return path_; }

@@ -10,12 +10,15 @@
 // "<joint>_to_<child>" that start at the main child's head and never turn,
 // so Blender, which points a bone at the average of its children's heads,
 // imports no stub bones; every skeleton joint keeps its exact position.
+// A turning script's file (WriteTurningBvh) has the same hierarchy with full
+// rotations, and position channels on the joints hung from helpers.
 #pragma once
 
 #include <functional>
 #include <ostream>
 
 #include "dogwalk/motion/dog_model.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/skeleton/skeleton.h"
 
 namespace dogwalk {
@@ -27,5 +30,18 @@ using BvhFrameSource = std::function<void(long long frame_index, MotionFrame& fr
 // OutputError if the stream fails.
 void WriteBvh(const Skeleton& skeleton, long long frame_count, double frame_time_s,
               const BvhFrameSource& source, std::ostream& out);
+
+// A turning script's frames (docs/interchange.md, "Turning scripts"): every
+// joint's world position and orientation (Animation::EvaluateJointFrames).
+using BvhJointSource = std::function<void(long long frame_index, JointFrames& frame)>;
+
+// The same file for a turning script: every joint's Zrotation Xrotation
+// Yrotation is its full rotation from its parent (Rz * Rx * Ry), the root's
+// from the world (heading, bank and pitch); a child hung from a helper also
+// has Xposition Yposition Zposition, its place from the helper in the
+// helper's frame, standing for its OFFSET (as Blender's importer reads
+// position channels). The hierarchy is the same as WriteBvh's.
+void WriteTurningBvh(const Skeleton& skeleton, long long frame_count, double frame_time_s,
+                     const BvhJointSource& source, std::ostream& out);
 
 }  // namespace dogwalk

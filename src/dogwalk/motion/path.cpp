@@ -240,4 +240,56 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   frame.root_m = frame.world_m[j.pelvis];
 }
 
+void TurnedJointFrames(const GroundPath& path, const DogModel& model, double time_s,
+                       const MotionFrame& posed, const MotionFrame& mapped,
+                       std::span<const int> main_child, JointFrames& out) {
+  const Skeleton& skeleton = model.skeleton();
+  const DogJoints& j = model.joints();
+  const size_t n = skeleton.joints.size();
+  DOGWALK_CHECK_LE(n, static_cast<size_t>(kMaxDogJoints));
+  DOGWALK_CHECK_EQ(main_child.size(), n);
+  out.world_m = mapped.world_m;
+  const std::array<Vec3, kMaxDogJoints>& w = mapped.world_m;
+  const std::array<Vec3, kMaxDogJoints>& p = posed.world_m;
+  std::array<bool, kMaxDogJoints> leg_joint{};
+  // The legs: each joint in its leg's plane, as MapFrameToPath solved it.
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    const auto& idx = j.leg[leg];
+    const double heading = path.HeadingAtS(p[idx[3]].x);
+    const Vec3 f{std::cos(heading), 0, std::sin(heading)};
+    const Vec3 d = w[idx[0]] - w[idx[3]];
+    Vec3 u = d - f * Dot(d, f);
+    const double up = Length(u);
+    u = up > 0 ? u * (1 / up) : Vec3{0, 1, 0};
+    const Basis plane{f, u, Cross(f, u)};
+    double segment_rad = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (k < 3) {
+        const Vec3 s = w[idx[k + 1]] - w[idx[k]];
+        segment_rad = std::atan2(Dot(s, f), -Dot(s, u));
+      } else {
+        segment_rad += posed.world_angle_rad[idx[3]] - posed.world_angle_rad[idx[2]];
+      }
+      out.rotation[idx[k]] = plane * RotationZ(segment_rad);
+      leg_joint[idx[k]] = true;
+    }
+  }
+  // The trunk, head and tail: heading at the middle of the bone to the main
+  // child (the joint itself for a leaf), the bank, the sagittal angle.
+  const Basis bank = RotationX(path.BankAt(time_s));
+  for (size_t i = 0; i < n; ++i) {
+    if (leg_joint[i]) continue;
+    const int m = main_child[i];
+    const double s = m < 0 ? p[i].x : 0.5 * (p[i].x + p[m].x);
+    out.rotation[i] =
+        RotationY(-path.HeadingAtS(s)) * bank * RotationZ(posed.world_angle_rad[i]);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const int m = main_child[i];
+    if (m < 0) continue;
+    out.rotation[i] = TurnOnto(out.rotation[i] * skeleton.joints[m].offset_m, w[m] - w[i],
+                               out.rotation[i]);
+  }
+}
+
 }  // namespace dogwalk

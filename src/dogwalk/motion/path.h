@@ -15,7 +15,10 @@
 
 #include <vector>
 
+#include <span>
+
 #include "dogwalk/common/vec3.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
@@ -91,5 +94,23 @@ class GroundPath {
 // root_m change. Allocates nothing.
 void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s,
                     MotionFrame& frame);
+
+// Every joint's world orientation in a mapped frame, for the exports
+// (docs/interchange.md, "Turning scripts"): `posed` is the frame
+// DogModel::Evaluate gave at time_s (path coordinates), `mapped` the same
+// after MapFrameToPath. A trunk, head or tail joint turns as the stage turned
+// its bone to its main child (main_child: MainChildren of the skeleton): to
+// the path's heading at that bone's middle, rolled by the bank, after its
+// sagittal angle; a leg joint lies in its leg's plane (the path's tangent at
+// the paw and the line up to the hip or shoulder), the plane's normal its z,
+// turned by its segment's angle in that plane (the paw keeps its posed angle
+// to its segment). Each rotation then turns by the round-off that puts its
+// main child exactly on the mapped joint, so FK of these rotations over the
+// skeleton's offsets reproduces every main child; another child of a
+// branching joint is off its offset by the path's bend over the bones
+// (millimetres) and the exports move it by a translation. Allocates nothing.
+void TurnedJointFrames(const GroundPath& path, const DogModel& model, double time_s,
+                       const MotionFrame& posed, const MotionFrame& mapped,
+                       std::span<const int> main_child, JointFrames& out);
 
 }  // namespace dogwalk

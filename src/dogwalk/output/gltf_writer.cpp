@@ -161,8 +161,9 @@ void AddBodyMesh(const HullMesh& hull, Arrays& arrays, tinygltf::Model& model,
 }  // namespace
 
 uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera,
-                         const HullMesh* mesh) {
-  const uint64_t per_frame = 4 + 12 + 16ull * joint_count + (with_camera ? 12 + 16 : 0);
+                         const HullMesh* mesh, int moving_joints) {
+  const uint64_t per_frame =
+      4 + 12 + 16ull * joint_count + 12ull * moving_joints + (with_camera ? 12 + 16 : 0);
   // Per vertex a position, a normal, 4 joints (uint16) and 4 weights; per triangle 3 uint32.
   const uint64_t mesh_bytes =
       mesh == nullptr ? 0 : (12 + 12 + 8 + 16) * mesh->positions_m.size() + 12 * mesh->triangles.size();
@@ -170,13 +171,23 @@ uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camer
 }
 
 void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostream& out) {
-  DOGWALK_CHECK(input.skeleton != nullptr && input.motion);
+  const bool turning = static_cast<bool>(input.joint_frames);
+  DOGWALK_CHECK(input.skeleton != nullptr && (input.motion || turning));
   const Skeleton& sk = *input.skeleton;
   const int n = static_cast<int>(sk.joints.size());
   DOGWALK_CHECK(n > 0 && sk.joints[0].parent < 0);
   const bool with_camera = static_cast<bool>(input.camera);
   const HullMesh* mesh = input.mesh != nullptr && !input.mesh->empty() ? input.mesh : nullptr;
-  const uint64_t bytes = GltfBufferBytes(n, input.frame_count, with_camera, mesh);
+  // A turning script's side branches: every child but its parent's main one.
+  std::vector<int> moving;
+  if (turning) {
+    const std::vector<int> main_child = MainChildren(sk);
+    for (int j = 1; j < n; ++j) {
+      if (main_child[sk.joints[j].parent] != j) moving.push_back(j);
+    }
+  }
+  const uint64_t bytes = GltfBufferBytes(n, input.frame_count, with_camera, mesh,
+                                         static_cast<int>(moving.size()));
   if (bytes > kMaxGltfBufferBytes) {
     throw InputError(FileLoc{"--output"},
                      fmt::format("a glTF of {} frames needs a {} MiB buffer in memory, more than "
@@ -206,11 +217,12 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
   // Sample every frame.
   const long long frames = input.frame_count;
   std::vector<float> times, root_t, camera_t, camera_r;
-  std::vector<std::vector<float>> rotations(n);
+  std::vector<std::vector<float>> rotations(n), translations(moving.size());
   times.reserve(frames);
   root_t.reserve(3 * frames);
   for (auto& r : rotations) r.reserve(4 * frames);
   MotionFrame motion;
+  JointFrames joints;
   for (long long k = 0; k < frames; ++k) {
     const float t = static_cast<float>(static_cast<double>(k) / input.fps);
     if (!times.empty() && !(t > times.back())) {
@@ -220,11 +232,26 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
                                    k, input.fps));
     }
     times.push_back(t);
-    input.motion(k, motion);
-    Append(root_t, motion.root_m);
-    for (int j = 0; j < n; ++j) {
-      const double half = motion.local_angle_rad[j] / 2;
-      AppendQuaternion(rotations[j], {0, 0, std::sin(half), std::cos(half)});
+    if (turning) {
+      input.joint_frames(k, joints);
+      Append(root_t, joints.world_m[0]);
+      for (int j = 0; j < n; ++j) {
+        const int parent = sk.joints[j].parent;
+        const Basis& r = joints.rotation[j];
+        AppendQuaternion(rotations[j], QuaternionOf(parent < 0 ? r : joints.rotation[parent].Inverse(r)));
+      }
+      for (size_t i = 0; i < moving.size(); ++i) {
+        const int j = moving[i], parent = sk.joints[j].parent;
+        Append(translations[i],
+               joints.rotation[parent].Inverse(joints.world_m[j] - joints.world_m[parent]));
+      }
+    } else {
+      input.motion(k, motion);
+      Append(root_t, motion.root_m);
+      for (int j = 0; j < n; ++j) {
+        const double half = motion.local_angle_rad[j] / 2;
+        AppendQuaternion(rotations[j], {0, 0, std::sin(half), std::cos(half)});
+      }
     }
     if (with_camera) {
       const CameraPose pose = input.camera(k);
@@ -241,6 +268,10 @@ void WriteGltf(const GltfExportInput& input, GltfContainer container, std::ostre
     for (int j = 0; j < n; ++j) {
       AddChannel(anim, time_acc, arrays.Add(rotations[j], TINYGLTF_TYPE_VEC4, 4, false), j,
                  "rotation");
+    }
+    for (size_t i = 0; i < moving.size(); ++i) {
+      AddChannel(anim, time_acc, arrays.Add(translations[i], TINYGLTF_TYPE_VEC3, 3, false),
+                 moving[i], "translation");
     }
     if (with_camera) {
       AddChannel(anim, time_acc, arrays.Add(camera_t, TINYGLTF_TYPE_VEC3, 3, false), n,

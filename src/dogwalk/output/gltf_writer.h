@@ -14,6 +14,7 @@
 #include <string>
 
 #include "dogwalk/motion/dog_model.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/output/camera_export.h"
 #include "dogwalk/render/hull.h"
 #include "dogwalk/skeleton/skeleton.h"
@@ -28,6 +29,12 @@ struct GltfExportInput {
   double fps = 30;
   // Fills frame k's motion (root position, local joint angles about z).
   std::function<void(long long frame, MotionFrame& motion)> motion;
+  // A turning script's frames instead (docs/interchange.md, "Turning
+  // scripts"): every joint's world position and orientation. When set,
+  // `motion` is not read; each joint's rotation is its full rotation from its
+  // parent, and the children that are not their parent's main child
+  // (MainChildren) have their translation animated too.
+  std::function<void(long long frame, JointFrames& frames)> joint_frames;
   // Frame k's camera; empty: no camera in the file.
   std::function<CameraPose(long long frame)> camera;
   // The body, bound at the skeleton's rest pose (BuildHullMesh over this
@@ -38,8 +45,9 @@ struct GltfExportInput {
 // The glTF holds the whole animation in memory: its binary buffer is this
 // many bytes (float times, root translations, joint and camera rotations,
 // camera translations, inverse bind matrices, and the mesh's vertices and triangles).
+// moving_joints: joints besides the root whose translation is animated.
 uint64_t GltfBufferBytes(int joint_count, long long frame_count, bool with_camera,
-                         const HullMesh* mesh = nullptr);
+                         const HullMesh* mesh = nullptr, int moving_joints = 0);
 // Exports refuse an animation whose buffer would pass this (a 4 h script at
 // 30 fps fits for up to 36 joints); BVH streams any length.
 inline constexpr uint64_t kMaxGltfBufferBytes = 256ull << 20;
