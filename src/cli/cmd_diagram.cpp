@@ -62,6 +62,9 @@ int RunDiagram(const DiagramOptions& o) {
   options.end_s = end_s;
   options.width_px = o.width_px;
   options.title = o.script_path;
+  // A turning script's diagram shows its turns in a strip under the speed.
+  const SpeedCurve turn = TurnCurve(animation.script());
+  if (animation.Turns()) options.turn_radps = &turn;
   const InterruptScope interruptible;
   WriteFootfallDiagramWithModule(animation.timeline(), options, o.output.path,
                                  RulesFor(o.output, animation));

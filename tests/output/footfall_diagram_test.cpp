@@ -4,10 +4,14 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 
 #include "cli/run_binary.h"
+#include "dogwalk/app/animation.h"
+#include "dogwalk/common/text_file.h"
 #include "dogwalk/gait/gait_timeline.h"
 #include "gait/gait_test_util.h"
 #include "test_util.h"
@@ -81,6 +85,61 @@ TEST(FootfallDiagram, GaitIntervalsAreTintedUnderTheBars) {
   EXPECT_GT(gallop[0], gallop[2] + 30);
   EXPECT_EQ(stand[0], stand[1]);
   EXPECT_EQ(stand[1], stand[2]);
+}
+
+// A turning script's strip: every column filled from the zero row by the
+// turn rate at its middle time, up in the left turn's colour, down in the
+// right's; a straight script's diagram keeps its size and has no strip.
+TEST(FootfallDiagram, ATurningScriptsStripShowsItsRateLeftUpAndRightDown) {
+  const std::string path = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
+  const Animation a = Animation::Load(ParseScript(ReadTextFile(path), path));
+  const SpeedCurve turn = TurnCurve(a.script());
+  FootfallDiagramOptions options;
+  options.turn_radps = &turn;
+  const FootfallLayout l = LayoutFootfallDiagram(a.timeline(), options);
+  const FootfallLayout straight = LayoutFootfallDiagram(a.timeline(), FootfallDiagramOptions{});
+  EXPECT_EQ(straight.turn_top_px, 0);
+  EXPECT_EQ(straight.turn_bottom_px, 0);
+  EXPECT_EQ(straight.height_px, 470);
+  EXPECT_EQ(l.height_px, straight.height_px + 72);
+  EXPECT_GT(l.turn_top_px, straight.speed_bottom_px);
+  EXPECT_GT(l.axis_y_px, l.turn_bottom_px);
+  // 1.3333 rad/s = 76.4 deg/s: the scale is 90 deg/s to half the strip.
+  const int half = (l.turn_bottom_px - l.turn_top_px) / 2;
+  EXPECT_NEAR(l.turn_px_per_radps, half / (90 * std::numbers::pi / 180), 1e-12);
+  const RgbImage image = DrawFootfallDiagram(a.timeline(), options);
+  ASSERT_EQ(image.height, l.height_px);
+  const int zero = (l.turn_top_px + l.turn_bottom_px) / 2;
+  const auto is = [](const uint8_t* p, std::array<int, 3> want) {
+    return std::abs(p[0] - want[0]) <= 2 && std::abs(p[1] - want[1]) <= 2 &&
+           std::abs(p[2] - want[2]) <= 2;
+  };
+  const std::array<int, 3> left{41, 140, 128}, right{204, 102, 41};  // sRGB bytes of the colours
+  const int plot_w = l.plot_right_px - l.plot_left_px;
+  int lefts = 0, rights = 0;
+  for (int x = 0; x < plot_w; ++x) {
+    const double t0 = l.start_s + (l.end_s - l.start_s) * x / plot_w;
+    const double t1 = l.start_s + (l.end_s - l.start_s) * (x + 1) / plot_w;
+    const int h = static_cast<int>(std::lround(turn.SpeedAt(0.5 * (t0 + t1)) * l.turn_px_per_radps));
+    const int px = l.plot_left_px + x;
+    if (h > 0) {
+      ++lefts;
+      EXPECT_TRUE(is(Pixel(image, px, zero - h), left)) << x;
+      EXPECT_TRUE(is(Pixel(image, px, zero - 1), left)) << x;
+      EXPECT_FALSE(is(Pixel(image, px, zero - h - 1), left)) << x;
+    } else if (h < 0) {
+      ++rights;
+      EXPECT_TRUE(is(Pixel(image, px, zero - h), right)) << x;
+      EXPECT_TRUE(is(Pixel(image, px, zero + 1), right)) << x;
+      EXPECT_FALSE(is(Pixel(image, px, zero - h + 1), right)) << x;
+    } else {
+      EXPECT_FALSE(is(Pixel(image, px, zero - 1), left)) << x;
+      EXPECT_FALSE(is(Pixel(image, px, zero + 1), right)) << x;
+    }
+  }
+  // A lap each way: 4.4 s of left turn and 4.4 s of right in 13 s.
+  EXPECT_GT(lefts, plot_w / 4);
+  EXPECT_GT(rights, plot_w / 4);
 }
 
 TEST(FootfallDiagram, IsDeterministic) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
@@ -34,6 +35,8 @@ constexpr int kConnectingNamesHeight = 20;
 constexpr int kSpeedHeight = 84;
 constexpr int kAxisGap = 14;
 constexpr int kHeight = 470;
+constexpr int kTurnHeight = 72;  // the turn strip and its gap, turning scripts only
+constexpr int kTurnGap = 22;
 
 // Colours: stance bars near black as in Hildebrand's diagrams, each gait a
 // light tint behind them, so bars stay readable.
@@ -43,6 +46,8 @@ constexpr Color kGrid{0.80f, 0.80f, 0.80f};
 constexpr Color kBoundary{0.55f, 0.55f, 0.55f};
 constexpr Color kSpeedLine{0.10f, 0.32f, 0.75f};
 constexpr Color kMuted{0.35f, 0.35f, 0.35f};
+constexpr Color kTurnLeft{0.16f, 0.55f, 0.50f};   // a left turn, above the strip's zero
+constexpr Color kTurnRight{0.80f, 0.40f, 0.16f};  // a right turn, below it
 
 Color Tint(Gait gait) {
   switch (gait) {
@@ -142,6 +147,52 @@ void CheckFont(const std::string& path) {
   }
 }
 
+// The turn strip: the rate as columns from the zero row, up for left turns
+// and down for right, its scale at the side, and over each turn (a stretch
+// of one sign) the heading it turns through, where the label fits.
+void DrawTurnStrip(Canvas& canvas, const FootfallLayout& l, const SpeedCurve& turn) {
+  const int zero = (l.turn_top_px + l.turn_bottom_px) / 2;
+  const int plot_w = l.plot_right_px - l.plot_left_px;
+  const auto time_at = [&](int x) { return l.start_s + (l.end_s - l.start_s) * x / plot_w; };
+  const double half_px = (l.turn_bottom_px - l.turn_top_px) / 2;
+  const double scale_deg = std::round(half_px / l.turn_px_per_radps * 180 / std::numbers::pi);
+  for (int y : {l.turn_top_px, l.turn_bottom_px - 1}) {
+    canvas.Fill(l.plot_left_px, l.plot_right_px, y, y + 1, kGrid);
+  }
+  canvas.Text(l.plot_left_px - 8, l.turn_top_px + 4, fmt::format("{:g}", scale_deg), 11, kMuted,
+              Align::kRight);
+  canvas.Text(l.plot_left_px - 8, l.turn_bottom_px + 3, fmt::format("-{:g}", scale_deg), 11,
+              kMuted, Align::kRight);
+  canvas.Text(l.plot_left_px - 8, zero + 4, "0", 11, kMuted, Align::kRight);
+  canvas.Text(6, l.turn_top_px - 6, "turn (deg/s): left up, right down", 12, kMuted);
+  // Column x covers [time_at(x), time_at(x + 1)); it shows the rate at its middle.
+  int run_start = 0, run_sign = 0;
+  const auto label_run = [&](int x0, int x1, int sign) {
+    if (sign == 0) return;
+    const double degrees =
+        (turn.DistanceAt(time_at(x1)) - turn.DistanceAt(time_at(x0))) * 180 / std::numbers::pi;
+    const std::string text =
+        fmt::format("{} {:.0f} deg", degrees > 0 ? "left" : "right", std::abs(degrees));
+    if (canvas.TextWidth(text, 11) > x1 - x0 - 6) return;
+    const int y = sign > 0 ? zero + 13 : zero - 4;  // on the strip's other half
+    canvas.Text(l.plot_left_px + (x0 + x1) / 2, y, text, 11, sign > 0 ? kTurnLeft : kTurnRight,
+                Align::kCenter);
+  };
+  for (int x = 0; x < plot_w; ++x) {
+    const double rate = turn.SpeedAt(0.5 * (time_at(x) + time_at(x + 1)));
+    const int h = static_cast<int>(std::lround(rate * l.turn_px_per_radps));
+    if (h > 0) canvas.Fill(l.plot_left_px + x, l.plot_left_px + x + 1, zero - h, zero, kTurnLeft);
+    if (h < 0) canvas.Fill(l.plot_left_px + x, l.plot_left_px + x + 1, zero + 1, zero + 1 - h, kTurnRight);
+    const int sign = rate > 0 ? 1 : rate < 0 ? -1 : 0;
+    if (sign != run_sign) {
+      label_run(run_start, x, run_sign);
+      run_start = x, run_sign = sign;
+    }
+  }
+  label_run(run_start, plot_w, run_sign);
+  canvas.Fill(l.plot_left_px, l.plot_right_px, zero, zero + 1, kBoundary);
+}
+
 }  // namespace
 
 double FootfallLayout::XOfTime(double time_s) const {
@@ -167,6 +218,23 @@ FootfallLayout LayoutFootfallDiagram(const GaitTimeline& timeline,
   l.speed_top_px = l.names_top_px + kNamesHeight + kConnectingNamesHeight + 16;
   l.speed_bottom_px = l.speed_top_px + kSpeedHeight;
   l.axis_y_px = l.speed_bottom_px + kAxisGap;
+  if (options.turn_radps != nullptr) {
+    l.turn_top_px = l.speed_bottom_px + kTurnGap;
+    l.turn_bottom_px = l.turn_top_px + kTurnHeight - kTurnGap;
+    l.axis_y_px = l.turn_bottom_px + kAxisGap;
+    l.height_px += kTurnHeight;
+    // The largest rate shown fills half the strip, on a scale of whole
+    // 30 deg/s steps.
+    double top = 0;
+    const int plot_w = l.plot_right_px - l.plot_left_px;
+    for (int x = 0; x <= plot_w; ++x) {
+      top = std::max(top, std::abs(options.turn_radps->SpeedAt(
+                              l.start_s + (l.end_s - l.start_s) * x / plot_w)));
+    }
+    const double step_radps = 30 * std::numbers::pi / 180;
+    const double scale_radps = std::max(1.0, std::ceil(top / step_radps - 1e-9)) * step_radps;
+    l.turn_px_per_radps = ((l.turn_bottom_px - l.turn_top_px) / 2) / scale_radps;
+  }
   return l;
 }
 
@@ -259,6 +327,8 @@ RgbImage DrawFootfallDiagram(const GaitTimeline& timeline, const FootfallDiagram
     canvas.Line(l.plot_left_px + x - 1, speed_y(speed[x - 1]), l.plot_left_px + x,
                 speed_y(speed[x]), kSpeedLine, 1.5);
   }
+
+  if (options.turn_radps != nullptr) DrawTurnStrip(canvas, l, *options.turn_radps);
 
   // Time axis with labelled ticks.
   canvas.Fill(l.plot_left_px, l.plot_right_px + 1, l.axis_y_px, l.axis_y_px + 1, kInk);

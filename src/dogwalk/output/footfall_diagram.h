@@ -1,7 +1,8 @@
 // A footfall (Hildebrand) diagram of a gait timeline: one bar per leg (LF, RF,
 // LH, RH) over time with each stance filled, the gait intervals as coloured
 // columns (connecting states hatched) and named under the bars, the speed
-// curve, and a labelled time axis. Drawn with the frames' own rasterizer
+// curve, for a turning script the turn rate (left turns up, right turns down,
+// each turn named with the heading it turns through), and a labelled time axis. Drawn with the frames' own rasterizer
 // (render/raster.h, render/image.h) and the HUD's text (output/text.h), in
 // linear light and encoded to 8-bit sRGB like a PNG frame; written through
 // OpenImageIO (any format it writes, from the extension), so built into the
@@ -15,6 +16,7 @@
 
 #include "dogwalk/common/atomic_file.h"
 #include "dogwalk/gait/gait.h"
+#include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
 
@@ -29,6 +31,10 @@ struct FootfallDiagramOptions {
   int width_px = 1600;   // whole image, 400..20000
   std::string title;     // shown at the top, e.g. the script path
   std::string font_path = kDiagramFontPath;  // TrueType font for every label
+  // A turning script's turn rate (rad/s as the curve's speeds: TurnCurve in
+  // app/animation.h), drawn in a strip under the speed; null: no strip, and
+  // the image is what it was before turning existed.
+  const SpeedCurve* turn_radps = nullptr;
 };
 
 // Where things are in the image, for drawing and for tests.
@@ -44,6 +50,9 @@ struct FootfallLayout {
   int names_top_px = 0;   // row of gait names
   int speed_top_px = 0;   // speed strip
   int speed_bottom_px = 0;
+  int turn_top_px = 0;    // turn strip, rows [top, bottom); both 0 without one
+  int turn_bottom_px = 0;
+  double turn_px_per_radps = 0;  // the strip's scale, + (left) up from its middle row
   int axis_y_px = 0;      // time axis line
 
   double XOfTime(double time_s) const;  // fractional pixel x
