@@ -257,6 +257,33 @@ TEST(Turning, BonesKeepTheirLengthsOnTheCurve) {
   EXPECT_LT(worst_m, 1e-6);
 }
 
+// The lookups a frame makes from a hint (MapFrameToPath's) give the same
+// bits as the full search, from any hint, before, after and on the path's
+// standing stretches (where many samples share one arc length).
+TEST(Turning, PathLookupsFromAHintGiveTheSameBitsAsTheFullSearch) {
+  const Animation a = LoadText("duration 9\n0 0\n2 2 turn 1.3 rad/s ease\n5 2 turn -1 rad/s\n"
+                               "6 0 hold\n7 0\n8 1.5 turn 0.5 rad/s\n");
+  const GroundPath& path = a.path();
+  const double end_m = a.speed().DistanceAt(9);
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> s_of(-1, end_m + 1);
+  std::uniform_int_distribution<size_t> hint_of(0, 1000);
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double s = i % 10 == 0 ? a.speed().DistanceAt(6.5) : s_of(random);  // a standing stretch
+    size_t hint = hint_of(random), hint2 = hint;
+    Vec3 p, q;
+    double h = 0, g = 0;
+    path.At(s, p, h);
+    path.At(s, q, g, hint);
+    ASSERT_EQ(p, q) << s;
+    ASSERT_EQ(h, g) << s;
+    ASSERT_EQ(path.HeadingAtS(s), path.HeadingAtS(s, hint2)) << s;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 20000);
+}
+
 TEST(Turning, ATurnTighterThanTheDogCanMakeIsRefusedAtItsKey) {
   // Galloping at 6 m/s the paws' grip (mu 0.7) allows no radius under
   // 36 / (0.7 * 9.81) = 5.24 m; 90 deg/s at 6 m/s is 3.82 m.

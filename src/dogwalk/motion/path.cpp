@@ -84,6 +84,22 @@ void GroundPath::At(double s_m, Vec3& point, double& heading_rad, double* curvat
   }
   // The last sample at or before s; the next one is past it.
   const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
+  AtSample(k, s_m, point, heading_rad, curvature);
+}
+
+void GroundPath::At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const {
+  DOGWALK_CHECK(turns());
+  if (!(s_m > s_.front())) {
+    point = {s_m, 0, 0};
+    heading_rad = heading_.front();
+    return;
+  }
+  hint = SampleBefore(s_m, hint);
+  AtSample(hint, s_m, point, heading_rad, nullptr);
+}
+
+void GroundPath::AtSample(size_t k, double s_m, Vec3& point, double& heading_rad,
+                          double* curvature) const {
   const double l = s_m - s_[k];
   double c = 0;
   if (k + 1 < s_.size()) c = (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]);
@@ -98,8 +114,49 @@ double GroundPath::HeadingAtS(double s_m) const {
   DOGWALK_CHECK(turns());
   if (!(s_m > s_.front())) return heading_.front();
   const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
+  return HeadingAtSample(k, s_m);
+}
+
+double GroundPath::HeadingAtS(double s_m, size_t& hint) const {
+  DOGWALK_CHECK(turns());
+  if (!(s_m > s_.front())) return heading_.front();
+  hint = SampleBefore(s_m, hint);
+  return HeadingAtSample(hint, s_m);
+}
+
+double GroundPath::HeadingAtSample(size_t k, double s_m) const {
   if (k + 1 >= s_.size()) return heading_[k];
   return heading_[k] + (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]) * (s_m - s_[k]);
+}
+
+size_t GroundPath::SampleBefore(double s_m, size_t hint) const {
+  // Bracket s_m by galloping from the hint, [lo, hi) with s_[lo] <= s_m and
+  // s_[hi] > s_m (or hi = the end), then upper_bound inside it: the same
+  // index as upper_bound over everything, s_ being non-decreasing.
+  const size_t n = s_.size();
+  size_t lo = std::min(hint, n - 1), hi = lo;
+  if (s_[lo] <= s_m) {
+    for (size_t step = 1;; step *= 2) {
+      hi = lo + step;
+      if (hi >= n) {
+        hi = n;
+        break;
+      }
+      if (s_[hi] > s_m) break;
+      lo = hi;
+    }
+  } else {
+    for (size_t step = 1;; step *= 2) {
+      if (hi <= step) {
+        lo = 0;  // s_[0] < s_m: the callers' precondition
+        break;
+      }
+      lo = hi - step;
+      if (s_[lo] <= s_m) break;
+      hi = lo;
+    }
+  }
+  return static_cast<size_t>(std::upper_bound(s_.begin() + lo, s_.begin() + hi, s_m) - s_.begin()) - 1;
 }
 
 double GroundPath::BankTargetAt(double time_s) const {
@@ -139,11 +196,11 @@ std::vector<Vec3> GroundPath::Track(double step_m, size_t max_points) const {
 
 namespace {
 
-// Maps a point of path coordinates (s, y, z) to the world.
-Vec3 Map(const GroundPath& path, double s, double y, double z) {
+// Maps a point of path coordinates (s, y, z) to the world; hint as GroundPath::At's.
+Vec3 Map(const GroundPath& path, double s, double y, double z, size_t& hint) {
   Vec3 p;
   double h = 0;
-  path.At(s, p, h);
+  path.At(s, p, h, hint);
   return {p.x - z * std::sin(h), y, p.z + z * std::cos(h)};
 }
 
@@ -163,6 +220,9 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
 
   const double bank = path.BankAt(time_s);
   const double cb = std::cos(bank), sb = std::sin(bank);
+  // Every lookup on the path starts from the previous one's sample: a
+  // frame's joints lie within a body length of each other.
+  size_t hint = 0;
 
   // The trunk, head, tail, scapulae, hips and shoulders, one bone at a time
   // down the parent array (FK on the path): each bone's posed offset turned
@@ -175,11 +235,11 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     const int parent = skeleton.joints[i].parent;
     const Vec3& p = posed[i];
     if (parent < 0) {
-      frame.world_m[i] = Map(path, p.x, p.y * cb - p.z * sb, p.z * cb + p.y * sb);
+      frame.world_m[i] = Map(path, p.x, p.y * cb - p.z * sb, p.z * cb + p.y * sb, hint);
       continue;
     }
     const Vec3& q = posed[parent];
-    const double h = path.HeadingAtS(0.5 * (p.x + q.x));
+    const double h = path.HeadingAtS(0.5 * (p.x + q.x), hint);
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
     frame.world_m[i] = frame.world_m[parent] + Vec3{std::cos(h), 0, std::sin(h)} * d.x +
@@ -191,7 +251,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   double drop = 0;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const Vec3& p3 = posed[j.leg[leg][3]];
-    paw[leg] = Map(path, p3.x, p3.y, p3.z);
+    paw[leg] = Map(path, p3.x, p3.y, p3.z, hint);
     reach[leg] = Length(posed[j.leg[leg][0]] - p3);
     // The drop that keeps this leg no longer than it was posed.
     const Vec3 d = frame.world_m[j.leg[leg][0]] - paw[leg];
@@ -220,7 +280,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     }
     in.bend = fore ? 1 : -1;
     in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;
-    const double heading = path.HeadingAtS(posed[idx[3]].x);
+    const double heading = path.HeadingAtS(posed[idx[3]].x, hint);
     const Vec3 f{std::cos(heading), 0, std::sin(heading)};
     const Vec3 root = frame.world_m[idx[0]];
     const Vec3 d = root - paw[leg];

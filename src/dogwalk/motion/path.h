@@ -61,6 +61,11 @@ class GroundPath {
   void At(double s_m, Vec3& point, double& heading_rad, double* curvature = nullptr) const;
   // The heading alone at arc length s (At without the point: no arc to sum).
   double HeadingAtS(double s_m) const;
+  // The same two for many s near each other (one frame's joints): `hint` is
+  // a sample index near s, updated to the one found; the search gallops from
+  // it, so the result is the same bits as without it, in a few steps.
+  void At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const;
+  double HeadingAtS(double s_m, size_t& hint) const;
   // The trunk's roll into the turn, radians (+ = top toward +z): a critically
   // damped follower of atan(v * turn rate / g) = atan(v^2 / (g r)), the lean
   // that balances the centripetal acceleration, integrated from t = 0.
@@ -75,6 +80,12 @@ class GroundPath {
 
  private:
   SpeedCurve speed_{std::vector<SpeedKey>{}}, turn_{std::vector<SpeedKey>{}};
+  // The last sample at or before s_m (> the first sample's s), as
+  // upper_bound over all samples finds it, searched from `hint` outward.
+  size_t SampleBefore(double s_m, size_t hint) const;
+  // The point and heading of At (and HeadingAtS) from sample k.
+  void AtSample(size_t k, double s_m, Vec3& point, double& heading_rad, double* curvature) const;
+  double HeadingAtSample(size_t k, double s_m) const;
   double end_s_ = 0;
   // Per sample k (t = k kSampleS): arc length, ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
