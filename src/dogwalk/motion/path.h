@@ -15,7 +15,10 @@
 
 #include <vector>
 
+#include <span>
+
 #include "dogwalk/common/vec3.h"
+#include "dogwalk/motion/joint_frames.h"
 #include "dogwalk/script/speed_curve.h"
 
 namespace dogwalk {
@@ -58,6 +61,11 @@ class GroundPath {
   void At(double s_m, Vec3& point, double& heading_rad, double* curvature = nullptr) const;
   // The heading alone at arc length s (At without the point: no arc to sum).
   double HeadingAtS(double s_m) const;
+  // The same two for many s near each other (one frame's joints): `hint` is
+  // a sample index near s, updated to the one found; the search gallops from
+  // it, so the result is the same bits as without it, in a few steps.
+  void At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const;
+  double HeadingAtS(double s_m, size_t& hint) const;
   // The trunk's roll into the turn, radians (+ = top toward +z): a critically
   // damped follower of atan(v * turn rate / g) = atan(v^2 / (g r)), the lean
   // that balances the centripetal acceleration, integrated from t = 0.
@@ -72,6 +80,12 @@ class GroundPath {
 
  private:
   SpeedCurve speed_{std::vector<SpeedKey>{}}, turn_{std::vector<SpeedKey>{}};
+  // The last sample at or before s_m (> the first sample's s), as
+  // upper_bound over all samples finds it, searched from `hint` outward.
+  size_t SampleBefore(double s_m, size_t hint) const;
+  // The point and heading of At (and HeadingAtS) from sample k.
+  void AtSample(size_t k, double s_m, Vec3& point, double& heading_rad, double* curvature) const;
+  double HeadingAtSample(size_t k, double s_m) const;
   double end_s_ = 0;
   // Per sample k (t = k kSampleS): arc length, ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
@@ -91,5 +105,23 @@ class GroundPath {
 // root_m change. Allocates nothing.
 void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s,
                     MotionFrame& frame);
+
+// Every joint's world orientation in a mapped frame, for the exports
+// (docs/interchange.md, "Turning scripts"): `posed` is the frame
+// DogModel::Evaluate gave at time_s (path coordinates), `mapped` the same
+// after MapFrameToPath. A trunk, head or tail joint turns as the stage turned
+// its bone to its main child (main_child: MainChildren of the skeleton): to
+// the path's heading at that bone's middle, rolled by the bank, after its
+// sagittal angle; a leg joint lies in its leg's plane (the path's tangent at
+// the paw and the line up to the hip or shoulder), the plane's normal its z,
+// turned by its segment's angle in that plane (the paw keeps its posed angle
+// to its segment). Each rotation then turns by the round-off that puts its
+// main child exactly on the mapped joint, so FK of these rotations over the
+// skeleton's offsets reproduces every main child; another child of a
+// branching joint is off its offset by the path's bend over the bones
+// (millimetres) and the exports move it by a translation. Allocates nothing.
+void TurnedJointFrames(const GroundPath& path, const DogModel& model, double time_s,
+                       const MotionFrame& posed, const MotionFrame& mapped,
+                       std::span<const int> main_child, JointFrames& out);
 
 }  // namespace dogwalk
