@@ -304,6 +304,44 @@ std::vector<T> Values(const tinygltf::Model& m, int accessor, int component_type
 // The body mesh: BuildHullMesh's, in the file as a skinned primitive on a
 // root node; skinned with the file's own node transforms and inverse bind
 // matrices it lands on the hull the renderer poses; --no-mesh leaves it out.
+// The body mesh of primitive `p` skinned by the file's joints at `frames`
+// (each joint's world TRS times its inverse bind matrix, column-major,
+// blended by the weights), against the hull the renderer poses: the worst
+// distance of a vertex, m.
+double WorstSkinnedMeshErrorM(const tinygltf::Model& m, const tinygltf::Primitive& p,
+                              const Animation& a, const HullLayout& layout,
+                              std::initializer_list<long long> frames) {
+  const std::vector<float> pos = Values<float>(m, p.attributes.at("POSITION"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<uint16_t> jnt =
+      Values<uint16_t>(m, p.attributes.at("JOINTS_0"), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  const std::vector<float> wgt = Values<float>(m, p.attributes.at("WEIGHTS_0"), TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const std::vector<float> ibm = Floats(m, m.skins[0].inverseBindMatrices);
+  const std::vector<int>& joints = m.skins[0].joints;
+  HullFrame hull;
+  double worst = 0;
+  for (long long k : frames) {
+    std::vector<Vec3> wp;
+    std::vector<std::array<double, 4>> wr;
+    WorldOf(m, NodesAt(m, k, a.Fps()), wp, wr);
+    hull.Build(layout, a.PoseAt(k).world_m, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
+    for (size_t v = 0; v < pos.size() / 3; ++v) {
+      const Vec3 rest{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
+      Vec3 got{};
+      for (int i = 0; i < 4; ++i) {
+        const int j = jnt[4 * v + i];
+        const float* b = &ibm[16 * j];
+        const Vec3 local{b[0] * rest.x + b[4] * rest.y + b[8] * rest.z + b[12],
+                         b[1] * rest.x + b[5] * rest.y + b[9] * rest.z + b[13],
+                         b[2] * rest.x + b[6] * rest.y + b[10] * rest.z + b[14]};
+        const int n = joints.at(j);
+        got = got + (wp[n] + Rotate(wr[n], local)) * wgt[4 * v + i];
+      }
+      worst = std::max(worst, Length(got - hull.world()[v]));
+    }
+  }
+  return worst;
+}
+
 TEST_F(GltfExport, BodyMeshIsTheHullSkinnedToTheJoints) {
   const Animation a = Animation::Load(ParseScript(kScript, "run.txt"));
   const HullLayout layout = BuildHullLayout(a.skeleton(), a.hull());
@@ -349,32 +387,9 @@ TEST_F(GltfExport, BodyMeshIsTheHullSkinnedToTheJoints) {
     }
   }
 
-  // Skin with the file's joints at a few frames: joint world TRS times its
-  // inverse bind matrix (column-major), blended by the weights.
-  const std::vector<float> ibm = Floats(m, m.skins[0].inverseBindMatrices);
-  const std::vector<int>& joints = m.skins[0].joints;
-  HullFrame hull;
-  double worst = 0;
-  for (long long k : {0LL, 40LL, 70LL, 110LL, a.FrameCount() - 1}) {
-    std::vector<Vec3> wp;
-    std::vector<std::array<double, 4>> wr;
-    WorldOf(m, NodesAt(m, k, a.Fps()), wp, wr);
-    hull.Build(layout, a.PoseAt(k).world_m, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
-    for (size_t v = 0; v < nv; ++v) {
-      const Vec3 rest{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
-      Vec3 got{};
-      for (int i = 0; i < 4; ++i) {
-        const int j = jnt[4 * v + i];
-        const float* b = &ibm[16 * j];
-        const Vec3 local{b[0] * rest.x + b[4] * rest.y + b[8] * rest.z + b[12],
-                         b[1] * rest.x + b[5] * rest.y + b[9] * rest.z + b[13],
-                         b[2] * rest.x + b[6] * rest.y + b[10] * rest.z + b[14]};
-        const int n = joints.at(j);
-        got = got + (wp[n] + Rotate(wr[n], local)) * wgt[4 * v + i];
-      }
-      worst = std::max(worst, Length(got - hull.world()[v]));
-    }
-  }
+  // Skin with the file's joints at a few frames.
+  const double worst =
+      WorstSkinnedMeshErrorM(m, p, a, layout, {0, 40, 70, 110, a.FrameCount() - 1});
   std::printf("glTF body mesh skinned by the file's joints: worst %.3f mm from the hull\n",
               worst * 1e3);
   EXPECT_LT(worst, kHullSkinningBoundM);
@@ -446,30 +461,8 @@ TEST_F(GltfExport, TurningScriptReproducesTheRenderedPosesOfTheFigureOfEight) {
   const std::vector<uint16_t> jnt =
       Values<uint16_t>(m, p.attributes.at("JOINTS_0"), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
   const std::vector<float> wgt = Values<float>(m, p.attributes.at("WEIGHTS_0"), TINYGLTF_COMPONENT_TYPE_FLOAT);
-  const std::vector<float> ibm = Floats(m, m.skins[0].inverseBindMatrices);
-  const std::vector<int>& joints = m.skins[0].joints;
-  HullFrame hull;
-  double worst_skin = 0;
-  for (long long k : {0LL, 60LL, 120LL, 170LL, 230LL, 290LL, a.FrameCount() - 1}) {
-    std::vector<Vec3> wp;
-    std::vector<std::array<double, 4>> wr;
-    WorldOf(m, NodesAt(m, k, a.Fps()), wp, wr);
-    hull.Build(layout, a.PoseAt(k).world_m, Camera::Orthographic({0, 0, 0}, {0, 0}, 1, 1), 0, 0, 0);
-    for (size_t v = 0; v < pos.size() / 3; ++v) {
-      const Vec3 rest{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
-      Vec3 got{};
-      for (int i = 0; i < 4; ++i) {
-        const int j = jnt[4 * v + i];
-        const float* b = &ibm[16 * j];
-        const Vec3 local{b[0] * rest.x + b[4] * rest.y + b[8] * rest.z + b[12],
-                         b[1] * rest.x + b[5] * rest.y + b[9] * rest.z + b[13],
-                         b[2] * rest.x + b[6] * rest.y + b[10] * rest.z + b[14]};
-        const int n = joints.at(j);
-        got = got + (wp[n] + Rotate(wr[n], local)) * wgt[4 * v + i];
-      }
-      worst_skin = std::max(worst_skin, Length(got - hull.world()[v]));
-    }
-  }
+  const double worst_skin =
+      WorstSkinnedMeshErrorM(m, p, a, layout, {0, 60, 120, 170, 230, 290, a.FrameCount() - 1});
   std::printf("figure of eight's body mesh skinned by the file's joints: worst %.3f mm from the hull\n",
               worst_skin * 1e3);
   EXPECT_LT(worst_skin, kHullSkinningBoundM);
