@@ -75,7 +75,7 @@ best_field() {
 field() { tr ' ' '\n' | sed -n "s/^$1=//p"; }
 ms_per_frame() { awk -v s="$1" -v n="$2" 'BEGIN { printf "%.3f", 1000 * s / n }'; }
 # verdict VALUE OP TARGET: "ok" or "MISSED" (printed, not asserted).
-verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == "<=") ? v <= t : v >= t; print ok ? "ok" : "MISSED" }'; }
+verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == "<=") ? v <= t : (op == "<") ? v < t : v >= t; print ok ? "ok" : "MISSED" }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 line() { printf '%-44s %s\n' "$1" "$2"; }
 # With FIGURES=FILE, each section appends a Markdown table to FILE and each
@@ -115,8 +115,8 @@ if [[ " $SECTIONS " == *" startup "* ]]; then
     hyperfine --runs 20 --warmup 3 --style none --export-json "$json" "$*" >/dev/null 2>&1
     med=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['results'][0]; print('%.1f %.1f' % (r['median']*1000, (r['user']+r['system'])*1000))" "$json")
     cpu=${med#* }; med=${med% *}
-    line "$what" "$med ms wall (median), $cpu ms CPU  target < $target ms  $(verdict "$med" '<=' "$target")  (load $l)"
-    figure "$id" "$what: median wall, mean CPU (user + system)" "**$med ms**, $cpu ms CPU" "< $target ms ($(verdict "$med" '<=' "$target"))" "$l"
+    line "$what" "$med ms wall (median), $cpu ms CPU  target < $target ms  $(verdict "$med" '<' "$target")  (load $l)"
+    figure "$id" "$what: median wall, mean CPU (user + system)" "**$med ms**, $cpu ms CPU" "< $target ms ($(verdict "$med" '<' "$target"))" "$l"
   }
   startup startup-version 20 "dogwalk --version" "$DW --version"
   startup startup-check 40 "dogwalk check scenes/demo.txt" "$DW check scenes/demo.txt"
@@ -155,8 +155,8 @@ if [[ " $SECTIONS " == *" png "* ]]; then
   line "dogwalk render --style skeleton" "$skeleton_ms ms"
   line "png_floor (libpng level 1, no filter)" "$floor_ms ms  (alternating with the render)"
   line "cairo_baseline --png libpng (level 1, none)" "$cairo1_ms ms  (draw alone $draw_ms ms of thread time)"
-  r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target < 1 (issue 18)  $(verdict "$r" '<=' 1)"
-  figure png-floor "whole dogwalk render, start-up included / png_floor, encodes alone (render $render_ms ms, floor $floor_ms ms)" "**$r**" "< 1 ($(verdict "$r" '<=' 1))" "$l"
+  r=$(ratio "$render_ms" "$floor_ms"); line "render / floor" "$r   target < 1 (issue 18)  $(verdict "$r" '<' 1)"
+  figure png-floor "whole dogwalk render, start-up included / png_floor, encodes alone (render $render_ms ms, floor $floor_ms ms)" "**$r**" "< 1 ($(verdict "$r" '<' 1))" "$l"
   r=$(ratio "$skeleton_ms" "$floor_ms"); line "render --style skeleton / floor" "$r"
   figure png-floor-skeleton "whole dogwalk render --style skeleton / png_floor of the hull frames (skeleton $skeleton_ms ms, floor $floor_ms ms)" "**$r**" "" "$l"
   r=$(ratio "$cairo1_ms" "$skeleton_ms"); line "cairo / render --style skeleton (speed-up, equal settings)" "$r   target >= 2     $(verdict "$r" '>=' 2)"
@@ -210,7 +210,7 @@ if [[ " $SECTIONS " == *" pnglevels "* ]]; then
     dms=$(ms_per_frame "$s" "$LEVEL_FRAMES"); f=$(awk -v v="$f" 'BEGIN { printf "%.3f", v }')
     db=$(bytes_per_frame "$OUT/pl-$level" "$LEVEL_FRAMES"); fb=$(bytes_per_frame "$OUT/pl-floor-$level" "$LEVEL_FRAMES")
     printf '%-6s %16s %16s %10s %14s %14s %10s\n' "$level" "$dms" "$f" "$(ratio "$dms" "$f")" "$db" "$fb" "$(ratio "$db" "$fb")"
-    figure "pnglevel-$level" "level $level: whole dogwalk render / libpng encodes alone, ms per frame; bytes per frame dogwalk / libpng" "$dms / $f ms ($(ratio "$dms" "$f")); $db / $fb B ($(ratio "$db" "$fb"))" "time < 1, size <= 1 ($(verdict "$(ratio "$dms" "$f")" '<=' 1), $(verdict "$(ratio "$db" "$fb")" '<=' 1))" "$l"
+    figure "pnglevel-$level" "level $level: whole dogwalk render / libpng encodes alone, ms per frame; bytes per frame dogwalk / libpng" "$dms / $f ms ($(ratio "$dms" "$f")); $db / $fb B ($(ratio "$db" "$fb"))" "time < 1, size <= 1 ($(verdict "$(ratio "$dms" "$f")" '<' 1), $(verdict "$(ratio "$db" "$fb")" '<=' 1))" "$l"
   done
 fi
 
@@ -314,8 +314,8 @@ if [[ " $SECTIONS " == *" memory "* ]]; then
         peak=$(awk -v a="$a" -v b="$b" 'BEGIN { print (a > b ? a : b) }')
         if [ "$fmt" = png ]; then cap_mb=80; else cap_mb=100; fi   # issue 18
         cap=$(awk -v m="$cap_mb" 'BEGIN { printf "%.1f", m * 1e6 / 1048576 }')
-        line "$size $fmt: peak of both" "$peak MiB  target < $cap_mb MB (= $cap MiB)  $(verdict "$peak" '<=' "$cap")"
-        figure "rss-peak-$fmt" "peak RSS at $size $fmt, $THREADS threads, the larger of both scripts" "**$peak MiB**" "< $cap_mb MB = $cap MiB ($(verdict "$peak" '<=' "$cap"))" "$l"
+        line "$size $fmt: peak of both" "$peak MiB  target < $cap_mb MB (= $cap MiB)  $(verdict "$peak" '<' "$cap")"
+        figure "rss-peak-$fmt" "peak RSS at $size $fmt, $THREADS threads, the larger of both scripts" "**$peak MiB**" "< $cap_mb MB = $cap MiB ($(verdict "$peak" '<' "$cap"))" "$l"
       fi
     done
   done
