@@ -29,11 +29,11 @@ uint32_t Reverse(uint32_t code, int length) {
   return r;
 }
 
-// Canonical Huffman codes (3.2.2) of `lengths`, bit-reversed for LSB-first output.
-template <size_t N>
-std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
+// Canonical Huffman codes (3.2.2) of the n code lengths (at most 15; 0: no
+// code), bit-reversed for LSB-first output and lookup; 0 for unused symbols.
+void CanonicalCodes(const uint8_t* lengths, size_t n, uint16_t* codes) {
   std::array<int, 16> count{};
-  for (uint8_t l : lengths) ++count[l];
+  for (size_t s = 0; s < n; ++s) ++count[lengths[s]];
   count[0] = 0;
   std::array<uint32_t, 16> next{};
   uint32_t code = 0;
@@ -41,10 +41,15 @@ std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
     code = (code + static_cast<uint32_t>(count[l - 1])) << 1;
     next[l] = code;
   }
-  std::array<uint16_t, N> codes{};
-  for (size_t s = 0; s < N; ++s) {
-    if (lengths[s]) codes[s] = static_cast<uint16_t>(Reverse(next[lengths[s]]++, lengths[s]));
+  for (size_t s = 0; s < n; ++s) {
+    codes[s] = lengths[s] ? static_cast<uint16_t>(Reverse(next[lengths[s]]++, lengths[s])) : 0;
   }
+}
+
+template <size_t N>
+std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
+  std::array<uint16_t, N> codes;
+  CanonicalCodes(lengths.data(), N, codes.data());
   return codes;
 }
 
@@ -210,18 +215,15 @@ struct Decoder {
     for (int s = 0; s < n; ++s) {
       if (lengths[s]) symbol[offset[lengths[s]]++] = static_cast<uint16_t>(s);
     }
+    std::array<uint16_t, 320> codes;
+    CanonicalCodes(lengths, static_cast<size_t>(n), codes.data());
     fast.fill(0);
-    uint32_t code = 0;
-    int index = 0;
-    for (int l = 1; l < 16; ++l) {
-      for (int k = 0; k < count[l]; ++k, ++code) {
-        const uint16_t s = symbol[index++];
-        if (l > kFast) continue;
-        for (uint32_t r = Reverse(code, l); r < fast.size(); r += 1u << l) {
-          fast[r] = static_cast<uint16_t>(s << 5 | (l + extra[s]));
-        }
+    for (int s = 0; s < n; ++s) {
+      const int l = lengths[s];
+      if (l == 0 || l > kFast) continue;  // longer codes: Decode's canonical walk
+      for (uint32_t r = codes[s]; r < fast.size(); r += 1u << l) {
+        fast[r] = static_cast<uint16_t>(s << 5 | (l + extra[s]));
       }
-      code <<= 1;
     }
     return true;
   }
