@@ -19,6 +19,10 @@ void PutBe32(uint8_t* p, uint32_t v) {
   p[3] = static_cast<uint8_t>(v);
 }
 
+// A zlib stream's header: deflate, 32 KB window, fastest, no dictionary
+// (0x7801 % 31 == 0).
+constexpr uint8_t kZlibHeader[2] = {0x78, 0x01};
+
 // A zlib stream of stored (uncompressed) deflate blocks: --png-compression 0.
 // libdeflate 1.14 (Debian 12) has no level 0; its adler32 is used.
 constexpr size_t kMaxBlock = 65535;
@@ -26,8 +30,8 @@ size_t StoredBlocks(size_t size) { return std::max<size_t>(1, (size + kMaxBlock 
 size_t StoredZlibSize(size_t size) { return 2 + StoredBlocks(size) * 5 + size + 4; }
 void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
   const size_t blocks = StoredBlocks(size);
-  *o++ = 0x78;  // deflate, 32 KB window
-  *o++ = 0x01;  // fastest, no dictionary (0x7801 % 31 == 0)
+  *o++ = kZlibHeader[0];
+  *o++ = kZlibHeader[1];
   size_t at = 0;
   for (size_t b = 0; b < blocks; ++b) {
     const size_t n = std::min(kMaxBlock, size - at);
@@ -186,7 +190,7 @@ size_t PngEncoder::BandedBound() const {
 size_t PngEncoder::BandedZlib() {
   uint8_t* const z = file_.get() + kHead;
   const size_t capacity = file_capacity_ - kHead - kTail;
-  z[0] = 0x78, z[1] = 0x01;  // deflate, 32 KB window, fastest (0x7801 % 31 == 0)
+  z[0] = kZlibHeader[0], z[1] = kZlibHeader[1];
   DeflateBitWriter out(z + 2);
   uint32_t adler = 1;  // of the rows so far
   for (size_t i = 0; i < bands_.size(); ++i) {
