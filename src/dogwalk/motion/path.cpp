@@ -75,6 +75,16 @@ PathPlace GroundPath::PlaceAt(double time_s) const {
 }
 
 void GroundPath::At(double s_m, Vec3& point, double& heading_rad, double* curvature) const {
+  size_t hint = 0;
+  AtFrom(s_m, point, heading_rad, hint, curvature);
+}
+
+void GroundPath::At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const {
+  AtFrom(s_m, point, heading_rad, hint, nullptr);
+}
+
+void GroundPath::AtFrom(double s_m, Vec3& point, double& heading_rad, size_t& hint,
+                        double* curvature) const {
   DOGWALK_CHECK(turns());
   if (curvature != nullptr) *curvature = 0;
   if (!(s_m > s_.front())) {  // before the start: straight back along +x
@@ -83,23 +93,7 @@ void GroundPath::At(double s_m, Vec3& point, double& heading_rad, double* curvat
     return;
   }
   // The last sample at or before s; the next one is past it.
-  const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
-  AtSample(k, s_m, point, heading_rad, curvature);
-}
-
-void GroundPath::At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const {
-  DOGWALK_CHECK(turns());
-  if (!(s_m > s_.front())) {
-    point = {s_m, 0, 0};
-    heading_rad = heading_.front();
-    return;
-  }
-  hint = SampleBefore(s_m, hint);
-  AtSample(hint, s_m, point, heading_rad, nullptr);
-}
-
-void GroundPath::AtSample(size_t k, double s_m, Vec3& point, double& heading_rad,
-                          double* curvature) const {
+  const size_t k = hint = SampleBefore(s_m, hint);
   const double l = s_m - s_[k];
   double c = 0;
   if (k + 1 < s_.size()) c = (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]);
@@ -111,20 +105,14 @@ void GroundPath::AtSample(size_t k, double s_m, Vec3& point, double& heading_rad
 }
 
 double GroundPath::HeadingAtS(double s_m) const {
-  DOGWALK_CHECK(turns());
-  if (!(s_m > s_.front())) return heading_.front();
-  const size_t k = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1;
-  return HeadingAtSample(k, s_m);
+  size_t hint = 0;
+  return HeadingAtS(s_m, hint);
 }
 
 double GroundPath::HeadingAtS(double s_m, size_t& hint) const {
   DOGWALK_CHECK(turns());
   if (!(s_m > s_.front())) return heading_.front();
-  hint = SampleBefore(s_m, hint);
-  return HeadingAtSample(hint, s_m);
-}
-
-double GroundPath::HeadingAtSample(size_t k, double s_m) const {
+  const size_t k = hint = SampleBefore(s_m, hint);
   if (k + 1 >= s_.size()) return heading_[k];
   return heading_[k] + (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]) * (s_m - s_[k]);
 }

@@ -83,9 +83,8 @@ class GroundPath {
   // The last sample at or before s_m (> the first sample's s), as
   // upper_bound over all samples finds it, searched from `hint` outward.
   size_t SampleBefore(double s_m, size_t hint) const;
-  // The point and heading of At (and HeadingAtS) from sample k.
-  void AtSample(size_t k, double s_m, Vec3& point, double& heading_rad, double* curvature) const;
-  double HeadingAtSample(size_t k, double s_m) const;
+  // Both At()s: the search starts from `hint` (0 for a lone lookup).
+  void AtFrom(double s_m, Vec3& point, double& heading_rad, size_t& hint, double* curvature) const;
   double end_s_ = 0;
   // Per sample k (t = k kSampleS): arc length, ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
