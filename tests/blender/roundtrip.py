@@ -42,6 +42,19 @@ def armature():
     return arms[0]
 
 
+def worst_paw_gap(body, rows, frames, offset):
+    """The farthest any trace paw is from the skinned body mesh at these frames."""
+    gap = 0.0
+    for k in frames:
+        scene.frame_set(k + offset)
+        posed = body.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+        points = [body.matrix_world @ v.co for v in posed.vertices]
+        for leg in ('LF', 'RF', 'LH', 'RH'):
+            paw = blender_point(rows[k], leg + '_j3')
+            gap = max(gap, min((p - paw).length for p in points))
+    return gap
+
+
 def worst_joint_error(arm, frame_offset, rows=None, frames_to_check=None):
     rows = trace if rows is None else rows
     worst = 0.0
@@ -102,14 +115,7 @@ first, last = action.frame_range
 gltf_offset = round(first)
 assert round(last) - round(first) == frames - 1, (first, last, frames)
 gltf_error = worst_joint_error(arm, gltf_offset)
-paw_gap = 0.0
-for k in check_frames:
-    scene.frame_set(k + gltf_offset)
-    posed = body.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
-    points = [body.matrix_world @ v.co for v in posed.vertices]
-    for leg in ('LF', 'RF', 'LH', 'RH'):
-        paw = blender_point(trace[k], leg + '_j3')
-        paw_gap = max(paw_gap, min((p - paw).length for p in points))
+paw_gap = worst_paw_gap(body, trace, check_frames, gltf_offset)
 cam = bpy.data.objects['dogwalk_camera']
 offset_for_camera = gltf_offset
 assert cam.data.type == 'PERSP', cam.data.type
@@ -155,14 +161,7 @@ arm = armature()
 turn_gltf_offset = round(arm.animation_data.action.frame_range[0])
 turn_gltf_error = worst_joint_error(arm, turn_gltf_offset, turn_trace, turn_frames)
 body = bpy.data.objects['dogwalk_body']
-turn_paw_gap = 0.0
-for k in turn_frames:
-    scene.frame_set(k + turn_gltf_offset)
-    posed = body.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
-    points = [body.matrix_world @ v.co for v in posed.vertices]
-    for leg in ('LF', 'RF', 'LH', 'RH'):
-        paw = blender_point(turn_trace[k], leg + '_j3')
-        turn_paw_gap = max(turn_paw_gap, min((p - paw).length for p in points))
+turn_paw_gap = worst_paw_gap(body, turn_trace, turn_frames, turn_gltf_offset)
 bpy.ops.wm.read_factory_settings(use_empty=True)
 import_bvh(turn_bvh)
 turn_bvh_error = worst_joint_error(armature(), 1, turn_trace, turn_frames)
