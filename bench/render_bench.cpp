@@ -15,7 +15,9 @@
 #include <benchmark/benchmark.h>
 
 #include "demo_animation.h"
+#include "dogwalk/output/deflate_bands.h"
 #include "dogwalk/output/frame_writer.h"
+#include "dogwalk/output/png_encoder.h"
 #include "dogwalk/output/srgb.h"
 #include "dogwalk/output/text.h"
 #include "dogwalk/render/frame_painter.h"
@@ -143,6 +145,39 @@ void BM_WriteHullFrame(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_WriteHullFrame)->Unit(benchmark::kMillisecond);
+
+// Finding where the deflate stream of that frame's PNG (level 1) ends, as the
+// PNG encoder does for each band libdeflate compresses (deflate_bands.h):
+// the walk over every block and code of the whole IDAT stream.
+void BM_FindDeflateEnd(benchmark::State& state) {
+  const Animation& demo = DemoAnimation();
+  FramePainter painter(demo.skeleton(), demo.hull());
+  const Camera camera = MakeCamera(CameraKind::kFollow, FramingOf(demo.PoseAt(0)),
+                                   demo.TravelM(225), 0, kW, kH);
+  Image image(kW, kH, false);
+  painter.Paint(demo.PoseAt(225).world_m, camera, DefaultStyle(kH), image);
+  const std::vector<float> rgba = image.DenseRgba();
+  PngEncoder png(1);
+  png.Begin(kW, kH, 3);
+  for (int y = 0; y < kH; ++y) {
+    LinearToSrgb8(std::span<const float>(rgba).subspan(static_cast<size_t>(y) * kW * 4, kW * 4),
+                  std::span<uint8_t>(png.Row(y), kW * 3), 3);
+  }
+  const std::span<const uint8_t> file = png.Finish();
+  // Signature (8), IHDR (25), then IDAT: its length, "IDAT", the zlib header (2).
+  const size_t idat = 8 + 25;
+  const size_t length = size_t{file[idat]} << 24 | size_t{file[idat + 1]} << 16 |
+                        size_t{file[idat + 2]} << 8 | file[idat + 3];
+  const uint8_t* stream = file.data() + idat + 8 + 2;
+  const size_t stream_bytes = length - 2 - 4;  // less the zlib header and Adler-32
+  DeflateEnd end;
+  for (auto _ : state) {
+    if (!FindDeflateEnd(stream, stream_bytes, end)) state.SkipWithError("not a deflate stream");
+    benchmark::DoNotOptimize(end.end_bit);
+  }
+  state.counters["bytes"] = static_cast<double>(stream_bytes);
+}
+BENCHMARK(BM_FindDeflateEnd)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace dogwalk

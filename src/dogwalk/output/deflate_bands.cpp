@@ -23,10 +23,17 @@ constexpr std::array<uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  
                                                       11, 4,  12, 3, 13, 2, 14, 1, 15};
 constexpr int kLitLenSymbols = 286, kDistanceSymbols = 30;
 
+// The low `length` bits of `code` (length <= 16) in reverse order.
 uint32_t Reverse(uint32_t code, int length) {
-  uint32_t r = 0;
-  for (int i = 0; i < length; ++i) r = (r << 1) | ((code >> i) & 1);
-  return r;
+  static constexpr std::array<uint8_t, 256> kByte = [] {
+    std::array<uint8_t, 256> r{};
+    for (int v = 0; v < 256; ++v) {
+      for (int i = 0; i < 8; ++i) r[v] = static_cast<uint8_t>(r[v] | (((v >> i) & 1) << (7 - i)));
+    }
+    return r;
+  }();
+  const uint32_t r16 = uint32_t{kByte[code & 0xFF]} << 8 | kByte[(code >> 8) & 0xFF];
+  return r16 >> (16 - length);
 }
 
 // Canonical Huffman codes (3.2.2) of the n code lengths (at most 15; 0: no
@@ -138,6 +145,31 @@ class BitReader {
     count_ -= n;
     if (count_ < 32) Refill();
   }
+  // Away from the end: fills the buffer to 56 bits or more with one 8-byte
+  // load and returns true, so up to 56 bits can be Consume()d without a
+  // refill (a length's code and extra bits and its distance's take at most
+  // 48). Near the end: false, and nothing is read.
+  bool RefillFast() {
+    if constexpr (std::endian::native == std::endian::little) {
+      if (end_ - next_ >= 8) {
+        uint64_t v;
+        std::memcpy(&v, next_, 8);
+        buf_ |= v << count_;
+        next_ += (63 - count_) >> 3;
+        count_ |= 56;
+        return true;
+      }
+    }
+    return false;
+  }
+  void Consume(int n) {
+    buf_ >>= n;
+    count_ -= n;
+  }
+  // At least 32 bits in the buffer (zeros past the end).
+  void Ensure() {
+    if (count_ < 32) Refill();
+  }
   uint32_t Take(int n) {
     const uint32_t v = static_cast<uint32_t>(buf_ & ((uint64_t{1} << n) - 1));
     Drop(n);
@@ -186,16 +218,23 @@ class BitReader {
   bool bad_ = false;
 };
 
-// A Huffman code for decoding: a table on the next kFast bits, and canonical
-// decoding bit by bit (as zlib's puff.c) for longer codes.
+// A Huffman code for decoding: a table on the next kFast bits, and for longer
+// codes canonical decoding of the next 15 bits read most significant first:
+// the codes of one length are consecutive numbers from that length's first.
+// A dynamic block builds its own tables, so they are small: the bench
+// frame's libdeflate bands hold about 25 blocks of about 2,000 codes each,
+// and in render_bench's BM_FindDeflateEnd 9 bits for literals and lengths
+// (8 for distances) walked as fast as 10 and faster than 11 or 12.
+template <int kFast>
 struct Decoder {
-  static constexpr int kFast = 10;
   // symbol << 5 | the bits it takes (its code and its extra bits); 0: a code
   // longer than kFast bits.
   std::array<uint16_t, 1 << kFast> fast{};
-  std::array<uint16_t, 16> count{};
-  std::array<uint16_t, 320> symbol{};
-  std::array<uint8_t, 320> extra{};  // the extra bits after each symbol's code
+  std::array<uint16_t, 16> count{};   // codes of each length
+  std::array<uint16_t, 16> first{};   // the first code of each length
+  std::array<uint16_t, 16> offset{};  // where each length's symbols start in `symbol`
+  std::array<uint16_t, 320> symbol{};  // by length, then by symbol
+  std::array<uint8_t, 320> extra{};    // the extra bits after each symbol's code
 
   // `extra_bits`, if given, holds how many extra bits follow each symbol's
   // code (lengths and distances): Decode skips them too, since only where
@@ -210,44 +249,57 @@ struct Decoder {
       left = 2 * left - count[l];
       if (left < 0) return false;  // over-subscribed
     }
-    std::array<uint16_t, 16> offset{};
-    for (int l = 1; l < 15; ++l) offset[l + 1] = static_cast<uint16_t>(offset[l] + count[l]);
-    for (int s = 0; s < n; ++s) {
-      if (lengths[s]) symbol[offset[lengths[s]]++] = static_cast<uint16_t>(s);
+    offset.fill(0);
+    uint32_t code = 0;
+    for (int l = 1; l < 16; ++l) {
+      code = (code + count[l - 1]) << 1;
+      first[l] = static_cast<uint16_t>(code);
+      if (l < 15) offset[l + 1] = static_cast<uint16_t>(offset[l] + count[l]);
     }
-    std::array<uint16_t, 320> codes;
-    CanonicalCodes(lengths, static_cast<size_t>(n), codes.data());
-    fast.fill(0);
+    std::array<uint16_t, 16> next = offset;
     for (int s = 0; s < n; ++s) {
-      const int l = lengths[s];
-      if (l == 0 || l > kFast) continue;  // longer codes: Decode's canonical walk
-      for (uint32_t r = codes[s]; r < fast.size(); r += 1u << l) {
-        fast[r] = static_cast<uint16_t>(s << 5 | (l + extra[s]));
+      if (lengths[s]) symbol[next[lengths[s]]++] = static_cast<uint16_t>(s);
+    }
+    fast.fill(0);
+    for (int l = 1; l <= kFast; ++l) {
+      for (int i = 0; i < count[l]; ++i) {
+        const int s = symbol[offset[l] + i];
+        const uint16_t entry = static_cast<uint16_t>(s << 5 | (l + extra[s]));
+        for (uint32_t r = Reverse(first[l] + static_cast<uint32_t>(i), l); r < fast.size(); r += 1u << l) {
+          fast[r] = entry;
+        }
       }
     }
     return true;
   }
 
-  int Decode(BitReader& in) const {
-    const uint16_t e = fast[in.Peek() & (fast.size() - 1)];
+  int Decode(BitReader& in) const { return Decode<true>(in, in.Peek()); }
+  // The symbol whose code starts `bits` (the reader's Peek(), taken before a
+  // RefillFast() so the lookup need not wait for it); kRefill false: the
+  // caller has RefillFast()ed the reader since.
+  template <bool kRefill>
+  int Decode(BitReader& in, uint64_t bits) const {
+    const auto drop = [&](int n) {
+      if constexpr (kRefill) {
+        in.Drop(n);
+      } else {
+        in.Consume(n);
+      }
+    };
+    const uint16_t e = fast[bits & (fast.size() - 1)];
     if (e) {
-      in.Drop(e & 31);
+      drop(e & 31);
       return e >> 5;
     }
-    // Longer than kFast bits: canonical decoding from the first bit.
-    const uint64_t bits = in.Peek();
-    int code = 0, first = 0, index = 0;
-    for (int l = 1; l < 16; ++l) {
-      code |= static_cast<int>((bits >> (l - 1)) & 1);
-      const int n = count[l];
-      if (code - n < first) {
-        const int s = symbol[index + (code - first)];
-        in.Drop(l + extra[s]);
+    // Longer than kFast bits (or no code at all).
+    const uint32_t msb_first = Reverse(static_cast<uint32_t>(bits & 0x7FFF), 15);
+    for (int l = kFast + 1; l < 16; ++l) {
+      const uint32_t i = (msb_first >> (15 - l)) - first[l];
+      if (i < count[l]) {
+        const int s = symbol[offset[l] + i];
+        drop(l + extra[s]);
         return s;
       }
-      index += n;
-      first = (first + n) << 1;
-      code <<= 1;
     }
     return -1;
   }
@@ -362,22 +414,25 @@ const std::array<uint8_t, 32>& DistanceExtra() {
 }
 
 bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
-  static const Decoder kFixedLitLen = [] {
+  using LitLenDecoder = Decoder<9>;
+  using DistanceDecoder = Decoder<8>;
+  static const LitLenDecoder kFixedLitLen = [] {
     std::array<uint8_t, 288> l{};
     for (int s = 0; s < 288; ++s) l[s] = s < 144 ? 8 : s < 256 ? 9 : s < 280 ? 7 : 8;
-    Decoder d;
+    LitLenDecoder d;
     d.Build(l.data(), 288, LitLenExtra().data());
     return d;
   }();
-  static const Decoder kFixedDistance = [] {
+  static const DistanceDecoder kFixedDistance = [] {
     std::array<uint8_t, 30> l;
     l.fill(5);
-    Decoder d;
+    DistanceDecoder d;
     d.Build(l.data(), 30, DistanceExtra().data());
     return d;
   }();
   BitReader in(data, size);
-  Decoder lit_len, distance;  // a dynamic block's
+  LitLenDecoder lit_len;  // a dynamic block's
+  DistanceDecoder distance;
   for (;;) {
     const size_t header = in.pos();
     const bool final = in.Take(1) != 0;
@@ -389,15 +444,15 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
       in.SkipBytes(len);
       if (in.bad()) return false;
     } else if (type == 1 || type == 2) {
-      const Decoder* ll = &kFixedLitLen;
-      const Decoder* dd = &kFixedDistance;
+      const LitLenDecoder* ll = &kFixedLitLen;
+      const DistanceDecoder* dd = &kFixedDistance;
       if (type == 2) {
         const int hlit = static_cast<int>(in.Take(5)) + 257;
         const int hdist = static_cast<int>(in.Take(5)) + 1;
         const int hclen = static_cast<int>(in.Take(4)) + 4;
         std::array<uint8_t, 19> cl{};
         for (int i = 0; i < hclen; ++i) cl[kCodeLengthOrder[i]] = static_cast<uint8_t>(in.Take(3));
-        Decoder cl_code;
+        Decoder<7> cl_code;  // code-length codes are at most 7 bits
         if (hlit > 286 || hdist > 30 || !cl_code.Build(cl.data(), 19)) return false;
         std::array<uint8_t, 320> lengths{};
         for (int i = 0; i < hlit + hdist;) {
@@ -427,13 +482,23 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
         ll = &lit_len, dd = &distance;
       }
       for (;;) {
-        const int s = ll->Decode(in);
-        if (s < 0 || in.bad()) return false;
-        if (s < 256) continue;
+        // The buffer holds 32 bits or more here, so the next code is in it:
+        // it is looked up while the buffer refills. One refill for a symbol
+        // and its distance, away from the end (where a stream cannot read
+        // past it); near the end each read refills and checks.
+        const uint64_t bits = in.Peek();
+        const bool buffered = in.RefillFast();
+        const int s = buffered ? ll->Decode<false>(in, bits) : ll->Decode<true>(in, bits);
+        if (s >= 0 && s < 256) {
+          if (!buffered && in.bad()) return false;
+          continue;
+        }
+        if (s < 0 || (!buffered && in.bad())) return false;
         if (s == 256) break;
         if (s > 285) return false;  // its extra bits are taken with its code
-        const int d = dd->Decode(in);
+        const int d = buffered ? dd->Decode<false>(in, in.Peek()) : dd->Decode(in);
         if (d < 0 || d >= kDistanceSymbols) return false;
+        in.Ensure();
       }
     } else {
       return false;
