@@ -175,9 +175,10 @@ TEST(DeflateBands, BandedPngStreamsDecodeToTheRows) {
   }
 }
 
-// At the fast levels an all-flat frame is one FlatRowsBlock between the zlib
-// header and the Adler-32; from level 4 up it goes to libdeflate whole.
-TEST(DeflateBands, FlatFramesAreOneFlatBlockAtTheFastLevels) {
+// At levels 2 and 3 an all-flat frame is one FlatRowsBlock between the zlib
+// header and the Adler-32; from level 4 up it goes to libdeflate whole, and
+// level 1 is RunDeflate's.
+TEST(DeflateBands, FlatFramesAreOneFlatBlockAtLevels2And3) {
   std::mt19937 rng(9);
   const int w = 640, h = 40;
   const std::vector<uint8_t> rows = FlatRows(w, 3, h, rng);
@@ -194,7 +195,9 @@ TEST(DeflateBands, FlatFramesAreOneFlatBlockAtTheFastLevels) {
     const std::vector<uint8_t> z = Idat(png.Finish());
     ASSERT_GT(z.size(), 6u);
     const std::vector<uint8_t> deflate(z.begin() + 2, z.end() - 4);
-    if (level <= 3) {
+    if (level == 1) {  // RunDeflate's (run_deflate_test.cpp), about as small
+      EXPECT_LT(deflate.size(), block.size() * 3 / 2) << "flat block " << block.size();
+    } else if (level <= 3) {
       EXPECT_EQ(deflate, block) << level;
     } else {
       EXPECT_NE(deflate, block) << level;

@@ -36,27 +36,10 @@ uint32_t Reverse(uint32_t code, int length) {
   return r16 >> (16 - length);
 }
 
-// Canonical Huffman codes (3.2.2) of the n code lengths (at most 15; 0: no
-// code), bit-reversed for LSB-first output and lookup; 0 for unused symbols.
-void CanonicalCodes(const uint8_t* lengths, size_t n, uint16_t* codes) {
-  std::array<int, 16> count{};
-  for (size_t s = 0; s < n; ++s) ++count[lengths[s]];
-  count[0] = 0;
-  std::array<uint32_t, 16> next{};
-  uint32_t code = 0;
-  for (int l = 1; l < 16; ++l) {
-    code = (code + static_cast<uint32_t>(count[l - 1])) << 1;
-    next[l] = code;
-  }
-  for (size_t s = 0; s < n; ++s) {
-    codes[s] = lengths[s] ? static_cast<uint16_t>(Reverse(next[lengths[s]]++, lengths[s])) : 0;
-  }
-}
-
 template <size_t N>
 std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
   std::array<uint16_t, N> codes;
-  CanonicalCodes(lengths.data(), N, codes.data());
+  dogwalk::CanonicalCodes(lengths.data(), N, codes.data());
   return codes;
 }
 
@@ -306,6 +289,21 @@ struct Decoder {
 };
 
 }  // namespace
+
+void CanonicalCodes(const uint8_t* lengths, size_t n, uint16_t* codes) {
+  std::array<int, 16> count{};
+  for (size_t s = 0; s < n; ++s) ++count[lengths[s]];
+  count[0] = 0;
+  std::array<uint32_t, 16> next{};
+  uint32_t code = 0;
+  for (int l = 1; l < 16; ++l) {
+    code = (code + static_cast<uint32_t>(count[l - 1])) << 1;
+    next[l] = code;
+  }
+  for (size_t s = 0; s < n; ++s) {
+    codes[s] = lengths[s] ? static_cast<uint16_t>(Reverse(next[lengths[s]]++, lengths[s])) : 0;
+  }
+}
 
 void DeflateBitWriter::Put(uint32_t bits, int count) {
   while (count > 0) {

@@ -33,6 +33,10 @@ class DeflateBitWriter {
   size_t bit_ = 0;
 };
 
+// Canonical Huffman codes (RFC 1951, 3.2.2) of the n code lengths (at most
+// 15; 0: no code), bit-reversed for LSB-first output; 0 for unused symbols.
+void CanonicalCodes(const uint8_t* lengths, size_t n, uint16_t* codes);
+
 // The most bytes FlatRowsBlock writes for `rows` rows of `row_bytes` bytes
 // (the filter byte and the pixels).
 size_t FlatRowsBlockBound(size_t rows, size_t row_bytes);

@@ -8,6 +8,7 @@
 
 #include "dogwalk/common/check.h"
 #include "dogwalk/output/deflate_bands.h"
+#include "dogwalk/output/run_deflate.h"
 
 namespace dogwalk {
 namespace {
@@ -48,10 +49,13 @@ void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
 // FlatRowsBlock; shorter ones stay in libdeflate's stream with their
 // neighbours (a band costs a libdeflate call and the matches across it).
 constexpr int kMinFlatRun = 8;
-// Flat bands are for the fast levels: at 4 and above libdeflate's own code
-// for a run of background is smaller than FlatRowsBlock's (a few bytes a row),
-// and whoever asks for those levels asks for small files.
+// Level 1 is RunDeflate's (run_deflate.h). Flat bands are for the other
+// fast levels: at 4 and above libdeflate's own code for a run of background
+// is smaller than FlatRowsBlock's (a few bytes a row), and whoever asks for
+// those levels asks for small files.
+constexpr int kRunLevel = 1;
 constexpr int kMaxBandedLevel = 3;
+size_t RunZlibBound(size_t size) { return 2 + RunDeflate::Bound(size) + 4; }
 
 }  // namespace
 
@@ -70,13 +74,15 @@ static uint64_t BandSlackBytes(int height) {
 
 uint64_t PngEncoder::MaxBytes(int width, int height) {
   const uint64_t raw = (1 + static_cast<uint64_t>(width) * 3) * static_cast<uint64_t>(height);
-  const uint64_t file = kHead + std::max<uint64_t>(libdeflate_zlib_compress_bound(nullptr, raw) + BandSlackBytes(height), StoredZlibSize(raw)) + kTail;
+  const uint64_t file = kHead + std::max<uint64_t>({libdeflate_zlib_compress_bound(nullptr, raw) + BandSlackBytes(height), StoredZlibSize(raw), RunZlibBound(raw)}) + kTail;
   return raw + file + kCompressorBytes;
 }
 
 PngEncoder::PngEncoder(int level) : level_(level) {
   DOGWALK_CHECK(level >= 0 && level <= 9);
-  if (level_ > 0) {
+  if (level_ == kRunLevel) {
+    run_ = std::make_unique<RunDeflate>();
+  } else if (level_ > 0) {
     compressor_ = libdeflate_alloc_compressor(level_);
     if (!compressor_) throw std::bad_alloc();
   }
@@ -98,16 +104,25 @@ void PngEncoder::Begin(int width, int height, int channels) {
 std::span<const uint8_t> PngEncoder::Finish() {
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   const bool banded = compressor_ && level_ <= kMaxBandedLevel && FindBands();
-  if (compressor_) {
-    const size_t need =
-        kHead + (banded ? BandedBound() : libdeflate_zlib_compress_bound(compressor_, raw_.size())) + kTail;
+  if (compressor_ || run_) {
+    const size_t need = kHead +
+                        (run_      ? RunZlibBound(raw_.size())
+                         : banded ? BandedBound()
+                                  : libdeflate_zlib_compress_bound(compressor_, raw_.size())) +
+                        kTail;
     if (need > file_capacity_) {
       file_.reset(new uint8_t[need]);
       file_capacity_ = need;
     }
   }
   size_t zlib_size = 0;
-  if (banded) {
+  if (run_) {
+    uint8_t* const z = file_.get() + kHead;
+    z[0] = kZlibHeader[0], z[1] = kZlibHeader[1];
+    const size_t n = run_->Compress(raw_.data(), raw_.size(), static_cast<size_t>(channels_), stride_, z + 2);
+    PutBe32(z + 2 + n, libdeflate_adler32(1, raw_.data(), raw_.size()));
+    zlib_size = 2 + n + 4;
+  } else if (banded) {
     zlib_size = BandedZlib();
   } else if (compressor_) {
     zlib_size = libdeflate_zlib_compress(compressor_, raw_.data(), raw_.size(), file_.get() + kHead,

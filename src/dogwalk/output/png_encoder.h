@@ -1,11 +1,12 @@
 // PNG encoding without a PNG library: 8-bit RGB or RGBA, not interlaced, every row
 // unfiltered (filter type 0), the pixels one zlib stream in one IDAT chunk.
-// At levels 1-3 runs of rows of one colour are written as dogwalk's own
+// At level 1 dogwalk's own compressor (run_deflate.h) writes the stream; at
+// levels 2-3 runs of rows of one colour are written as dogwalk's own
 // deflate blocks and libdeflate compresses the other rows (deflate_bands.h);
 // from level 4 up libdeflate compresses the whole image in one call. For
-// dogwalk's frames (flat background, thin lines) that is faster than zlib at
-// level 1 and smaller (docs/performance.md, "PNG: flat rows"). Internal to
-// the output stage.
+// dogwalk's frames (flat background, thin lines) each is faster than zlib at
+// the same level and smaller (docs/performance.md, "PNG: runs and a greedy
+// match", "PNG: flat rows"). Internal to the output stage.
 #pragma once
 
 #include <cstddef>
@@ -20,10 +21,12 @@ struct libdeflate_compressor;
 
 namespace dogwalk {
 
+class RunDeflate;
+
 class PngEncoder {
  public:
-  // level: 0 (stored, no compression) .. 9 (smallest); the levels are
-  // libdeflate's, which compress smaller than zlib's of the same number.
+  // level: 0 (stored, no compression) .. 9 (smallest); 1 is RunDeflate's,
+  // 2-9 libdeflate's, which compress smaller than zlib's of the same number.
   explicit PngEncoder(int level);
   ~PngEncoder();
   PngEncoder(const PngEncoder&) = delete;
@@ -39,7 +42,8 @@ class PngEncoder {
   std::span<const uint8_t> Finish();
   // The most an encoder holds for images of this size, bytes: the filtered
   // rows, the file with libdeflate's compression bound (any level) and the
-  // compressor's own state (at most 0.7 MB for levels 1-9 with libdeflate 1.14).
+  // compressor's own state (at most 0.7 MB for levels 2-9 with libdeflate 1.14;
+  // RunDeflate's 0.2 MB at level 1).
   static uint64_t MaxBytes(int width, int height);
 
  private:
@@ -57,7 +61,8 @@ class PngEncoder {
 
   int level_;
   std::vector<Band> bands_;
-  libdeflate_compressor* compressor_ = nullptr;  // levels 1..9
+  libdeflate_compressor* compressor_ = nullptr;  // levels 2..9
+  std::unique_ptr<RunDeflate> run_;              // level 1
   int width_ = 0, height_ = 0, channels_ = 3;
   size_t stride_ = 0;            // 1 filter byte + width * channels
   // The filtered rows, height * stride_: every byte is written by Begin
