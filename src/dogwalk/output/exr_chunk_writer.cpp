@@ -24,7 +24,7 @@ constexpr int kMaxRowsPerCall = 256;
 // last, so writes may land before the end. size() is what was written.
 class MemoryStream final : public Imf::OStream {
  public:
-  explicit MemoryStream(std::vector<char>& bytes) : Imf::OStream("memory"), bytes_(bytes) {}
+  explicit MemoryStream(UninitializedVector<char>& bytes) : Imf::OStream("memory"), bytes_(bytes) {}
   void write(const char c[], int n) override {
     const size_t end = pos_ + static_cast<size_t>(n);
     if (end > bytes_.size()) bytes_.resize(std::max(end, bytes_.size() * 2));
@@ -37,7 +37,7 @@ class MemoryStream final : public Imf::OStream {
   size_t size() const { return size_; }
 
  private:
-  std::vector<char>& bytes_;
+  UninitializedVector<char>& bytes_;
   size_t pos_ = 0, size_ = 0;
 };
 

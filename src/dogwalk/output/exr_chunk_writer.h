@@ -26,6 +26,7 @@
 #include <OpenEXR/ImfHeader.h>
 
 #include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/uninitialized.h"
 #include "dogwalk/render/image.h"
 
 namespace dogwalk {
@@ -75,7 +76,7 @@ class ExrChunkWriter {
   std::map<int, std::vector<char>> background_blocks_;  // block height -> its compressed bytes
 
   std::vector<uint64_t> offsets_;  // this file's line-offset table
-  std::vector<char> mini_;         // an Imf::OutputFile of some blocks, in memory
+  UninitializedVector<char> mini_;  // an Imf::OutputFile of some blocks, in memory
   std::vector<char> line_;         // one uncompressed line block
   long long cached_blocks_ = 0, compressed_blocks_ = 0;
 };

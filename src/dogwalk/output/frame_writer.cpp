@@ -107,8 +107,8 @@ void Srgb8Row(const Image& image, int y, int channels, uint8_t* out,
 
 // Rows [y0, y1) as half R, G, B, A interleaved and float Z: drawn chunks
 // converted, the rest copied from a background row, as in Srgb8Row.
-void ToHalfRgbaFloatZ(const Image& image, int y0, int y1, std::vector<uint16_t>& out,
-                      std::vector<float>& depth, std::vector<uint16_t>& background_row) {
+void ToHalfRgbaFloatZ(const Image& image, int y0, int y1, UninitializedVector<uint16_t>& out,
+                      UninitializedVector<float>& depth, std::vector<uint16_t>& background_row) {
   const int w = image.width();
   const size_t stride = static_cast<size_t>(w) * 4;
   out.resize(stride * (y1 - y0));

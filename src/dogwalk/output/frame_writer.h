@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dogwalk/common/atomic_file.h"
+#include "dogwalk/common/uninitialized.h"
 #include "dogwalk/common/vocabulary.h"
 #include "dogwalk/render/camera.h"
 #include "dogwalk/render/image.h"
@@ -74,8 +75,8 @@ class FrameWriter {
   EncodeOptions options_;
   std::unique_ptr<PngEncoder> png_;
   std::unique_ptr<ExrChunkWriter> exr_;  // and its cache of background blocks
-  std::vector<uint16_t> half_;   // half R, G, B, A, EXR: one block of rows
-  std::vector<float> depth_;     // float Z, EXR: the same block
+  UninitializedVector<uint16_t> half_;  // half R, G, B, A, EXR: one block of rows
+  UninitializedVector<float> depth_;     // float Z, EXR: the same block
   // One row of the background, converted once per frame: rows are copied
   // from it outside Image::ForEachDrawnChunk() instead of converting every pixel.
   std::vector<uint8_t> background_row_;       // PNG RGB

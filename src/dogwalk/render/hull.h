@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "dogwalk/common/uninitialized.h"
 #include "dogwalk/common/vec3.h"
 #include "dogwalk/dog/raw_dog.h"
 #include "dogwalk/render/camera.h"
@@ -93,7 +94,7 @@ class HullFrame {
   std::vector<Vec3> ear_;             // 3 points per ear: front base, tip, back base
   std::vector<Vec2> ear_px_;
   std::vector<float> ear_depth_;
-  std::vector<float> zbuf_, slope_;
+  UninitializedVector<float> zbuf_, slope_;  // the frame's window: assigned each Build
   DepthTest test_;
   bool in_front_ = true;              // every vertex in front of the camera
   bool orthographic_ = true;
