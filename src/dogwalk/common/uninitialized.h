@@ -13,7 +13,17 @@
 #include <utility>
 #include <vector>
 
-#if defined(__linux__)
+// Under AddressSanitizer the big buffers stay on malloc, where it checks them.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DOGWALK_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define DOGWALK_ASAN 1
+#endif
+#if defined(__linux__) && !defined(DOGWALK_ASAN)
+#define DOGWALK_HUGE_PAGES 1
 #include <sys/mman.h>
 #endif
 
@@ -38,7 +48,7 @@ struct LargeBufferAllocator {
 
   T* allocate(size_t n) {
     const size_t bytes = n * sizeof(T);
-#if defined(__linux__)
+#if defined(DOGWALK_HUGE_PAGES)
     if (bytes >= kLarge) {
       const size_t mapped = (bytes + kHugePage - 1) / kHugePage * kHugePage;
       void* p = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -51,7 +61,7 @@ struct LargeBufferAllocator {
   }
   void deallocate(T* p, size_t n) noexcept {
     const size_t bytes = n * sizeof(T);
-#if defined(__linux__)
+#if defined(DOGWALK_HUGE_PAGES)
     if (bytes >= kLarge) {
       ::munmap(p, (bytes + kHugePage - 1) / kHugePage * kHugePage);
       return;
