@@ -177,6 +177,11 @@ class DogModel {
   const LegCurves& curves() const { return curves_; }
   const SkeletonProportions& proportions() const { return proportions_; }
   const BodyParams& body() const { return body_; }
+  // A paw's place ahead of the root (the pelvis) in the stand pose, metres
+  // along x, and its side offset (+ = left) along z: where turning on the
+  // spot pivots the paws about the root (motion/path.h).
+  double StandPawAheadM(int leg) const { return j0_rest_m_[leg].x + stand_paw_x_m_[leg]; }
+  double StandPawSideM(int leg) const { return j0_rest_m_[leg].z; }
 
   // Integrates the trunk, head and tail from t = 0 to end_s (then holds).
   BodyTrack Simulate(const GaitSampler& gait, const SpeedCurve& speed, double end_s) const;

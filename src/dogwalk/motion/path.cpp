@@ -34,18 +34,42 @@ double BankTarget(double speed_mps, double turn_radps) {
 }  // namespace
 
 GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& turn_radps, double end_s)
-    : speed_(speed), turn_(turn_radps), end_s_(end_s) {
+    : GroundPath(speed, speed, turn_radps, end_s, {}) {}
+
+GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping,
+                       const SpeedCurve& turn_radps, double end_s,
+                       const std::vector<std::pair<double, double>>& spins)
+    : speed_(speed), turn_(turn_radps), stepping_(stepping), end_s_(end_s) {
+  // Turns on the spot: their stretches of stepping distance, joined where
+  // one ends as the next begins.
+  for (const auto& [from, to] : spins) {
+    const double a = stepping_.DistanceAt(from);
+    const double b = std::isinf(to) ? std::numeric_limits<double>::infinity()
+                                    : stepping_.DistanceAt(to);
+    if (!spin_u_.empty() && a <= spin_u_.back().second) {
+      spin_u_.back().second = std::max(spin_u_.back().second, b);
+    } else {
+      spin_u_.emplace_back(a, b);
+    }
+  }
   const long long n = static_cast<long long>(std::ceil(end_s / kSampleS)) + 2;
   s_.resize(n), x_.resize(n), z_.resize(n), heading_.resize(n), bank_.resize(n);
   bank_rate_.resize(n);
   const double w = 2 * kPi * kBankHz, h = kSampleS / kSubsteps;
+  if (!spin_u_.empty()) travel_.resize(n);
   double x = 0, z = 0, bank = BankTarget(speed_.SpeedAt(0), turn_.SpeedAt(0)), bank_v = 0;
+  double travel = 0, travel_before = 0;
   for (long long k = 0; k < n; ++k) {
     const double t = k * kSampleS;
-    s_[k] = speed_.DistanceAt(t);
+    // The path is keyed by the stepping distance; the root moves by the
+    // travel (the same numbers for a script that does not turn on the spot).
+    travel_before = travel;
+    travel = speed_.DistanceAt(t);
+    s_[k] = spin_u_.empty() ? travel : stepping_.DistanceAt(t);
+    if (!travel_.empty()) travel_[k] = travel;
     heading_[k] = turn_.DistanceAt(t);
     if (k > 0) {
-      const double ds = s_[k] - s_[k - 1];
+      const double ds = travel - travel_before;
       const double c = ds > 0 ? (heading_[k] - heading_[k - 1]) / ds : 0;
       double dx = 0, dz = 0;
       Arc(heading_[k - 1], c, ds, dx, dz);
@@ -68,7 +92,7 @@ PathPlace GroundPath::PlaceAt(double time_s) const {
   p.travel_m = speed_.DistanceAt(time_s);
   Vec3 point;
   double heading = 0;
-  At(p.travel_m, point, heading);
+  At(spin_u_.empty() ? p.travel_m : stepping_.DistanceAt(time_s), point, heading);
   p.x_m = point.x, p.z_m = point.z;
   p.heading_rad = HeadingAt(time_s);
   return p;
@@ -96,8 +120,21 @@ void GroundPath::AtFrom(double s_m, Vec3& point, double& heading_rad, size_t& hi
   const size_t k = hint = SampleBefore(s_m, hint);
   const double l = s_m - s_[k];
   double c = 0;
-  if (k + 1 < s_.size()) c = (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]);
   double dx = 0, dz = 0;
+  if (!travel_.empty() && k + 1 < s_.size() &&
+      travel_[k + 1] - travel_[k] != s_[k + 1] - s_[k]) {
+    // A step that turns on the spot (for all or part of it): the root moves
+    // by the step's travel, its share of l, on the arc the step's integration
+    // took; the heading turns with u.
+    const double du = s_[k + 1] - s_[k], dt = travel_[k + 1] - travel_[k];
+    const double turn = heading_[k + 1] - heading_[k];
+    Arc(heading_[k], dt > 0 ? turn / dt : 0, l * (dt / du), dx, dz);
+    point = {x_[k] + dx, 0, z_[k] + dz};
+    heading_rad = heading_[k] + turn / du * l;
+    if (curvature != nullptr) *curvature = dt > 0 ? turn / dt : 0;
+    return;
+  }
+  if (k + 1 < s_.size()) c = (heading_[k + 1] - heading_[k]) / (s_[k + 1] - s_[k]);
   Arc(heading_[k], c, l, dx, dz);
   point = {x_[k] + dx, 0, z_[k] + dz};
   heading_rad = heading_[k] + c * l;
@@ -107,6 +144,34 @@ void GroundPath::AtFrom(double s_m, Vec3& point, double& heading_rad, size_t& hi
 double GroundPath::HeadingAtS(double s_m) const {
   size_t hint = 0;
   return HeadingAtS(s_m, hint);
+}
+
+GroundPath::Span GroundPath::SpanAt(double u_m) const {
+  Span span;
+  if (spin_u_.empty()) return span;
+  // The first spin that ends at or after u.
+  const auto it = std::lower_bound(spin_u_.begin(), spin_u_.end(), u_m,
+                                   [](const std::pair<double, double>& spin, double u) {
+                                     return spin.second < u;
+                                   });
+  if (it != spin_u_.end() && it->first <= u_m) return {u_m, u_m};
+  if (it != spin_u_.begin()) span.lo = std::prev(it)->second;
+  if (it != spin_u_.end()) span.hi = it->first;
+  return span;
+}
+
+void GroundPath::At(double s_m, const Span& span, Vec3& point, double& heading_rad,
+                    size_t& hint) const {
+  const double end = s_m > span.hi ? span.hi : s_m < span.lo ? span.lo : s_m;
+  AtFrom(end, point, heading_rad, hint, nullptr);
+  if (end != s_m) {  // straight on from the span's end
+    point.x += (s_m - end) * std::cos(heading_rad);
+    point.z += (s_m - end) * std::sin(heading_rad);
+  }
+}
+
+double GroundPath::HeadingAtS(double s_m, const Span& span, size_t& hint) const {
+  return HeadingAtS(s_m > span.hi ? span.hi : s_m < span.lo ? span.lo : s_m, hint);
 }
 
 double GroundPath::HeadingAtS(double s_m, size_t& hint) const {
@@ -185,11 +250,20 @@ std::vector<Vec3> GroundPath::Track(double step_m, size_t max_points) const {
 namespace {
 
 // Maps a point of path coordinates (s, y, z) to the world; hint as GroundPath::At's.
-Vec3 Map(const GroundPath& path, double s, double y, double z, size_t& hint) {
+Vec3 Map(const GroundPath& path, const GroundPath::Span& span, double s, double y, double z,
+         size_t& hint) {
   Vec3 p;
   double h = 0;
-  path.At(s, p, h, hint);
+  path.At(s, span, p, h, hint);
   return {p.x - z * std::sin(h), y, p.z + z * std::cos(h)};
+}
+
+// The span a leg's paw at path x maps in: the one the root has at the
+// stepping distance where this paw would stand, x less its stand place ahead
+// of the root. Planted, the paw's x is constant and so is its place; on a
+// turn on the spot that turns the paw's travel about the root (the pivot).
+GroundPath::Span PawSpan(const GroundPath& path, const DogModel& model, int leg, double paw_x) {
+  return path.SpanAt(paw_x - model.StandPawAheadM(leg));
 }
 
 }  // namespace
@@ -211,6 +285,9 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   // Every lookup on the path starts from the previous one's sample: a
   // frame's joints lie within a body length of each other.
   size_t hint = 0;
+  // The trunk lies along the path of its root's span (all of it unless the
+  // script turns on the spot).
+  const GroundPath::Span span = path.SpanAt(posed[j.pelvis].x);
 
   // The trunk, head, tail, scapulae, hips and shoulders, one bone at a time
   // down the parent array (FK on the path): each bone's posed offset turned
@@ -223,11 +300,11 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     const int parent = skeleton.joints[i].parent;
     const Vec3& p = posed[i];
     if (parent < 0) {
-      frame.world_m[i] = Map(path, p.x, p.y * cb - p.z * sb, p.z * cb + p.y * sb, hint);
+      frame.world_m[i] = Map(path, span, p.x, p.y * cb - p.z * sb, p.z * cb + p.y * sb, hint);
       continue;
     }
     const Vec3& q = posed[parent];
-    const double h = path.HeadingAtS(0.5 * (p.x + q.x), hint);
+    const double h = path.HeadingAtS(0.5 * (p.x + q.x), span, hint);
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
     frame.world_m[i] = frame.world_m[parent] + Vec3{std::cos(h), 0, std::sin(h)} * d.x +
@@ -236,10 +313,12 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   // The paws, unbanked: a planted paw keeps its (s, z) and so its place.
   std::array<Vec3, kLegCount> paw{};
   std::array<double, kLegCount> reach{};
+  std::array<GroundPath::Span, kLegCount> paw_span{};
   double drop = 0;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const Vec3& p3 = posed[j.leg[leg][3]];
-    paw[leg] = Map(path, p3.x, p3.y, p3.z, hint);
+    paw_span[leg] = PawSpan(path, model, leg, p3.x);
+    paw[leg] = Map(path, paw_span[leg], p3.x, p3.y, p3.z, hint);
     reach[leg] = Length(posed[j.leg[leg][0]] - p3);
     // The drop that keeps this leg no longer than it was posed.
     const Vec3 d = frame.world_m[j.leg[leg][0]] - paw[leg];
@@ -268,7 +347,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     }
     in.bend = fore ? 1 : -1;
     in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;
-    const double heading = path.HeadingAtS(posed[idx[3]].x, hint);
+    const double heading = path.HeadingAtS(posed[idx[3]].x, paw_span[leg], hint);
     const Vec3 f{std::cos(heading), 0, std::sin(heading)};
     const Vec3 root = frame.world_m[idx[0]];
     const Vec3 d = root - paw[leg];
@@ -300,10 +379,12 @@ void TurnedJointFrames(const GroundPath& path, const DogModel& model, double tim
   const std::array<Vec3, kMaxDogJoints>& w = mapped.world_m;
   const std::array<Vec3, kMaxDogJoints>& p = posed.world_m;
   std::array<bool, kMaxDogJoints> leg_joint{};
+  size_t hint = 0;
   // The legs: each joint in its leg's plane, as MapFrameToPath solved it.
   for (int leg = 0; leg < kLegCount; ++leg) {
     const auto& idx = j.leg[leg];
-    const double heading = path.HeadingAtS(p[idx[3]].x);
+    const double heading =
+        path.HeadingAtS(p[idx[3]].x, PawSpan(path, model, leg, p[idx[3]].x), hint);
     const Vec3 f{std::cos(heading), 0, std::sin(heading)};
     const Vec3 d = w[idx[0]] - w[idx[3]];
     Vec3 u = d - f * Dot(d, f);
@@ -325,12 +406,13 @@ void TurnedJointFrames(const GroundPath& path, const DogModel& model, double tim
   // The trunk, head and tail: heading at the middle of the bone to the main
   // child (the joint itself for a leaf), the bank, the sagittal angle.
   const Basis bank = RotationX(path.BankAt(time_s));
+  const GroundPath::Span span = path.SpanAt(p[j.pelvis].x);
   for (size_t i = 0; i < n; ++i) {
     if (leg_joint[i]) continue;
     const int m = main_child[i];
     const double s = m < 0 ? p[i].x : 0.5 * (p[i].x + p[m].x);
     out.rotation[i] =
-        RotationY(-path.HeadingAtS(s)) * bank * RotationZ(posed.world_angle_rad[i]);
+        RotationY(-path.HeadingAtS(s, span, hint)) * bank * RotationZ(posed.world_angle_rad[i]);
   }
   for (size_t i = 0; i < n; ++i) {
     const int m = main_child[i];

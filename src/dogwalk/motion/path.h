@@ -13,9 +13,10 @@
 // lengths. A script without turns has no path and is not mapped at all.
 #pragma once
 
-#include <vector>
-
+#include <limits>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include "dogwalk/common/vec3.h"
 #include "dogwalk/motion/joint_frames.h"
@@ -50,6 +51,27 @@ class GroundPath {
   // turn_radps: the heading rate as a curve (SpeedKey speeds in rad/s);
   // covers t in [0, end_s] and holds after.
   GroundPath(const SpeedCurve& speed, const SpeedCurve& turn_radps, double end_s);
+  // A script that turns on the spot (docs/motion.md, "Turning on the spot"):
+  // `stepping` is the speed the legs walk at (the body model's distance u,
+  // what the path is keyed by), the script's speed where the dog travels and
+  // the turn's stepping speed where it stands and turns; `spins` the times
+  // [from, to) it does so (to may be +inf). Without spins, stepping is speed.
+  GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping, const SpeedCurve& turn_radps,
+             double end_s, const std::vector<std::pair<double, double>>& spins);
+
+  // The stretch of stepping distance u whose path a body posed with its root
+  // at u lies along (MapFrameToPath): the whole path for a script that does
+  // not turn on the spot; else from the end of the last turn on the spot
+  // before u to the start of the next one, beyond which the body runs
+  // straight on; [u, u] while it turns on the spot (the body straight along
+  // the heading it has turned to).
+  struct Span {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+  };
+  Span SpanAt(double u_m) const;
+  // Each turn on the spot's stretch of stepping distance [from, to].
+  const std::vector<std::pair<double, double>>& spins() const { return spin_u_; }
 
   bool turns() const { return !s_.empty(); }
   double HeadingAt(double time_s) const { return turn_.DistanceAt(time_s); }
@@ -66,6 +88,13 @@ class GroundPath {
   // it, so the result is the same bits as without it, in a few steps.
   void At(double s_m, Vec3& point, double& heading_rad, size_t& hint) const;
   double HeadingAtS(double s_m, size_t& hint) const;
+  // The same inside a Span: past its ends the path runs straight on from them.
+  void At(double s_m, const Span& span, Vec3& point, double& heading_rad, size_t& hint) const;
+  double HeadingAtS(double s_m, const Span& span, size_t& hint) const;
+  // The root's travel (the script's distance) at a time.
+  double TravelAt(double time_s) const { return speed_.DistanceAt(time_s); }
+  // The stepping distance u at a time (= the travel without turns on the spot).
+  double SteppingAt(double time_s) const { return stepping_.DistanceAt(time_s); }
   // The trunk's roll into the turn, radians (+ = top toward +z): a critically
   // damped follower of atan(v * turn rate / g) = atan(v^2 / (g r)), the lean
   // that balances the centripetal acceleration, integrated from t = 0.
@@ -76,18 +105,26 @@ class GroundPath {
   // drawing and framing.
   std::vector<Vec3> Track(double step_m, size_t max_points) const;
   double end_s() const { return end_s_; }
-  size_t MemoryBytes() const { return s_.capacity() * sizeof(double) * 6; }
+  size_t MemoryBytes() const {
+    return (s_.capacity() * 6 + travel_.capacity()) * sizeof(double);
+  }
 
  private:
   SpeedCurve speed_{std::vector<SpeedKey>{}}, turn_{std::vector<SpeedKey>{}};
+  SpeedCurve stepping_{std::vector<SpeedKey>{}};
   // The last sample at or before s_m (> the first sample's s), as
   // upper_bound over all samples finds it, searched from `hint` outward.
   size_t SampleBefore(double s_m, size_t hint) const;
   // Both At()s: the search starts from `hint` (0 for a lone lookup).
   void AtFrom(double s_m, Vec3& point, double& heading_rad, size_t& hint, double* curvature) const;
   double end_s_ = 0;
-  // Per sample k (t = k kSampleS): arc length, ground point, heading, bank and its rate.
+  // Per sample k (t = k kSampleS): stepping distance u (the arc length when
+  // the script does not turn on the spot), ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
+  // Only for a script that turns on the spot: per sample the root's travel
+  // (the arc length), and each spin's stretch of u.
+  std::vector<double> travel_;
+  std::vector<std::pair<double, double>> spin_u_;
 };
 
 // The stage after forward kinematics for a turning script: maps `frame`
