@@ -19,6 +19,7 @@
 #include "dogwalk/app/camera_track.h"
 #include "dogwalk/app/trace.h"
 #include "dogwalk/common/diagnostic.h"
+#include "dogwalk/common/text_file.h"
 #include "dogwalk/motion/dog_model.h"
 #include "dogwalk/script/script.h"
 #include "motion/motion_fixture.h"
@@ -427,6 +428,256 @@ TEST(Turning, TheFigureOfEightsReversalsAddNoJumps) {
              "eight {:.2f} cm, the same speeds straight {:.2f} cm\n",
              bent * 100, flat * 100);
   EXPECT_LT(bent, 1.1 * flat);
+}
+
+// ---- Turning on the spot (docs/motion.md, "Turning on the spot") ----
+
+// The scene's script: a walk along +x, a stop, 180 deg to the left on the
+// spot at up to 90 deg/s (eased in and out from and to a stand), a stand and
+// a walk back.
+constexpr const char* kSpotScene = DOGWALK_SOURCE_DIR "/scenes/turn-on-spot.txt";
+constexpr double kSpinFromS = 5.5, kSpinToS = 8.5;
+
+Animation LoadSpotScene() { return Animation::Load(ParseScript(ReadTextFile(kSpotScene), kSpotScene)); }
+
+// The trunk's heading in the world: from the pelvis to the withers, on the ground.
+double TrunkHeadingRad(const Animation& a, const MotionFrame& f) {
+  const Vec3 d = f.world_m[a.body().joints().withers] - f.world_m[a.body().joints().pelvis];
+  return std::atan2(d.z, d.x);
+}
+
+double WrapRad(double x) { return std::remainder(x, 2 * kPi); }
+
+TEST(Turning, OnTheSpotTheRootStaysAndTheHeadingFollowsTheRateExactly) {
+  const Animation a = LoadSpotScene();
+  ASSERT_TRUE(a.Turns());
+  ASSERT_EQ(a.path().spins().size(), 1u);
+  const SpeedCurve turn = TurnCurve(a.script());
+  MotionFrame f;
+  a.Evaluate(kSpinFromS, f);
+  const Vec3 stop = f.root_m;
+  double heading_err_deg = 0, trunk_err_deg = 0, root_moved_m = 0, place_moved_m = 0;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = kSpinFromS - 0.5 + (kSpinToS - kSpinFromS + 1.0) * i / 600;
+    const double exact = turn.DistanceAt(t);  // the integral of the rate
+    const PathPlace p = a.path().PlaceAt(t);
+    heading_err_deg = std::max(heading_err_deg, std::abs(WrapRad(p.heading_rad - exact)) * 180 / kPi);
+    a.Evaluate(t, f);
+    trunk_err_deg = std::max(trunk_err_deg, std::abs(WrapRad(TrunkHeadingRad(a, f) - exact)) * 180 / kPi);
+    root_moved_m = std::max(root_moved_m, std::hypot(f.root_m.x - stop.x, f.root_m.z - stop.z));
+    place_moved_m = std::max(place_moved_m, std::hypot(p.x_m - stop.x, p.z_m - stop.z));
+  }
+  EXPECT_NEAR(turn.DistanceAt(kSpinToS), kPi, 1e-12);  // the scene turns round
+  fmt::print("turn on the spot: heading error {:.3g} deg (path), {:.3g} deg (trunk, pelvis to "
+             "withers); root moved {:.3g} mm, path place {:.3g} mm\n",
+             heading_err_deg, trunk_err_deg, root_moved_m * 1e3, place_moved_m * 1e3);
+  EXPECT_LT(heading_err_deg, 0.1);
+  EXPECT_LT(trunk_err_deg, 0.1);
+  EXPECT_LT(root_moved_m, 1e-3);
+  EXPECT_LT(place_moved_m, 1e-3);
+  // It walks off the way it now faces: back along -x past where it started from.
+  const PathPlace end = a.path().PlaceAt(a.script().DurationS());
+  EXPECT_NEAR(end.heading_rad, kPi, 1e-12);
+  EXPECT_LT(end.x_m, stop.x - 2.5);
+  EXPECT_NEAR(end.z_m, 0, 1e-9);
+}
+
+// World places of a leg's touch-downs within [t0, t1], and when.
+std::vector<Vec3> PlantsIn(const Animation& a, int leg, double t0, double t1,
+                           std::vector<double>* when = nullptr) {
+  std::vector<Vec3> out;
+  MotionFrame f;
+  bool was = true;
+  for (double t = t0; t <= t1; t += 1.0 / 1000) {
+    const bool stance = a.timeline().At(t).legs[leg].stance;
+    if (stance && !was) {
+      a.Evaluate(t, f);
+      out.push_back(f.world_m[a.body().joints().leg[leg][3]]);
+      if (when != nullptr) when->push_back(t);
+    }
+    was = stance;
+  }
+  return out;
+}
+
+TEST(Turning, OnTheSpotTheLegsWalkRoundTheHindquarters) {
+  const Animation a = LoadSpotScene();
+  // The legs walk in the walk's footfall order while it turns.
+  for (double t = 6.6; t < 8.3; t += 0.05) ASSERT_EQ(a.timeline().At(t).gait, Gait::kWalk) << t;
+  std::array<double, kLegCount> first_lift{};
+  double fore_step = 0, hind_step = 0;
+  MotionFrame f;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    std::vector<double> when;
+    const std::vector<Vec3> plants = PlantsIn(a, leg, kSpinFromS, kSpinToS + 0.6, &when);
+    ASSERT_GE(plants.size(), 2u) << leg;  // it steps, it does not spin on planted paws
+    double step = 0;
+    for (size_t i = 1; i < plants.size(); ++i) step += Dist(plants[i], plants[i - 1]);
+    step /= plants.size() - 1;
+    (IsFore(static_cast<Leg>(leg)) ? fore_step : hind_step) += step / 2;
+    for (double t = kSpinFromS; t < kSpinToS; t += 1.0 / 1000) {
+      if (!a.timeline().At(t).legs[leg].stance) {
+        first_lift[leg] = t;
+        break;
+      }
+    }
+    // Every plant of the steady turn is where the paw stands from the pivot:
+    // the paws walk round it (the first and last steps land a stride's
+    // part ahead, as a walk's do when it starts and stops).
+    a.Evaluate(kSpinFromS, f);
+    const Vec3 pivot = f.root_m;
+    const double stand_r = std::hypot(a.body().StandPawAheadM(leg), a.body().StandPawSideM(leg));
+    int steady = 0;
+    for (size_t i = 0; i < plants.size(); ++i) {
+      if (when[i] < 6.6 || when[i] > 7.4) continue;
+      EXPECT_NEAR(std::hypot(plants[i].x - pivot.x, plants[i].z - pivot.z), stand_r, 1e-9) << leg;
+      ++steady;
+    }
+    EXPECT_GE(steady, 1) << leg;
+    fmt::print("leg {}: stands {:.3f} m ahead of the pivot, {:.3f} m to its left ({:.3f} m from it)\n",
+               leg, a.body().StandPawAheadM(leg), a.body().StandPawSideM(leg), stand_r);
+  }
+  fmt::print("turn on the spot: mean step fore {:.3g} m, hind {:.3g} m; first lift-offs LF {:.3f} "
+             "RF {:.3f} LH {:.3f} RH {:.3f} s\n",
+             fore_step, hind_step, first_lift[0], first_lift[1], first_lift[2], first_lift[3]);
+  // Pivoting about the hindquarters: the fore paws walk round, the hind ones step in place.
+  EXPECT_GT(fore_step, 3 * hind_step);
+  EXPECT_GT(fore_step, 0.1);
+  // The walk's lateral sequence, LH -> LF -> RH -> RF (the dog file's
+  // lift_off_phase), here from the LF it starts with.
+  EXPECT_LT(first_lift[0], first_lift[3]);
+  EXPECT_LT(first_lift[3], first_lift[1]);
+  EXPECT_LT(first_lift[1], first_lift[2]);
+}
+
+TEST(Turning, OnTheSpotPlantedPawsStayPlantedAndBonesKeepTheirLengths) {
+  const Animation a = LoadSpotScene();
+  const Slide s = MeasureSlide(a, a.script().DurationS());
+  fmt::print("turn on the spot: {} stances, max slide {:.3g} mm, lowest paw {:.3g} mm\n",
+             s.stances, s.max_m * 1e3, s.min_y_m * 1e3);
+  EXPECT_GT(s.stances, 30);
+  EXPECT_LT(s.max_m, 1e-3);
+  EXPECT_GT(s.min_y_m, -1e-3);
+  // Every bone keeps its posed length (the legs are solved again with theirs).
+  const Skeleton& sk = a.skeleton();
+  MotionFrame f, posed;
+  double worst_m = 0;
+  for (int i = 0; i <= 300; ++i) {
+    const double t = 4 + 6.0 * i / 300;
+    a.Evaluate(t, f);
+    a.body().Evaluate(a.timeline(), a.speed(), a.track(), t, posed);
+    for (size_t k = 1; k < sk.joints.size(); ++k) {
+      const int pk = sk.joints[k].parent;
+      worst_m = std::max(worst_m, std::abs(Dist(f.world_m[k], f.world_m[pk]) -
+                                           Dist(posed.world_m[k], posed.world_m[pk])));
+    }
+  }
+  fmt::print("turn on the spot: largest bone length change {:.3g} mm\n", worst_m * 1e3);
+  EXPECT_LT(worst_m, 1e-6);
+}
+
+TEST(Turning, OnTheSpotTooFastACurvedApproachOrAReversalIsRefusedAtItsKey) {
+  // The default dog's walk steps at most 1.39 m/s (walk_to_trot_froude 0.55)
+  // with its fore paws about 0.43 m from the pivot: about 180 deg/s.
+  const SpotTurn spot = SpotTurnOf(LoadText("duration 1\n0 0\n").body(), DefaultDog().gait);
+  const double max_degps = spot.max_rate_radps * 180 / kPi;
+  fmt::print("turn on the spot: fore paws {:.3g} m from the pivot, at most {:.4g} deg/s\n",
+             spot.radius_m, max_degps);
+  EXPECT_GT(max_degps, 150);
+  EXPECT_LT(max_degps, 200);
+  try {
+    LoadText("duration 4\n0 0\n1 0 turn 300 deg/s\n3 0\n", "spin.txt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("spin.txt:3:10: turn ", 0), 0u) << what;
+    EXPECT_NE(what.find("on the spot"), std::string::npos) << what;
+    EXPECT_NE(what.find(fmt::format("expected at most {:.4g} deg/s", max_degps)), std::string::npos)
+        << what;
+  }
+  EXPECT_NO_THROW(LoadText(fmt::format("duration 4\n0 0\n1 0 turn {} deg/s\n3 0\n",
+                                       0.99 * max_degps)));
+  // Walking a curve right up to the stop: the body cannot pivot from a bent path.
+  try {
+    LoadText("duration 8\n0 0\n1 0.8 turn 60\n2 0\n3 0 turn 60\n5 0\n", "bent.txt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("bent.txt:", 0), 0u) << what;
+    EXPECT_NE(what.find("turn on the spot from 2 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("before it"), std::string::npos) << what;
+  }
+  try {
+    LoadText("duration 8\n0 0\n1 0 turn 60\n2 0 turn -60\n3 0\n", "reverse.txt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("reverse.txt:4:10: turn on the spot reverses", 0), 0u)
+        << e.what();
+  }
+}
+
+// A random turning script (RandomTurningScript's first 6 s), then straight
+// for 2 s, a stop, a random turn on the spot (either way, up to 0.9 of the
+// limit, eased in and out), a stand and a straight walk off.
+Script RandomSpotScript(unsigned seed) {
+  static const DefaultDog dog;
+  Script script = RandomTurningScript(seed, 6);
+  std::vector<SpeedKey> keys;
+  for (const SpeedKey& k : script.keys) {
+    if (k.time_s < 5.5) keys.push_back(k);
+  }
+  std::erase_if(script.turns, [&](const TurnKey& t) { return t.key_index >= keys.size(); });
+  std::mt19937 rng(seed * 104729u);
+  std::uniform_real_distribution<double> unit(0, 1);
+  static const double max_rate =
+      SpotTurnOf(Animation::Load(ParseScript("duration 1\n0 0\n", "s.txt")).body(), dog.gait).max_rate_radps;
+  const double v = 0.6 + 1.5 * unit(rng);
+  const double rate = (unit(rng) < 0.5 ? -1 : 1) * (0.2 + 0.7 * unit(rng)) * max_rate;
+  const double hold = 0.5 + 2 * unit(rng);
+  const auto key = [&](double t, double speed, Segment seg) {
+    SpeedKey k;
+    k.time_s = t, k.speed_mps = speed, k.to_next = seg;
+    keys.push_back(k);
+  };
+  key(6, v, Segment::kLinear);  // the turn goes to 0 here
+  key(8, v, Segment::kEase);
+  key(9.5, 0, Segment::kLinear);
+  key(10, 0, Segment::kEase);
+  key(10.8, 0, Segment::kLinear);
+  script.turns.push_back({keys.size() - 1, rate, {}});
+  key(10.8 + hold, 0, Segment::kEase);
+  script.turns.push_back({keys.size() - 1, rate, {}});
+  key(11.6 + hold, 0, Segment::kLinear);
+  key(12 + hold, 0, Segment::kEase);
+  key(13.5 + hold, v, Segment::kLinear);
+  script.keys = keys;
+  script.duration_s.value = 16 + hold;
+  return script;
+}
+
+TEST(Turning, RandomScriptsWithTurnsOnTheSpotStayPlantedAndArePure) {
+  double worst = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Animation a = Animation::Load(RandomSpotScript(seed));
+    ASSERT_EQ(a.path().spins().size(), 1u) << seed;
+    const Slide s = MeasureSlide(a, a.script().DurationS());
+    fmt::print("random spot turn {}: {} stances, max slide {:.3g} mm, lowest paw {:.3g} mm\n",
+               seed, s.stances, s.max_m * 1e3, s.min_y_m * 1e3);
+    EXPECT_GT(s.stances, 30) << seed;
+    EXPECT_LT(s.max_m, 1e-3) << seed;
+    EXPECT_GT(s.min_y_m, -1e-3) << seed;
+    worst = std::max(worst, s.max_m);
+    // A frame is the same whatever was evaluated before it, and the same
+    // script loaded again gives the same bits.
+    const Animation b = Animation::Load(RandomSpotScript(seed));
+    MotionFrame f, g;
+    const double t = 11 + 0.37 * seed;
+    a.Evaluate(t, f);
+    for (double u : {0.5, 15.0, 9.9}) b.Evaluate(u, g);
+    b.Evaluate(t, g);
+    for (int k = 0; k < kMaxDogJoints; ++k) ASSERT_EQ(f.world_m[k], g.world_m[k]) << seed;
+  }
+  fmt::print("worst stance slide on the random spot-turn scripts: {:.3g} mm\n", worst * 1e3);
 }
 
 }  // namespace

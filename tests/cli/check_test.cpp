@@ -51,7 +51,8 @@ TEST(CheckCliTest, DemoSummary) {
 
 TEST(CheckCliTest, EveryExampleSceneIsValid) {
   for (const char* name : {"demo", "walk", "trot", "gallop", "transitions", "all-forms",
-                           "circle-trot", "figure-eight", "circle-gallop", "slalom"}) {
+                           "circle-trot", "figure-eight", "circle-gallop", "slalom",
+                           "turn-on-spot"}) {
     const RunResult r = RunDogwalk({"check", std::string("scenes/") + name + ".txt"});
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
     EXPECT_EQ(r.err, "") << name;

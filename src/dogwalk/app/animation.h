@@ -32,6 +32,8 @@ class Animation final : public FrameSource {
   const std::vector<std::string>& InputPaths() const { return inputs_; }
   double FrameTimeS(long long frame) const { return script_.FrameTimeS(frame); }  // frame / fps
   const GaitTimeline& timeline() const { return timeline_; }
+  // The speed the legs walk at: the script's, or on a turn on the spot its
+  // stepping speed (SpotTurn).
   const SpeedCurve& speed() const { return timeline_.speed(); }
   // The body model (skeleton, curves, body motion) for channel-level output (BVH).
   const DogModel& body() const { return body_; }
@@ -80,7 +82,10 @@ class Animation final : public FrameSource {
   }
   std::vector<Vec3> GroundTrackM() const override { return path_.Track(0.05, 20000); }
   GaitSample GaitAt(long long frame) const override { return timeline_.At(FrameTimeS(frame)); }
-  double TravelM(long long frame) const override { return speed().DistanceAt(FrameTimeS(frame)); }
+  // The root's travel: a turn on the spot steps (speed()) without travelling.
+  double TravelM(long long frame) const override {
+    return path_.turns() ? path_.TravelAt(FrameTimeS(frame)) : speed().DistanceAt(FrameTimeS(frame));
+  }
   const HullParams& hull() const override { return hull_; }
 
  private:
@@ -102,6 +107,18 @@ class Animation final : public FrameSource {
   HullParams hull_;
   GroundPath path_;  // empty unless the script turns
 };
+
+// Turning on the spot (docs/motion.md, "Turning on the spot"): the dog pivots
+// about its root (the pelvis, over the hind paws) and its fore paws, radius_m
+// from it, walk round at radius_m x |rate|, at most the speed its walk
+// reaches (walk_to_trot): max_rate_radps. The path must be straight for
+// straight_m (the body's reach from the root and a stride) either side.
+struct SpotTurn {
+  double radius_m = 0;
+  double max_rate_radps = 0;
+  double straight_m = 0;
+};
+SpotTurn SpotTurnOf(const DogModel& body, const GaitParams& gait);
 
 // The heading rate of every key as a curve (rad/s in SpeedCurve's speeds):
 // the key's `turn`, 0 for keys without, with the keys' segment words.
