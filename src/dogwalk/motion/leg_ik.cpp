@@ -17,13 +17,26 @@ double WrapPi(double a) {
   return a - 2 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2 * std::numbers::pi));
 }
 
+// cos of a leg's elbow or stifle limit: a dog has two, and every solve asks
+// for one of them, so each thread keeps the last two it computed.
+double CosOfLimit(double rad) {
+  thread_local double arg[2] = {0, 0}, value[2] = {1, 1};
+  thread_local int next = 0;
+  if (rad == arg[0]) return value[0];
+  if (rad == arg[1]) return value[1];
+  arg[next] = rad, value[next] = std::cos(rad);
+  const double c = value[next];
+  next ^= 1;
+  return c;
+}
+
 }  // namespace
 
 LegIkResult SolveLegIk(const LegIkInput& in) {
   const double l1 = in.length_m[0], l2 = in.length_m[1], l3 = in.length_m[2];
   // The farthest j2 may be from j0: the middle joint at its limit.
   const double d_max =
-      std::sqrt(l1 * l1 + l2 * l2 - 2 * l1 * l2 * std::cos(in.max_included_rad)) * (1 - 1e-9);
+      std::sqrt(l1 * l1 + l2 * l2 - 2 * l1 * l2 * CosOfLimit(in.max_included_rad)) * (1 - 1e-9);
   const double d_min = std::fabs(l1 - l2) + 0.05 * std::min(l1, l2);
   LegIkResult out;
   double a3 = in.curve_rad[2];

@@ -18,6 +18,12 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
   constexpr size_t kMaxCached = 64;
   DOGWALK_CHECK_LE(n, kMaxCached);
   double cos_w[kMaxCached], sin_w[kMaxCached];
+  // A leaf (a paw, the muzzle, an ear...) has no children to turn: its cosine
+  // and sine would never be read (12 of the dog's 39 joints).
+  bool parent_of[kMaxCached] = {};
+  for (size_t i = 0; i < n; ++i) {
+    if (skeleton.joints[i].parent >= 0) parent_of[skeleton.joints[i].parent] = true;
+  }
   for (size_t i = 0; i < n; ++i) {
     const Joint& j = skeleton.joints[i];
     if (j.parent < 0) {
@@ -30,6 +36,7 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
       world_m[i] = {p.x + c * o.x - s * o.y, p.y + s * o.x + c * o.y, p.z + o.z};
       world_angle_rad[i] = world_angle_rad[j.parent] + local_angle_rad[i];
     }
+    if (!parent_of[i]) continue;
     cos_w[i] = std::cos(world_angle_rad[i]);
     sin_w[i] = std::sin(world_angle_rad[i]);
   }
