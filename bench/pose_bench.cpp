@@ -51,6 +51,23 @@ void BM_PoseEvaluateTurning(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseEvaluateTurning);
 
+// The same frames posed in path coordinates only (DogModel::Evaluate, no map
+// onto the path): BM_PoseEvaluateTurning less this is the map's cost.
+void BM_PoseEvaluateTurningUnmapped(benchmark::State& state) {
+  static const Animation a = [] {
+    const std::string path = DOGWALK_SOURCE_DIR "/scenes/figure-eight.txt";
+    return Animation::Load(ParseScript(ReadTextFile(path), path));
+  }();
+  MotionFrame frame;
+  long long k = 0;
+  for (auto _ : state) {
+    a.body().Evaluate(a.timeline(), a.speed(), a.track(), a.FrameTimeS(k++ % a.FrameCount()), frame);
+    benchmark::DoNotOptimize(frame.world_m[0]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PoseEvaluateTurningUnmapped);
+
 }  // namespace
 }  // namespace dogwalk
 

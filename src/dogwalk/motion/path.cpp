@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dogwalk/common/check.h"
 #include "dogwalk/motion/dog_model.h"
@@ -250,12 +251,15 @@ std::vector<Vec3> GroundPath::Track(double step_m, size_t max_points) const {
 namespace {
 
 // Maps a point of path coordinates (s, y, z) to the world; hint as GroundPath::At's.
+// forward, if given, receives the path's direction there.
 Vec3 Map(const GroundPath& path, const GroundPath::Span& span, double s, double y, double z,
-         size_t& hint) {
+         size_t& hint, Vec3* forward = nullptr) {
   Vec3 p;
   double h = 0;
   path.At(s, span, p, h, hint);
-  return {p.x - z * std::sin(h), y, p.z + z * std::cos(h)};
+  const double c = std::cos(h), sn = std::sin(h);
+  if (forward != nullptr) *forward = {c, 0, sn};
+  return {p.x - z * sn, y, p.z + z * c};
 }
 
 // The span a leg's paw at path x maps in: the one the root has at the
@@ -295,6 +299,9 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   // arc) and rolled into the turn, so every bone keeps its length and the
   // spine bends with the path. The root is rolled about the ground line.
   const Skeleton& skeleton = model.skeleton();
+  // The last bone's middle and its heading's cosine and sine: a left and a
+  // right bone off one parent (hips, scapulae, ears) share them.
+  double last_mid = std::numeric_limits<double>::quiet_NaN(), ch = 1, sh = 0;
   for (size_t i = 0; i < n; ++i) {
     if (leg_joint[i]) continue;
     const int parent = skeleton.joints[i].parent;
@@ -304,21 +311,25 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
       continue;
     }
     const Vec3& q = posed[parent];
-    const double h = path.HeadingAtS(0.5 * (p.x + q.x), span, hint);
+    const double mid = 0.5 * (p.x + q.x);
+    if (mid != last_mid) {
+      const double h = path.HeadingAtS(mid, span, hint);
+      ch = std::cos(h), sh = std::sin(h), last_mid = mid;
+    }
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
-    frame.world_m[i] = frame.world_m[parent] + Vec3{std::cos(h), 0, std::sin(h)} * d.x +
-                       Vec3{0, dy, 0} + Vec3{-std::sin(h), 0, std::cos(h)} * dz;
+    frame.world_m[i] = frame.world_m[parent] + Vec3{ch, 0, sh} * d.x + Vec3{0, dy, 0} +
+                       Vec3{-sh, 0, ch} * dz;
   }
   // The paws, unbanked: a planted paw keeps its (s, z) and so its place.
   std::array<Vec3, kLegCount> paw{};
   std::array<double, kLegCount> reach{};
-  std::array<GroundPath::Span, kLegCount> paw_span{};
+  std::array<Vec3, kLegCount> paw_forward{};  // the path's direction at each paw
   double drop = 0;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const Vec3& p3 = posed[j.leg[leg][3]];
-    paw_span[leg] = PawSpan(path, model, leg, p3.x);
-    paw[leg] = Map(path, paw_span[leg], p3.x, p3.y, p3.z, hint);
+    paw[leg] = Map(path, PawSpan(path, model, leg, p3.x), p3.x, p3.y, p3.z, hint,
+                   &paw_forward[leg]);
     reach[leg] = Length(posed[j.leg[leg][0]] - p3);
     // The drop that keeps this leg no longer than it was posed.
     const Vec3 d = frame.world_m[j.leg[leg][0]] - paw[leg];
@@ -347,8 +358,7 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     }
     in.bend = fore ? 1 : -1;
     in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;
-    const double heading = path.HeadingAtS(posed[idx[3]].x, paw_span[leg], hint);
-    const Vec3 f{std::cos(heading), 0, std::sin(heading)};
+    const Vec3 f = paw_forward[leg];
     const Vec3 root = frame.world_m[idx[0]];
     const Vec3 d = root - paw[leg];
     Vec3 u = d - f * Dot(d, f);
