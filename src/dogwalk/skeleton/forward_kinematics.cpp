@@ -1,6 +1,8 @@
 #include "dogwalk/skeleton/forward_kinematics.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "dogwalk/common/check.h"
 
@@ -37,6 +39,14 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
       world_angle_rad[i] = world_angle_rad[j.parent] + local_angle_rad[i];
     }
     if (!parent_of[i]) continue;
+    // A joint that does not bend against its parent (the same world angle,
+    // bit for bit) turns its children as the parent does.
+    if (j.parent >= 0 && std::bit_cast<uint64_t>(world_angle_rad[i]) ==
+                             std::bit_cast<uint64_t>(world_angle_rad[j.parent])) {
+      cos_w[i] = cos_w[j.parent];
+      sin_w[i] = sin_w[j.parent];
+      continue;
+    }
     cos_w[i] = std::cos(world_angle_rad[i]);
     sin_w[i] = std::sin(world_angle_rad[i]);
   }
