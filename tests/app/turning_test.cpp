@@ -27,6 +27,11 @@
 namespace dogwalk::testing {
 namespace {
 
+Animation LoadSpotSceneForLookups() {
+  const std::string path = DOGWALK_SOURCE_DIR "/scenes/turn-on-spot.txt";
+  return Animation::Load(ParseScript(ReadTextFile(path), path));
+}
+
 constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;
 
@@ -283,6 +288,35 @@ TEST(Turning, PathLookupsFromAHintGiveTheSameBitsAsTheFullSearch) {
     ++checked;
   }
   EXPECT_EQ(checked, 20000);
+}
+
+// The map's lookups (GroundPath::Direction: each sample's stored direction
+// turned by a short series) give At's point and heading to round-off, on a
+// path that curves both ways, stands, and turns on the spot.
+TEST(Turning, TheMapsDirectionLookupsAgreeWithAtToRoundOff) {
+  const Animation curvy = LoadText("duration 9\n0 0\n2 2 turn 1.3 rad/s ease\n5 2 turn -1 rad/s\n"
+                                   "6 0 hold\n7 0\n8 1.5 turn 0.5 rad/s\n");
+  const Animation spot = LoadSpotSceneForLookups();
+  double worst_m = 0, worst_rad = 0;
+  for (const Animation* a : {&curvy, &spot}) {
+    const GroundPath& path = a->path();
+    const double end_m = a->speed().DistanceAt(a->script().DurationS());
+    size_t hint = 0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double s = -1 + (end_m + 2) * i / 20000;
+      const GroundPath::Span span = path.SpanAt(s);
+      Vec3 p, q;
+      double h = 0, c = 0, sn = 0;
+      path.At(s, span, p, h, hint);
+      path.Direction(s, span, q, true, c, sn, hint);
+      worst_m = std::max(worst_m, Dist(p, q));
+      worst_rad = std::max({worst_rad, std::abs(c - std::cos(h)), std::abs(sn - std::sin(h))});
+    }
+  }
+  fmt::print("Direction against At: {:.3g} m, {:.3g} in the direction's cosine and sine\n",
+             worst_m, worst_rad);
+  EXPECT_LT(worst_m, 1e-13);
+  EXPECT_LT(worst_rad, 1e-15);
 }
 
 TEST(Turning, ATurnTighterThanTheDogCanMakeIsRefusedAtItsKey) {

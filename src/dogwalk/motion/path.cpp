@@ -55,7 +55,7 @@ GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping,
   }
   const long long n = static_cast<long long>(std::ceil(end_s / kSampleS)) + 2;
   s_.resize(n), x_.resize(n), z_.resize(n), heading_.resize(n), bank_.resize(n);
-  bank_rate_.resize(n);
+  bank_rate_.resize(n), cos_.resize(n), sin_.resize(n);
   const double w = 2 * kPi * kBankHz, h = kSampleS / kSubsteps;
   if (!spin_u_.empty()) travel_.resize(n);
   double x = 0, z = 0, bank = BankTarget(speed_.SpeedAt(0), turn_.SpeedAt(0)), bank_v = 0;
@@ -85,6 +85,7 @@ GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping,
       }
     }
     x_[k] = x, z_[k] = z, bank_[k] = bank, bank_rate_[k] = bank_v;
+    cos_[k] = std::cos(heading_[k]), sin_[k] = std::sin(heading_[k]);
   }
 }
 
@@ -159,6 +160,64 @@ GroundPath::Span GroundPath::SpanAt(double u_m) const {
   if (it != spin_u_.begin()) span.lo = std::prev(it)->second;
   if (it != spin_u_.end()) span.hi = it->first;
   return span;
+}
+
+namespace {
+
+// sin(x) / x and cos(x) for |x| <= 0.25 by their series, within an ulp or so:
+// the turn inside one path sample (at most 720 deg/s for 0.01 s, 0.126 rad).
+void SincCosSmall(double x, double& sinc, double& cos) {
+  const double y = x * x;
+  sinc = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 +
+         y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
+  cos = 1 + y * (-1.0 / 2 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 +
+        y * (-1.0 / 3628800 + y * (1.0 / 479001600.0))))));
+}
+
+}  // namespace
+
+void GroundPath::Direction(double s_m, const Span& span, Vec3& point, bool with_point,
+                           double& cos_h, double& sin_h, size_t& hint) const {
+  DOGWALK_CHECK(turns());
+  const double end = s_m > span.hi ? span.hi : s_m < span.lo ? span.lo : s_m;
+  if (!(end > s_.front())) {  // before the start: straight back along +x
+    point = {end, 0, 0};
+    cos_h = cos_.front(), sin_h = sin_.front();
+  } else {
+    const size_t k = hint = SampleBefore(end, hint);
+    const double l = end - s_[k];
+    // The turn x over l inside the sample, and the arc's length L (the
+    // travel: l, or on a turn on the spot its share of l).
+    double x = 0, arc = l;
+    if (k + 1 < s_.size()) {
+      const double du = s_[k + 1] - s_[k], turn = heading_[k + 1] - heading_[k];
+      if (!travel_.empty() && travel_[k + 1] - travel_[k] != du) {
+        x = turn / du * l;
+        arc = l * ((travel_[k + 1] - travel_[k]) / du);
+      } else {
+        x = turn / du * l;
+      }
+    }
+    double sinc = 1, c = 1, s = 0;
+    if (std::abs(x) <= 0.25) {
+      SincCosSmall(0.5 * x, sinc, c);
+      s = 0.5 * x * sinc;
+    } else {  // not reached (see SincCosSmall); exact all the same
+      c = std::cos(0.5 * x), s = std::sin(0.5 * x), sinc = s / (0.5 * x);
+    }
+    // The chord arc sinc(x / 2) along the heading at the middle; the heading
+    // at the end turned by x (twice the half turn).
+    const double mc = cos_[k] * c - sin_[k] * s, ms = sin_[k] * c + cos_[k] * s;
+    if (with_point) {
+      const double chord = arc * sinc;
+      point = {x_[k] + chord * mc, 0, z_[k] + chord * ms};
+    }
+    cos_h = mc * c - ms * s, sin_h = ms * c + mc * s;
+  }
+  if (with_point && end != s_m) {  // straight on from the span's end
+    point.x += (s_m - end) * cos_h;
+    point.z += (s_m - end) * sin_h;
+  }
 }
 
 void GroundPath::At(double s_m, const Span& span, Vec3& point, double& heading_rad,
@@ -255,9 +314,8 @@ namespace {
 Vec3 Map(const GroundPath& path, const GroundPath::Span& span, double s, double y, double z,
          size_t& hint, Vec3* forward = nullptr) {
   Vec3 p;
-  double h = 0;
-  path.At(s, span, p, h, hint);
-  const double c = std::cos(h), sn = std::sin(h);
+  double c = 1, sn = 0;
+  path.Direction(s, span, p, true, c, sn, hint);
   if (forward != nullptr) *forward = {c, 0, sn};
   return {p.x - z * sn, y, p.z + z * c};
 }
@@ -313,8 +371,9 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     const Vec3& q = posed[parent];
     const double mid = 0.5 * (p.x + q.x);
     if (mid != last_mid) {
-      const double h = path.HeadingAtS(mid, span, hint);
-      ch = std::cos(h), sh = std::sin(h), last_mid = mid;
+      Vec3 unused;
+      path.Direction(mid, span, unused, false, ch, sh, hint);
+      last_mid = mid;
     }
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
@@ -351,10 +410,11 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     const auto& idx = j.leg[leg];
     const bool fore = IsFore(static_cast<Leg>(leg));
     LegIkInput in;
+    // The sagittal pose's segments: each joint's child hangs its bone's
+    // length below it turned by the joint's world angle (forward kinematics).
     for (int k = 0; k < 3; ++k) {
-      const Vec3 a = posed[idx[k]], b = posed[idx[k + 1]];
-      in.length_m[k] = std::hypot(b.x - a.x, b.y - a.y);
-      in.curve_rad[k] = std::atan2(b.x - a.x, -(b.y - a.y));
+      in.length_m[k] = -skeleton.joints[idx[k + 1]].offset_m.y;
+      in.curve_rad[k] = frame.world_angle_rad[idx[k]];
     }
     in.bend = fore ? 1 : -1;
     in.max_included_rad = (fore ? body.max_elbow_deg : body.max_stifle_deg) * kPi / 180;

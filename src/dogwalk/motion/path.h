@@ -91,6 +91,12 @@ class GroundPath {
   // The same inside a Span: past its ends the path runs straight on from them.
   void At(double s_m, const Span& span, Vec3& point, double& heading_rad, size_t& hint) const;
   double HeadingAtS(double s_m, const Span& span, size_t& hint) const;
+  // The path's direction (cos, sin of its heading) at s inside a span, and
+  // with with_point its point, as At gives them but from each sample's
+  // stored direction turned by the turn inside the sample (a short series,
+  // no sine or cosine): the same within an ulp or two. MapFrameToPath's.
+  void Direction(double s_m, const Span& span, Vec3& point, bool with_point, double& cos_h,
+                 double& sin_h, size_t& hint) const;
   // The root's travel (the script's distance) at a time.
   double TravelAt(double time_s) const { return speed_.DistanceAt(time_s); }
   // The stepping distance u at a time (= the travel without turns on the spot).
@@ -106,7 +112,7 @@ class GroundPath {
   std::vector<Vec3> Track(double step_m, size_t max_points) const;
   double end_s() const { return end_s_; }
   size_t MemoryBytes() const {
-    return (s_.capacity() * 6 + travel_.capacity()) * sizeof(double);
+    return (s_.capacity() * 8 + travel_.capacity()) * sizeof(double);
   }
 
  private:
@@ -121,6 +127,7 @@ class GroundPath {
   // Per sample k (t = k kSampleS): stepping distance u (the arc length when
   // the script does not turn on the spot), ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
+  std::vector<double> cos_, sin_;  // the heading's cosine and sine per sample
   // Only for a script that turns on the spot: per sample the root's travel
   // (the arc length), and each spin's stretch of u.
   std::vector<double> travel_;
