@@ -1,6 +1,8 @@
 #include "dogwalk/motion/leg_ik.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -40,8 +42,10 @@ LegIkResult SolveLegIk(const LegIkInput& in) {
   const double d_min = std::fabs(l1 - l2) + 0.05 * std::min(l1, l2);
   LegIkResult out;
   double a3 = in.curve_rad[2];
-  double wx = in.target_x - l3 * std::sin(a3) - in.j0_x;  // j2 relative to j0
-  double wy = in.target_y + l3 * std::cos(a3) - in.j0_y;
+  double sin3 = std::sin(a3), cos3 = std::cos(a3);
+  bool known3 = true;  // sin3, cos3 are a3's
+  double wx = in.target_x - l3 * sin3 - in.j0_x;  // j2 relative to j0
+  double wy = in.target_y + l3 * cos3 - in.j0_y;
   double d = std::hypot(wx, wy);
   // Near the limit the elbow/stifle would stop hard (and near full stretch
   // whip: d alpha / d d is infinite there), so beyond d_soft the upper two
@@ -49,6 +53,7 @@ LegIkResult SolveLegIk(const LegIkInput& in) {
   // the rest.
   const double d_soft = kSoftReach * d_max;
   if (d > d_soft || d < d_min) {
+    known3 = false;  // a3 may turn below
     // Turn the lower segment about the paw so that j2 lands at distance r from
     // j0: intersect the circle (paw, l3) with the circle (j0, r).
     const double r = d < d_min ? d_min
@@ -97,12 +102,23 @@ LegIkResult SolveLegIk(const LegIkInput& in) {
   const double cos_alpha = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
   const double alpha = std::acos(cos_alpha);
   const double a1 = SegmentAngle(wx, wy) - in.bend * alpha;
-  const double j1x = l1 * std::sin(a1), j1y = -l1 * std::cos(a1);
+  const double sin1 = std::sin(a1), cos1 = std::cos(a1);
+  const double j1x = l1 * sin1, j1y = -l1 * cos1;
   const double a2 = SegmentAngle(wx - j1x, wy - j1y);
   // Keep the solution on the curve's branch of the angle (no 2*pi jumps).
   out.angle_rad = {in.curve_rad[0] + WrapPi(a1 - in.curve_rad[0]),
                    in.curve_rad[1] + WrapPi(a2 - in.curve_rad[1]),
                    in.curve_rad[2] + WrapPi(a3 - in.curve_rad[2])};
+  // The sines and cosines computed above, where the angle kept its bits.
+  const auto same = [](double a, double b) {
+    return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
+  };
+  if (same(out.angle_rad[0], a1)) {
+    out.sin_angle[0] = sin1, out.cos_angle[0] = cos1, out.known[0] = true;
+  }
+  if (known3 && same(out.angle_rad[2], a3)) {
+    out.sin_angle[2] = sin3, out.cos_angle[2] = cos3, out.known[2] = true;
+  }
   return out;
 }
 

@@ -26,6 +26,11 @@ struct LegIkInput {
 struct LegIkResult {
   std::array<double, 3> angle_rad{};  // segment angles from the downward vertical, + forward
   bool reached = true;                // false: target out of reach, leg stretched toward it
+  // sin and cos of angle_rad[k] where the solve had them already (the same
+  // bits as std::sin and std::cos of it), for a caller that places the
+  // joints: known[k] says which.
+  std::array<double, 3> sin_angle{}, cos_angle{};
+  std::array<bool, 3> known{};
 };
 
 LegIkResult SolveLegIk(const LegIkInput& in);

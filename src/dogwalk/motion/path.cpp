@@ -55,7 +55,7 @@ GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping,
   }
   const long long n = static_cast<long long>(std::ceil(end_s / kSampleS)) + 2;
   s_.resize(n), x_.resize(n), z_.resize(n), heading_.resize(n), bank_.resize(n);
-  bank_rate_.resize(n), cos_.resize(n), sin_.resize(n);
+  bank_rate_.resize(n), cos_.resize(n), sin_.resize(n), turn_rate_.resize(n);
   const double w = 2 * kPi * kBankHz, h = kSampleS / kSubsteps;
   if (!spin_u_.empty()) travel_.resize(n);
   double x = 0, z = 0, bank = BankTarget(speed_.SpeedAt(0), turn_.SpeedAt(0)), bank_v = 0;
@@ -86,6 +86,8 @@ GroundPath::GroundPath(const SpeedCurve& speed, const SpeedCurve& stepping,
     }
     x_[k] = x, z_[k] = z, bank_[k] = bank, bank_rate_[k] = bank_v;
     cos_[k] = std::cos(heading_[k]), sin_[k] = std::sin(heading_[k]);
+    // The heading's rate per metre of u over the sample before, At's c.
+    if (k > 0) turn_rate_[k - 1] = (heading_[k] - heading_[k - 1]) / (s_[k] - s_[k - 1]);
   }
 }
 
@@ -164,14 +166,22 @@ GroundPath::Span GroundPath::SpanAt(double u_m) const {
 
 namespace {
 
-// sin(x) / x and cos(x) for |x| <= 0.25 by their series, within an ulp or so:
-// the turn inside one path sample (at most 720 deg/s for 0.01 s, 0.126 rad).
+// sin(x) / x and cos(x) for |x| <= 0.065 by their series, within an ulp or
+// so (the next terms are below 4e-19): half the turn inside one path sample,
+// which is at most 720 deg/s for 0.01 s, 0.126 rad.
+constexpr double kSmallTurn = 0.065;
 void SincCosSmall(double x, double& sinc, double& cos) {
   const double y = x * x;
-  sinc = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 +
-         y * (-1.0 / 39916800 + y * (1.0 / 6227020800.0))))));
+  sinc = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880))));
+  cos = 1 + y * (-1.0 / 2 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320))));
+}
+// The same for |x| <= 2 kSmallTurn, two terms longer (the next below 4e-21).
+void SinCosSmall(double x, double& sin, double& cos) {
+  const double y = x * x;
+  sin = x * (1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 +
+             y * (-1.0 / 39916800))))));
   cos = 1 + y * (-1.0 / 2 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 +
-        y * (-1.0 / 3628800 + y * (1.0 / 479001600.0))))));
+            y * (-1.0 / 3628800 + y * (1.0 / 479001600))))));
 }
 
 }  // namespace
@@ -190,16 +200,20 @@ void GroundPath::Direction(double s_m, const Span& span, Vec3& point, bool with_
     // travel: l, or on a turn on the spot its share of l).
     double x = 0, arc = l;
     if (k + 1 < s_.size()) {
-      const double du = s_[k + 1] - s_[k], turn = heading_[k + 1] - heading_[k];
+      x = turn_rate_[k] * l;
+      const double du = s_[k + 1] - s_[k];
       if (!travel_.empty() && travel_[k + 1] - travel_[k] != du) {
-        x = turn / du * l;
         arc = l * ((travel_[k + 1] - travel_[k]) / du);
-      } else {
-        x = turn / du * l;
       }
     }
+    if (!with_point && std::abs(x) <= 2 * kSmallTurn) {  // the heading alone: turn by x
+      double s = 0, c = 1;
+      SinCosSmall(x, s, c);
+      cos_h = cos_[k] * c - sin_[k] * s, sin_h = sin_[k] * c + cos_[k] * s;
+      return;
+    }
     double sinc = 1, c = 1, s = 0;
-    if (std::abs(x) <= 0.25) {
+    if (std::abs(0.5 * x) <= kSmallTurn) {
       SincCosSmall(0.5 * x, sinc, c);
       s = 0.5 * x * sinc;
     } else {  // not reached (see SincCosSmall); exact all the same
@@ -357,9 +371,11 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
   // arc) and rolled into the turn, so every bone keeps its length and the
   // spine bends with the path. The root is rolled about the ground line.
   const Skeleton& skeleton = model.skeleton();
-  // The last bone's middle and its heading's cosine and sine: a left and a
-  // right bone off one parent (hips, scapulae, ears) share them.
-  double last_mid = std::numeric_limits<double>::quiet_NaN(), ch = 1, sh = 0;
+  // The last two bones' middles and their headings' cosines and sines: a
+  // left and a right bone off one parent (hips, scapulae, ears) share them.
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 2> memo_mid{kNone, kNone}, memo_c{1, 1}, memo_s{0, 0};
+  int memo_next = 0;
   for (size_t i = 0; i < n; ++i) {
     if (leg_joint[i]) continue;
     const int parent = skeleton.joints[i].parent;
@@ -370,10 +386,16 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     }
     const Vec3& q = posed[parent];
     const double mid = 0.5 * (p.x + q.x);
-    if (mid != last_mid) {
+    double ch = 1, sh = 0;
+    if (mid == memo_mid[0]) {
+      ch = memo_c[0], sh = memo_s[0];
+    } else if (mid == memo_mid[1]) {
+      ch = memo_c[1], sh = memo_s[1];
+    } else {
       Vec3 unused;
       path.Direction(mid, span, unused, false, ch, sh, hint);
-      last_mid = mid;
+      memo_mid[memo_next] = mid, memo_c[memo_next] = ch, memo_s[memo_next] = sh;
+      memo_next ^= 1;
     }
     const Vec3 d = p - q;
     const double dy = d.y * cb - d.z * sb, dz = d.z * cb + d.y * sb;
@@ -429,8 +451,10 @@ void MapFrameToPath(const GroundPath& path, const DogModel& model, double time_s
     const LegIkResult r = SolveLegIk(in);
     double x = in.j0_x, y = in.j0_y;
     for (int k = 0; k < 3; ++k) {
-      x += in.length_m[k] * std::sin(r.angle_rad[k]);
-      y -= in.length_m[k] * std::cos(r.angle_rad[k]);
+      const double sin_a = r.known[k] ? r.sin_angle[k] : std::sin(r.angle_rad[k]);
+      const double cos_a = r.known[k] ? r.cos_angle[k] : std::cos(r.angle_rad[k]);
+      x += in.length_m[k] * sin_a;
+      y -= in.length_m[k] * cos_a;
       frame.world_m[idx[k + 1]] = paw[leg] + f * x + u * y;
     }
   }

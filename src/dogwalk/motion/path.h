@@ -112,7 +112,7 @@ class GroundPath {
   std::vector<Vec3> Track(double step_m, size_t max_points) const;
   double end_s() const { return end_s_; }
   size_t MemoryBytes() const {
-    return (s_.capacity() * 8 + travel_.capacity()) * sizeof(double);
+    return (s_.capacity() * 9 + travel_.capacity()) * sizeof(double);
   }
 
  private:
@@ -128,6 +128,7 @@ class GroundPath {
   // the script does not turn on the spot), ground point, heading, bank and its rate.
   std::vector<double> s_, x_, z_, heading_, bank_, bank_rate_;
   std::vector<double> cos_, sin_;  // the heading's cosine and sine per sample
+  std::vector<double> turn_rate_;  // the heading's change per metre of u to the next sample
   // Only for a script that turns on the spot: per sample the root's travel
   // (the arc length), and each spin's stretch of u.
   std::vector<double> travel_;
