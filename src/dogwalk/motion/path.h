@@ -39,7 +39,7 @@ struct PathPlace {
 // length s(t) = the speed's exact distance, and the ground point integrated
 // on a fixed step from t = 0 (kSampleS), each step an arc of the curvature
 // that turns the step's heading change over its length (exact on a circle).
-// Stored per step: about 17 MB per script hour, only for scripts that turn.
+// Stored per step: about 26 MB per script hour, only for scripts that turn.
 class GroundPath {
  public:
   static constexpr double kSampleS = 0.01;   // 20 gait-engine steps
