@@ -650,6 +650,38 @@ TEST(Turning, OnTheSpotTooFastACurvedApproachOrAReversalIsRefusedAtItsKey) {
   }
 }
 
+TEST(Turning, OnTheSpotSlowHeldAndEndlessTurnsStayPlanted) {
+  std::vector<std::pair<std::string, Animation>> cases;
+  // 5 deg/s: R |rate| is 0.04 m/s, below the walk's start speed; it steps at
+  // twice that (SpotTurn::min_stepping_mps), in smaller steps.
+  cases.emplace_back("slow", LoadText("duration 12\n0 0\n1 0 turn 5\n10 0 turn 5\n11 0\n"));
+  // Held: the rate steps to 40 deg/s from a stand and back to 0.
+  cases.emplace_back("held", LoadText("duration 6\n0 0\n1 0 turn 40 hold\n3 0 turn 0\n"));
+  // From t = 0, and turning on past the last key.
+  cases.emplace_back("endless", LoadText("duration 6\n0 0 turn -120\n"));
+  for (const auto& [name, a] : cases) {
+    ASSERT_EQ(a.path().spins().size(), 1u) << name;
+    const Slide s = MeasureSlide(a, a.script().DurationS());
+    fmt::print("turn on the spot, {}: {} stances, max slide {:.3g} mm, lowest paw {:.3g} mm\n",
+               name, s.stances, s.max_m * 1e3, s.min_y_m * 1e3);
+    EXPECT_LT(s.max_m, 1e-3) << name;
+    EXPECT_GT(s.min_y_m, -1e-3) << name;
+    EXPECT_GT(s.stances, 12) << name;  // it steps round, not on planted paws
+    MotionFrame f;
+    a.Evaluate(a.script().DurationS(), f);
+    EXPECT_LT(std::hypot(f.root_m.x, f.root_m.z), 1e-9) << name;  // it never left the spot
+    const double turned = TurnCurve(a.script()).DistanceAt(a.script().DurationS());
+    EXPECT_LT(std::abs(WrapRad(TrunkHeadingRad(a, f) - turned)) * 180 / kPi, 0.1) << name;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      // Every leg reaches its paw: it steps rather than stretching after the turn.
+      for (double t = 0; t <= a.script().DurationS(); t += 0.05) {
+        a.Evaluate(t, f);
+        ASSERT_TRUE(f.ik_reached[leg]) << name << " leg " << leg << " at " << t;
+      }
+    }
+  }
+}
+
 // A random turning script (RandomTurningScript's first 6 s), then straight
 // for 2 s, a stop, a random turn on the spot (either way, up to 0.9 of the
 // limit, eased in and out), a stand and a straight walk off.

@@ -170,11 +170,16 @@ void CheckSpins(const Script& script, const SpeedCurve& turn, const GroundPath& 
   }
 }
 
-// The keys' stepping speeds: a key that stands still steps at R |rate|.
-SpeedCurve SteppingCurve(const Script& script, const SpeedCurve& turn, double radius_m) {
+// The keys' stepping speeds: a key that stands still and turns steps at
+// R |rate|, and no slower than SpotTurn::min_stepping_mps (a slower turn
+// takes smaller steps: the map turns the paws by the heading, not the steps).
+SpeedCurve SteppingCurve(const Script& script, const SpeedCurve& turn, const SpotTurn& spot) {
   std::vector<SpeedKey> keys = script.keys;
   for (size_t i = 0; i < keys.size(); ++i) {
-    if (keys[i].speed_mps == 0) keys[i].speed_mps = radius_m * std::abs(turn.keys()[i].speed_mps);
+    const double rate = turn.keys()[i].speed_mps;
+    if (keys[i].speed_mps == 0 && rate != 0) {
+      keys[i].speed_mps = std::max(spot.radius_m * std::abs(rate), spot.min_stepping_mps);
+    }
   }
   return SpeedCurve(keys);
 }
@@ -188,6 +193,7 @@ SpotTurn SpotTurnOf(const DogModel& body, const GaitParams& gait) {
     s.radius_m = std::max(s.radius_m, std::hypot(body.StandPawAheadM(leg), body.StandPawSideM(leg)));
   }
   s.max_rate_radps = gait.UpSpeedMps(Gait::kWalk) / s.radius_m;
+  s.min_stepping_mps = 2 * gait.start_speed_mps;
   // The body's reach along x from its root, rest pose, and a stride more.
   const Skeleton& skeleton = body.skeleton();
   std::vector<double> local(skeleton.joints.size(), 0.0), angle(skeleton.joints.size());
@@ -242,7 +248,7 @@ Animation Animation::Load(Script script) {
       spins.emplace_back(from, to);
     }
   }
-  GaitTimeline timeline(gait, spins.empty() ? speed : SteppingCurve(script, turn, spot.radius_m),
+  GaitTimeline timeline(gait, spins.empty() ? speed : SteppingCurve(script, turn, spot),
                         script.DurationS());
   std::vector<std::string> inputs = {script.path, dog_path, raw.cycles.path};
   // A second past the script's end covers every frame's time.

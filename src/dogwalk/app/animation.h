@@ -111,11 +111,14 @@ class Animation final : public FrameSource {
 // Turning on the spot (docs/motion.md, "Turning on the spot"): the dog pivots
 // about its root (the pelvis, over the hind paws) and its fore paws, radius_m
 // from it, walk round at radius_m x |rate|, at most the speed its walk
-// reaches (walk_to_trot): max_rate_radps. The path must be straight for
-// straight_m (the body's reach from the root and a stride) either side.
+// reaches (walk_to_trot): max_rate_radps; and at least min_stepping_mps
+// (twice the walk's start speed), so a slow turn steps too, in smaller steps,
+// rather than turning the body over planted paws. The path must be straight
+// for straight_m (the body's reach from the root and a stride) either side.
 struct SpotTurn {
   double radius_m = 0;
   double max_rate_radps = 0;
+  double min_stepping_mps = 0;
   double straight_m = 0;
 };
 SpotTurn SpotTurnOf(const DogModel& body, const GaitParams& gait);
