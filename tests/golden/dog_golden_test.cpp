@@ -104,7 +104,9 @@ INSTANTIATE_TEST_SUITE_P(
                       TurnCase{"turn_eight_three_quarter.png", "scenes/figure-eight.txt", "120",
                                "three-quarter"},
                       TurnCase{"turn_eight_fixed.png", "scenes/figure-eight.txt", "230", "fixed"},
-                      TurnCase{"turn_slalom_front.png", "scenes/slalom.txt", "190", "front"}),
+                      TurnCase{"turn_slalom_front.png", "scenes/slalom.txt", "190", "front"},
+                      TurnCase{"turn_spot_three_quarter.png", "scenes/turn-on-spot.txt", "213",
+                               "three-quarter"}),
     [](const auto& info) {
       std::string name = info.param.name;
       for (char& ch : name) if (ch == '.') ch = '_';
