@@ -1,6 +1,8 @@
 #include "dogwalk/skeleton/forward_kinematics.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "dogwalk/common/check.h"
 
@@ -18,6 +20,12 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
   constexpr size_t kMaxCached = 64;
   DOGWALK_CHECK_LE(n, kMaxCached);
   double cos_w[kMaxCached], sin_w[kMaxCached];
+  // A leaf (a paw, the muzzle, an ear...) has no children to turn: its cosine
+  // and sine would never be read (12 of the dog's 39 joints).
+  bool parent_of[kMaxCached] = {};
+  for (size_t i = 0; i < n; ++i) {
+    if (skeleton.joints[i].parent >= 0) parent_of[skeleton.joints[i].parent] = true;
+  }
   for (size_t i = 0; i < n; ++i) {
     const Joint& j = skeleton.joints[i];
     if (j.parent < 0) {
@@ -29,6 +37,15 @@ void ForwardKinematics(const Skeleton& skeleton, const Vec3& root_m,
       const Vec3& p = world_m[j.parent];
       world_m[i] = {p.x + c * o.x - s * o.y, p.y + s * o.x + c * o.y, p.z + o.z};
       world_angle_rad[i] = world_angle_rad[j.parent] + local_angle_rad[i];
+    }
+    if (!parent_of[i]) continue;
+    // A joint that does not bend against its parent (the same world angle,
+    // bit for bit) turns its children as the parent does.
+    if (j.parent >= 0 && std::bit_cast<uint64_t>(world_angle_rad[i]) ==
+                             std::bit_cast<uint64_t>(world_angle_rad[j.parent])) {
+      cos_w[i] = cos_w[j.parent];
+      sin_w[i] = sin_w[j.parent];
+      continue;
     }
     cos_w[i] = std::cos(world_angle_rad[i]);
     sin_w[i] = std::sin(world_angle_rad[i]);
