@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "dogwalk/app/animation.h"
+#include "dogwalk/dog/dog_loader.h"
 #include "dogwalk/motion/dog_model.h"
 #include "motion/motion_fixture.h"
 #include "test_util.h"
@@ -119,20 +120,17 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
       "head / withers rise",     "skull nod range",       "tail swing against the pelvis",
       "largest share of the bend at one joint", "largest elbow angle", "largest stifle angle",
       "duty factor",             "same-side leg planes apart", "largest stance paw slide",
-      "lowest paw"};
+      "lowest paw",              "shoulder angle swing",  "fore paw lands ahead of the shoulder"};
   const std::vector<std::string> travel_clearance_flight = {
       "fore stance travel", "hind stance travel", "fore swing clearance", "hind swing clearance",
       "flight share of the stride"};
   const ReferenceCase cases[] = {
-      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range",
-                          "shoulder angle swing"}},
+      {Gait::kWalk, 0.6, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
       {Gait::kWalk, 0.9, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
       {Gait::kTrot, 2.0, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
       {Gait::kTrot, 2.4, {"withers rise and fall", "pelvis rise and fall", "trunk pitch range"}},
-      {Gait::kGallop, 3.5, {"withers rise and fall", "trunk pitch range", "spine flexion range",
-                            "fore paw lands ahead of the shoulder"}},
-      {Gait::kGallop, 6.0, {"withers rise and fall", "trunk pitch range", "spine flexion range",
-                            "fore paw lands ahead of the shoulder"}},
+      {Gait::kGallop, 3.5, {"withers rise and fall", "trunk pitch range", "spine flexion range"}},
+      {Gait::kGallop, 6.0, {"withers rise and fall", "trunk pitch range", "spine flexion range"}},
   };
   for (const ReferenceCase& c : cases) {
     const Animation a = Load({{0, 0, Segment::kLinear, {}},
@@ -160,52 +158,64 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
   }
 }
 
-// The landing figure at the six speeds of the motion-realism issue, with the
-// default dog's turning scapula and with the same dog's scapula held fixed
-// (scapula_follow 0, the old model): the turning blade carries the shoulder
-// joint forward to meet the landing paw, by at least 2.5 cm at every speed,
-// and the figure is in the real dog's range at all but the fast walk
-// (docs/motion.md, "Motion report", says why that one is not). The shoulder
-// angle swings less than half as much as with the blade fixed.
-TEST(MotionReport, TheTurningScapulaBringsTheForePawsLandingNearTheShoulder) {
+// The landing and shoulder figures at the six speeds of the motion-realism
+// issue: the fore paw lands in the real dog's range ahead of the shoulder,
+// and the shoulder angle swings by the fitted curve's own swing for the gait
+// (the blade keeps the filmed angle against whatever humerus the IK poses;
+// docs/motion.md, "Scapula"), inside the real dog's range. The same dog with
+// its blades turning a third of the way down (scapula_pivot 0.38) keeps the
+// same shoulder swing but carries the joint less far, so its paws land
+// further ahead.
+TEST(MotionReport, TheTurningScapulaKeepsTheShoulderAngleAndBringsThePawsLandingNearTheShoulder) {
   TempDir dir;
-  std::string fixed = ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
-  const size_t at = fixed.find("\nscapula_follow ");
+  std::string pivot = ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
+  const size_t at = pivot.find("\nscapula_pivot ");
   ASSERT_NE(at, std::string::npos);
-  fixed.replace(at, fixed.find('\n', at + 1) - at, "\nscapula_follow 0");
-  dir.Write("fixed.dog", fixed);
+  pivot.replace(at, pivot.find('\n', at + 1) - at, "\nscapula_pivot 0.38");
+  dir.Write("pivot.dog", pivot);
   dir.Write("leg-cycles.txt", ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/leg-cycles.txt"));
-  auto steady = [&](double v, bool fixed_blade) {
+  auto steady = [&](double v, bool lower_pivot) {
     Script script;
     script.path = "test.txt";
     script.keys = {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
                    {3, v, Segment::kLinear, {}}, {10, v, Segment::kLinear, {}}};
     script.duration_s.value = 10;
     script.duration_s.set = true;
-    if (fixed_blade) {
-      script.dog_path.value = (dir.path() / "fixed.dog").string();
+    if (lower_pivot) {
+      script.dog_path.value = (dir.path() / "pivot.dog").string();
       script.dog_path.set = true;
     }
     const std::vector<GaitMotionReport> reports = MeasureMotion(Animation::Load(std::move(script)));
     EXPECT_FALSE(reports.empty());
     return reports.empty() ? GaitMotionReport{} : reports.back();
   };
-  for (double v : {0.6, 0.9, 2.0, 2.4, 3.5, 6.0}) {
-    const GaitMotionReport turning = steady(v, false), held = steady(v, true);
-    const MotionFigure* land = turning.Find("fore paw lands ahead of the shoulder");
-    const MotionFigure* land_held = held.Find("fore paw lands ahead of the shoulder");
-    const MotionFigure* swing = turning.Find("shoulder angle swing");
-    const MotionFigure* swing_held = held.Find("shoulder angle swing");
-    ASSERT_TRUE(land && land_held && swing && swing_held) << v;
-    fmt::print("{} m/s: lands {:.3f} m ahead (fixed blade {:.3f}; real {:g} - {:g}), shoulder "
-               "swings {:.1f} deg (fixed blade {:.1f}; real {:g} - {:g})\n",
-               v, land->value, land_held->value, land->low, land->high, swing->value,
-               swing_held->value, swing->low, swing->high);
-    EXPECT_LT(land->value, land_held->value - 0.025) << v;
-    if (v != 0.9) {  // missed at 0.9 m/s (docs/motion.md, section 8)
-      EXPECT_TRUE(land->InRange()) << v << ": " << land->value;
+  // The fitted shoulder curves' swing (max - min over the cycle), per gait.
+  const RawLegCycles raw = LoadRawDog(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog").cycles;
+  auto filmed_swing = [&](Gait g) {
+    const RawLegCycle& c = raw.cycles[static_cast<int>(g) - 1][0];
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < kCycleSamples; ++i) {
+      for (double d : {c.swing_shoulder_deg[i], c.stance_shoulder_deg[i]}) lo = std::min(lo, d), hi = std::max(hi, d);
     }
-    EXPECT_LT(swing->value, 0.5 * swing_held->value) << v;
+    return hi - lo;
+  };
+  for (double v : {0.6, 0.9, 2.0, 2.4, 3.5, 6.0}) {
+    const GaitMotionReport top = steady(v, false), third = steady(v, true);
+    const MotionFigure* land = top.Find("fore paw lands ahead of the shoulder");
+    const MotionFigure* land_third = third.Find("fore paw lands ahead of the shoulder");
+    const MotionFigure* swing = top.Find("shoulder angle swing");
+    const MotionFigure* swing_third = third.Find("shoulder angle swing");
+    ASSERT_TRUE(land && land_third && swing && swing_third) << v;
+    const double filmed = filmed_swing(top.gait);
+    fmt::print("{} m/s: lands {:.3f} m ahead (pivot a third down {:.3f}; real {:g} - {:g}), shoulder "
+               "swings {:.1f} deg (pivot a third down {:.1f}; filmed {:.1f}; real {:g} - {:g})\n",
+               v, land->value, land_third->value, land->low, land->high, swing->value,
+               swing_third->value, filmed, swing->low, swing->high);
+    EXPECT_TRUE(land->InRange()) << v << ": " << land->value;
+    EXPECT_TRUE(swing->InRange()) << v << ": " << swing->value;
+    EXPECT_NEAR(swing->value, filmed, 1.0) << v;
+    EXPECT_NEAR(swing_third->value, swing->value, 0.1) << v;
+    EXPECT_GT(land_third->value, land->value + 0.01) << v;
   }
 }
 

@@ -38,9 +38,9 @@ TEST(BodyParamsTest, ProblemsAreReportedWithTheirPositions) {
                 "scenes/dogs/x.dog:2:1: the shoulder joints must lie below the withers by less "
                 "than the scapula's height (scapula_m x cos scapula_deg, 0.023 m), got 0.050 m "
                 "below"});
-  EXPECT_EQ(LoadErrors("[curves]\nfile leg-cycles.txt\n[body]\nscapula_follow 1.5\n"),
+  EXPECT_EQ(LoadErrors("[skeleton]\nscapula_pivot -0.1\n[curves]\nfile leg-cycles.txt\n"),
             std::vector<std::string>{
-                "scenes/dogs/x.dog:4:16: 'scapula_follow' must be between 0 and 1, got 1.5"});
+                "scenes/dogs/x.dog:2:15: 'scapula_pivot' must be between 0 and 0.9, got -0.1"});
   EXPECT_EQ(LoadErrors("[curves]\nfile nowhere.txt\n"),
             std::vector<std::string>{"scenes/dogs/nowhere.txt: no such file"});
   EXPECT_EQ(LoadErrors("[stand]\nfore_deg 1 2\n[curves]\nfile leg-cycles.txt\n"),

@@ -407,51 +407,55 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   }
 }
 
-// docs/motion.md, "Scapula": in stance the blade turns with scapula_follow of
-// the humerus's swing against the trunk from the stand's angle (least-squares
-// slope 0.75, within 0.08 of it, 1 deg rms: one step toward that fixed point,
-// eased near the reach), the shoulder joint stays on the blade's end, and in each
-// stance it moves back against the thorax as the paw passes under it.
-TEST(DogModelTest, TheScapulaTurnsWithTheHumerusAndCarriesTheShoulderJointBackInStance) {
+// docs/motion.md, "Scapula": in every frame of a steady trot, stance and
+// swing, the shoulder angle (blade against humerus, included) is the fitted
+// curve's for the leg's phase, however far the IK moves the humerus from its
+// curve, or, where the paw nears the reach, opened toward (never past) the
+// gait's largest filmed angle; the shoulder joint stays on the blade's end,
+// the blade turns more than 20 deg, and in each stance the joint moves back
+// against the thorax as the paw passes under it.
+TEST(DogModelTest, TheScapulaKeepsTheFilmedShoulderAngleAndCarriesTheShoulderJointBackInStance) {
   const double v = 2.0;
   const MotionRun run(Dog(), {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
                               {3, v, Segment::kLinear, {}}, {10, v, Segment::kLinear, {}}},
                       10);
   const DogModel& m = Dog().model;
   const DogJoints& J = m.joints();
-  const double follow = m.body().scapula_follow, deg = std::numbers::pi / 180;
+  const double deg = std::numbers::pi / 180;
   const SkeletonProportions& p = m.proportions();
-  const double rest_pitch = std::asin((p.withers_height_m - p.hip_height_m) /
-                                      (p.pelvis_to_spine_m + p.spine_to_withers_m));
-  const double ref = m.body().stand_deg[0][0] * deg - rest_pitch;
   for (int side = 0; side < 2; ++side) {
-    double worst_blade = 0, lo = 1e9, hi = -1e9;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    int stance = 0;
+    double worst_blade = 0, worst_below = 0, most_above = 0, lo = 1e9, hi = -1e9, humerus_off = 0;
+    double most = 0;  // the trot's largest fitted shoulder angle
+    for (int i = 0; i <= 1000; ++i) {
+      for (bool stance : {false, true}) most = std::max(most, m.curves().ShoulderRad(Gait::kTrot, stance, i / 1000.0));
+    }
+    int frames = 0, on_curve = 0;
     for (double t = 4; t < 8; t += 1.0 / 240) {
       const MotionFrame f = run.At(t);
       const auto& idx = J.leg[side];
-      const double humerus = f.world_angle_rad[idx[0]];
+      const LegState s = run.timeline.At(t).legs[side];
       const double turn = f.local_angle_rad[J.scapula[side]];
       lo = std::min(lo, turn), hi = std::max(hi, turn);
-      worst_blade = std::max(
-          worst_blade, std::fabs(Length(f.world_m[idx[0]] - f.world_m[J.scapula[side]]) - p.scapula_m));
-      if (!run.timeline.At(t).legs[side].stance) continue;
-      const double x = humerus - f.world_angle_rad[J.withers] - ref;
-      ++stance;
-      sx += x, sy += turn, sxx += x * x, sxy += x * turn, syy += turn * turn;
+      const Vec3 j0 = f.world_m[idx[0]], blade = f.world_m[J.scapula[side]] - j0,
+                 humerus = f.world_m[idx[1]] - j0;
+      worst_blade = std::max(worst_blade, std::fabs(Length(blade) - (1 - p.scapula_pivot) * p.scapula_m));
+      const double angle = std::acos(Dot(blade, humerus) / (Length(blade) * Length(humerus)));
+      const double curve = m.curves().ShoulderRad(s.curve_gait, s.stance, s.u);
+      worst_below = std::max(worst_below, curve - angle);
+      most_above = std::max(most_above, angle - most);
+      on_curve += std::fabs(angle - curve) < 1e-8 ? 1 : 0;
+      humerus_off = std::max(humerus_off, std::fabs(f.world_angle_rad[idx[0]] -
+                                                    m.curves().AnglesRad(s.curve_gait, true, s.stance, s.u)[0]));
+      ++frames;
     }
-    // The model's line through the origin, turn = follow * x: its rms misfit,
-    // and the least-squares slope of turn on x.
-    const double n = stance;
-    const double rms = std::sqrt((syy - 2 * follow * sxy + follow * follow * sxx) / n);
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    fmt::print("{}: in {} stance frames the blade turns {:.3f} x the humerus's swing (follow {}), "
-               "{:.2f} deg rms off follow x it; the blade swings {:.1f} deg\n",
-               side == 0 ? "LF" : "RF", stance, slope, follow, rms / deg, (hi - lo) / deg);
-    EXPECT_GT(stance, 200);
-    EXPECT_NEAR(slope, follow, 0.08);
-    EXPECT_LT(rms / deg, 2.0);
+    fmt::print("{}: in {} of {} frames the shoulder angle is its curve's (never below it, never "
+               "above {:.1f} deg) while the humerus is up to {:.1f} deg off its own curve; the blade "
+               "swings {:.1f} deg\n",
+               side == 0 ? "LF" : "RF", on_curve, frames, most / deg, humerus_off / deg, (hi - lo) / deg);
+    EXPECT_LT(worst_below, 1e-8);
+    EXPECT_LT(most_above, 1e-8);
+    EXPECT_GT(on_curve, frames / 2);
+    EXPECT_GT(humerus_off / deg, 5);  // the IK does move the humerus, and the blade follows it
     EXPECT_GT((hi - lo) / deg, 20);
     EXPECT_LT(worst_blade, 1e-9);
   }

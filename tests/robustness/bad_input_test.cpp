@@ -41,7 +41,7 @@ std::vector<BadInput> Catalogue() {
   const std::string one_neck = Replace(dog, "\nneck_deg 40 34 22", "\nneck_deg 40");
   const std::string one_clearance =
       Replace(dog, "\nfore_clearance_m 0.08 0.104 0.195", "\nfore_clearance_m 0.08");
-  const std::string scapula_follow = Replace(dog, "\nscapula_follow 0.8", "\nscapula_follow 1.5");
+  const std::string scapula_pivot = Replace(dog, "\nscapula_pivot 0\n", "\nscapula_pivot 0.95\n");
   const std::string no_grip = Replace(dog, "\nfriction 0.7", "\nfriction 0");
   const std::string one_radius = Replace(dog, "\nmin_radius_m 0.4 0.8 1.5", "\nmin_radius_m 0.4");
   std::string missing_key = dog;
@@ -227,10 +227,10 @@ std::vector<BadInput> Catalogue() {
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(one_clearance, "\nfore_clearance_m 0.08", 1) +
            ": 'fore_clearance_m' takes 3 number(s), got 1\n"},
-      {"DogScapulaFollowOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", scapula_follow}, {"leg-cycles.txt", cycles}},
+      {"DogScapulaPivotOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", scapula_pivot}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
-       "@/d.dog:" + PositionOf(scapula_follow, "\nscapula_follow 1.5", 16) +
-           ": 'scapula_follow' must be between 0 and 1, got 1.5\n"},
+       "@/d.dog:" + PositionOf(scapula_pivot, "\nscapula_pivot 0.95", 15) +
+           ": 'scapula_pivot' must be between 0 and 0.9, got 0.95\n"},
       {"DogTurnFrictionOutOfRange", {{"s.txt", dog_script("d.dog")}, {"d.dog", no_grip}, {"leg-cycles.txt", cycles}},
        {"render", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(no_grip, "\nfriction 0", 10) +

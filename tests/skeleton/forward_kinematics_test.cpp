@@ -147,5 +147,42 @@ TEST(DogSkeletonTest, LandmarksSitWhereTheProportionsPutThem) {
   EXPECT_LT(world[j.ear_r].z, 0);
 }
 
+// scapula_pivot k: the `*_scapula` joint sits k of the blade down from its
+// top, the top stays where it stood (above the withers), and the blade turns
+// about the pivot: turned 0.7 rad forward the shoulder joint rises (1 - k) as
+// much as it does turning about the top, and the top swings back.
+TEST(DogSkeletonTest, TheScapulaTurnsAboutItsPivotAThirdOfTheWayDown) {
+  SkeletonProportions top_p, pivot_p;
+  pivot_p.scapula_pivot = 0.38;
+  DogJoints jt, jp;
+  const Skeleton top_sk = BuildDogSkeleton(top_p, &jt), pivot_sk = BuildDogSkeleton(pivot_p, &jp);
+  ASSERT_EQ(top_sk.joints.size(), pivot_sk.joints.size());  // no joint added
+  std::vector<double> local(top_sk.joints.size(), 0.0), angle(top_sk.joints.size());
+  std::vector<Vec3> wt(top_sk.joints.size()), wp(top_sk.joints.size());
+  ForwardKinematics(top_sk, {0, 0.5, 0}, local, wt, angle);
+  ForwardKinematics(pivot_sk, {0, 0.5, 0}, local, wp, angle);
+  const Vec3 top = wt[jt.scapula[0]], pivot = wp[jp.scapula[0]], joint = wp[jp.leg[0][0]];
+  ExpectNear(joint, wt[jt.leg[0][0]]);  // the shoulder joint at rest is where it was
+  EXPECT_NEAR(Length(pivot - top), 0.38 * top_p.scapula_m, 1e-12);
+  EXPECT_NEAR(Length(joint - pivot), 0.62 * top_p.scapula_m, 1e-12);
+  EXPECT_NEAR(Dot(pivot - top, joint - pivot), Length(pivot - top) * Length(joint - pivot), 1e-12);  // in line
+  const double turn = 0.7;
+  local[jt.scapula[0]] = turn;
+  ForwardKinematics(top_sk, {0, 0.5, 0}, local, wt, angle);
+  local[jp.scapula[0]] = turn;
+  ForwardKinematics(pivot_sk, {0, 0.5, 0}, local, wp, angle);
+  const double rise_top = wt[jt.leg[0][0]].y - joint.y, rise_pivot = wp[jp.leg[0][0]].y - joint.y;
+  const double slope = top_p.scapula_deg * kPi / 180;
+  EXPECT_NEAR(rise_top, top_p.scapula_m * (std::cos(slope) - std::cos(slope + turn)), 1e-12);
+  EXPECT_NEAR(rise_pivot, 0.62 * rise_top, 1e-12);
+  EXPECT_GT(rise_top, 0.04);
+  ExpectNear(wp[jp.scapula[0]], pivot);  // the pivot stays on the thorax
+  // The blade's top, k / (1 - k) of the joint's offset back past the pivot,
+  // moved back and down.
+  const Vec3 moved_top = pivot - (wp[jp.leg[0][0]] - pivot) * (0.38 / 0.62);
+  EXPECT_LT(moved_top.x, top.x - 0.02);
+  EXPECT_LT(moved_top.y, top.y);
+}
+
 }  // namespace
 }  // namespace dogwalk

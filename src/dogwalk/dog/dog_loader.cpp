@@ -34,7 +34,7 @@ const Schema& DogSchema() {
                         "top_speed_mps", "min_stance_s", "steady_travel_fraction",
                         "travel_height_fraction"};
     s["skeleton"] = {"humerus_m", "radius_m", "metacarpus_m", "femur_m", "tibia_m",
-                     "metatarsus_m", "scapula_m", "scapula_deg", "pelvis_to_spine_m", "spine_to_withers_m",
+                     "metatarsus_m", "scapula_m", "scapula_deg", "scapula_pivot", "pelvis_to_spine_m", "spine_to_withers_m",
                      "neck_m", "muzzle_m", "withers_height_m", "shoulder_height_m",
                      "hip_height_m", "shoulder_half_width_m", "hip_half_width_m",
                      "tail_base_back_m", "tail_base_up_m", "tail_segment_m",
@@ -43,7 +43,7 @@ const Schema& DogSchema() {
     s["turn"] = {"friction", "min_radius_m"};
     s["stand"] = {"fore_deg", "hind_deg", "blend_s"};
     s["body"] = {"weight_on_fore", "leg_stiffness", "leg_damping", "pitch_gyration_m", "pivot_above_com_m", "pitch_hold_hz", "height_hold_hz",
-                 "fore_girdle_ride", "hind_girdle_ride", "max_elbow_deg", "max_stifle_deg", "scapula_follow", "fore_clearance_m",
+                 "fore_girdle_ride", "hind_girdle_ride", "max_elbow_deg", "max_stifle_deg", "fore_clearance_m",
                  "hind_clearance_m", "arch_per_gather_deg_per_m",
                  "max_arch_deg", "spine_bend_share", "neck_deg", "skull_deg",
                  "head_steadiness", "nod_hz", "nod_damping", "nod_gain",
@@ -68,7 +68,11 @@ const Schema& CycleSchema() {
       keys.push_back(fmt::format("stance_{}_deg", segment));
     }
     for (const char* g : kGaitWords) {
-      for (const char* l : kLegWords) s[fmt::format("cycle {} {}", g, l)] = keys;
+      s[fmt::format("cycle {} hind", g)] = keys;
+      std::vector<std::string> fore = keys;
+      fore.push_back("swing_shoulder_deg");
+      fore.push_back("stance_shoulder_deg");
+      s[fmt::format("cycle {} fore", g)] = fore;
     }
     return s;
   }();
@@ -163,6 +167,7 @@ void ReadSkeleton(const DogFile& file, SkeletonProportions& p, DiagnosticList& e
   len("metatarsus_m", p.leg_m[1][2]);
   len("scapula_m", p.scapula_m);
   p.scapula_deg = file.NumberOr(s, "scapula_deg", p.scapula_deg, 0, 80, errors);
+  p.scapula_pivot = file.NumberOr(s, "scapula_pivot", p.scapula_pivot, 0, 0.9, errors);
   len("pelvis_to_spine_m", p.pelvis_to_spine_m);
   len("spine_to_withers_m", p.spine_to_withers_m);
   len("neck_m", p.neck_m);
@@ -210,7 +215,6 @@ void ReadBody(const DogFile& file, BodyParams& b, DiagnosticList& errors) {
   b.height_hold_hz = file.NumberOr(s, "height_hold_hz", b.height_hold_hz, 0, 20, errors);
   b.max_elbow_deg = file.NumberOr(s, "max_elbow_deg", b.max_elbow_deg, 100, 179, errors);
   b.max_stifle_deg = file.NumberOr(s, "max_stifle_deg", b.max_stifle_deg, 100, 179, errors);
-  b.scapula_follow = file.NumberOr(s, "scapula_follow", b.scapula_follow, 0, 1, errors);
   three("fore_girdle_ride", b.fore_girdle_ride, 0, 2);
   three("hind_girdle_ride", b.hind_girdle_ride, 0, 2);
   three("fore_clearance_m", b.fore_clearance_m, 0.005, 0.5);
@@ -327,6 +331,16 @@ RawLegCycles ReadLegCycles(const DogFile& file, DiagnosticList& errors) {
               fmt::format("{}_{}_deg", phase == 0 ? "swing" : "stance", kSegmentWords[s]);
           const std::vector<double> v = file.Numbers(section, key, kCycleSamples, -180, 180, errors);
           auto& dst = phase == 0 ? c.swing_deg[s] : c.stance_deg[s];
+          for (int i = 0; i < kCycleSamples; ++i) dst[i] = v[i];
+        }
+      }
+      if (l == 0) {
+        // The fore leg's shoulder angle (scapula against humerus), which the
+        // blade keeps as it turns (docs/motion.md, "Scapula").
+        for (int phase = 0; phase < 2; ++phase) {
+          const std::vector<double> v = file.Numbers(
+              section, phase == 0 ? "swing_shoulder_deg" : "stance_shoulder_deg", kCycleSamples, 30, 180, errors);
+          auto& dst = phase == 0 ? c.swing_shoulder_deg : c.stance_shoulder_deg;
           for (int i = 0; i < kCycleSamples; ++i) dst[i] = v[i];
         }
       }

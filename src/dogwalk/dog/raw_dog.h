@@ -88,9 +88,16 @@ struct SkeletonProportions {
   // The scapula (shoulder blade): its length from the dorsal border, where it
   // turns on the thorax (`LF_scapula`, `RF_scapula`, above the withers), to
   // the shoulder joint, and its rest slope from the vertical (the top behind
-  // the joint). It turns with the humerus (BodyParams::scapula_follow).
+  // the joint). It turns keeping the curves' shoulder angle against the
+  // humerus (RawLegCycle::swing_shoulder_deg).
   double scapula_m = 0.13;
   double scapula_deg = 20;
+  // Where along the blade, as a share of scapula_m from its top, it turns on
+  // the thorax (`LF_scapula`, `RF_scapula` sit there; above it the top swings
+  // back as the joint swings forward). 0: at the top, the longest radius, as
+  // the filmed joint's travel against the trunk asks (docs/motion.md,
+  // "Scapula").
+  double scapula_pivot = 0;
   double pelvis_to_spine_m = 0.19;    // hip joints to mid-back
   double spine_to_withers_m = 0.225;  // mid-back to withers (base of the neck)
   double neck_m = 0.14;               // base of the neck to the poll (`head`)
@@ -143,9 +150,6 @@ struct BodyParams {
   // Legs: largest included elbow / stifle angle, degrees (never fully straight).
   double max_elbow_deg = 150;
   double max_stifle_deg = 140;
-  // Share of the humerus's swing against the trunk the scapula turns with
-  // (0: fixed to the trunk, 1: the shoulder angle never changes).
-  double scapula_follow = 0.8;
   // Swing: the paw's highest point above the ground in a swing, per gait
   // (walk, trot, gallop), metres, fore and hind. The fitted swing's lift above
   // its plant-to-plant chord is scaled to it; the leg IK flexes the joints to
@@ -230,6 +234,9 @@ struct RawLegCycle {
   double stance_s = 0;  // filmed stance duration
   std::array<std::array<double, kCycleSamples>, kLegSegments> swing_deg{};
   std::array<std::array<double, kCycleSamples>, kLegSegments> stance_deg{};
+  // Fore legs only: the shoulder joint's included angle, scapula against
+  // humerus (the mocap's "shoulder 3D", 0-180 deg), over the same samples.
+  std::array<double, kCycleSamples> swing_shoulder_deg{}, stance_shoulder_deg{};
 };
 
 struct RawLegCycles {

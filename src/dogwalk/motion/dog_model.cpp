@@ -40,6 +40,12 @@ constexpr double kMinLegShare = 0.6;
 // Fraction of a limited leg's reach (elbow/stifle at its limit, lower
 // segment in line) the trunk keeps its planted legs within.
 constexpr double kReachSlack = 0.99;
+// What a planted paw may still lie beyond the reach the trunk keeps after the
+// trunk was lowered once (Evaluate's second look), m.
+constexpr double kReachTolM = 5e-4;
+// How far short of the held shoulder angle's reach a fore leg starts opening
+// its shoulder (LegsIk), m.
+constexpr double kShoulderOpenM = 0.005;
 // Damping ratio of the height servo: light, so it corrects drift over strides
 // without damping the bounce within one.
 constexpr double kHeightHoldDamping = 0.3;
@@ -53,9 +59,6 @@ constexpr double kSettleS = 6.0;
 constexpr double kTailFollow = 0.6;
 // The neck's crest: its first segment rises this much more than the second.
 constexpr double kNeckCrestRad = 10 * std::numbers::pi / 180.0;
-// Share of the leg's reach within which the scapula turns freely with the
-// humerus; beyond it the turn eases off, to none at the reach itself.
-constexpr double kScapulaFreeReach = 0.95;
 
 // A swing's lift above its chord, raised by the extra lift e mid-swing
 // (docs/motion.md, section 3, "Swing"): lift * (1 + e sin^4(pi u)), so the paw
@@ -123,6 +126,8 @@ LegState Previous(const GaitSampler& gait, int leg, const LegState& s) {
 
 struct DogModel::LegCurvePose {
   std::array<double, kLegSegments> angle{};  // curve angles after blending, rad
+  double shoulder = 0;                       // fore legs: the shoulder angle, rad
+  double most_shoulder = 0;                  // and the most it opens to (MostShoulder)
   double rx = 0, ry = 0;                     // paw relative to j0 from them, m
   LegState prev;                             // the previous segment
 };
@@ -256,9 +261,22 @@ DogModel DogModel::Build(const SkeletonProportions& proportions, const RawLegCyc
     ds = 2 * std::numbers::pi * std::sin(2 * std::numbers::pi * u);
   });
   m.max_middle_rad_ = {body.max_elbow_deg * kDeg, body.max_stifle_deg * kDeg};
-  // The scapula stands at its rest slope when the humerus is at the stand
-  // pose's angle to the trunk.
-  m.scapula_ref_rad_ = body.stand_deg[0][0] * kDeg - m.rest_pitch_rad_;
+  // The stand's shoulder angle puts the blade at its rest slope on the trunk
+  // at its rest pitch, with the humerus at the stand pose's angle.
+  m.blade_rest_rad_ = proportions.scapula_deg * kDeg;
+  m.stand_shoulder_rad_ = std::numbers::pi - (m.blade_rest_rad_ + m.rest_pitch_rad_ - body.stand_deg[0][0] * kDeg);
+  for (int g = 0; g < kMovingGaits; ++g) {
+    double most = 0;
+    for (int i = 0; i <= kLiftSamples; ++i) {
+      for (bool stance : {false, true}) {
+        most = std::max(most, m.curves_.ShoulderRad(static_cast<Gait>(g + 1), stance, i / double(kLiftSamples)));
+      }
+    }
+    m.most_shoulder_rad_[g] = most;
+  }
+  m.blade_below_pivot_m_ = Length(m.skeleton_.joints[m.joints_.leg[0][0]].offset_m);
+  m.pivot_above_j0_m_ = world[m.joints_.scapula[0]].y - world[m.joints_.leg[0][0]].y;
+  m.pivot_ahead_of_j0_m_ = world[m.joints_.scapula[0]].x - world[m.joints_.leg[0][0]].x;
   // The trunk's chord: hip joints to shoulder joints at the stand heights.
   const double dx = m.j0_rest_m_[0].x - m.j0_rest_m_[2].x;
   m.chord_rest_rad_ = std::atan2(m.rest_shoulder_y_m_ - m.rest_hip_y_m_, dx);
@@ -333,6 +351,8 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
   LegCurvePose p;
   p.prev = Previous(gait, leg, s);
   p.angle = curves_.AnglesRad(s.curve_gait, fore, s.stance, s.u);
+  if (fore) p.shoulder = ShoulderAt(s.curve_gait, s.stance, s.u);
+  if (fore) p.most_shoulder = MostShoulder(s.curve_gait);
   const bool finite = Finite(s.segment_end_s) && Finite(s.segment_start_s) &&
                       s.segment_end_s > s.segment_start_s;
   const double b = finite ? s.u
@@ -347,6 +367,14 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
     const auto to0 = curves_.AnglesRad(s.curve_gait, fore, s.stance, 0.0);
     const double w = 1 - Smoother(b);
     for (int k = 0; k < kLegSegments; ++k) p.angle[k] += w * (from[k] - to0[k]);
+    if (fore) {
+      p.shoulder += w * (ShoulderAt(p.prev.curve_gait, p.prev.stance, 1.0) -
+                         ShoulderAt(s.curve_gait, s.stance, 0.0));
+      p.most_shoulder += w * (MostShoulder(p.prev.curve_gait) - MostShoulder(s.curve_gait));
+    }
+  }
+  if (fore) {
+    p.most_shoulder = std::max(p.most_shoulder, p.shoulder);
   }
   LegEnd(proportions_.leg_m[fore ? 0 : 1], p.angle, p.rx, p.ry);
   return p;
@@ -505,31 +533,33 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
     (side == 0 ? trunk.shoulder_ride : trunk.hip_ride) += share * w * w * shortening;
   }
 
-  // Lower the trunk where a planted paw would be out of reach: each leg
-  // limits the height of its j0 over the ground; a swing leg eases from the
-  // limit of the plant it left to the limit of the plant it is heading for.
+  // Lower the hips where a planted hind paw would be out of reach: each hind
+  // leg limits the height of its hip over the ground; a swing leg eases from
+  // the limit of the plant it left to the limit of the plant it is heading
+  // for. (The fore legs reach from their blades' pivots, whose turn the rest
+  // geometry here does not know: Evaluate checks them on the posed trunk.)
   double shoulder_limit = 1e3, hip_limit = 1e3;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& len = proportions_.leg_m[fore ? 0 : 1];
-    const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
-    auto limit = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
-    const double j0x = j0_rest_m_[leg].x;
-    // Each planted paw limits its joint's height now and at its lift-off
-    // (the paw furthest behind), through the whole stance; a swing leg eases
-    // from the limit of the plant it left to the tightest of the plant it is
-    // heading for, so the trunk settles over the swing, never within a stance.
     const LegState& s = sample.legs[leg];
+    const double hind_reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[1]) + len[2]);
+    auto limit = [&](double dx, bool stance, double u) {
+      const double reach = fore ? ForeReach(legs[leg].most_shoulder) : hind_reach;
+      return std::sqrt(std::max(0.0, reach * reach - dx * dx)) - (fore ? pivot_above_j0_m_ : 0.0);
+    };
+    const double j0x = j0_rest_m_[leg].x + (fore ? pivot_ahead_of_j0_m_ : 0.0);
     const double sg = Smoother(s.u);
     double lim = 0;
     if (s.stance) {
-      lim = std::min(limit(targets.x[leg] - (dist + j0x)),
-                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
+      lim = std::min(limit(targets.x[leg] - (dist + j0x), true, s.u),
+                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x), true, 1.0));
     } else {
-      const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
+      const double lim_lo =
+          limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x), false, 0.0);
       const double lim_td = std::min(
-          limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x)),
-          limit(targets.swing_end_x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
+          limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x), false, 1.0),
+          limit(targets.swing_end_x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x), true, 1.0));
       lim = std::min(lim_lo + sg * kLimitEaseM, lim_td + (1 - sg) * kLimitEaseM);
     }
     double& l = fore ? shoulder_limit : hip_limit;
@@ -541,8 +571,30 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
   return trunk;
 }
 
-double DogModel::ScapulaTurn(double humerus_rad, double withers_rad) const {
-  return body_.scapula_follow * (humerus_rad - withers_rad - scapula_ref_rad_);
+double DogModel::ShoulderAt(Gait gait, bool stance, double u) const {
+  return gait == Gait::kStand ? stand_shoulder_rad_ : curves_.ShoulderRad(gait, stance, u);
+}
+
+double DogModel::BladeTurn(double humerus_rad, double shoulder_rad, double withers_rad) const {
+  // shoulder = pi - (blade - humerus), the blade's world angle being
+  // withers + rest slope + turn.
+  return humerus_rad + std::numbers::pi - shoulder_rad - withers_rad - blade_rest_rad_;
+}
+
+DogModel::PivotLink DogModel::PivotLinkFor(double shoulder_rad) const {
+  // In the humerus's frame the pivot -> elbow vector is r (sin psi, cos psi)
+  // + (0, -l1): r the blade below its pivot, l1 the humerus.
+  const double r = blade_below_pivot_m_, l1 = proportions_.leg_m[0][0];
+  const double x = r * std::sin(shoulder_rad), y = r * std::cos(shoulder_rad) - l1;
+  return {std::hypot(x, y), std::atan2(x, -y)};
+}
+
+double DogModel::ForeReach(double shoulder_rad) const {
+  const PivotLink link = PivotLinkFor(shoulder_rad);
+  const auto& len = proportions_.leg_m[0];
+  return kReachSlack *
+         (LimitedSpan(link.length_m, len[1], std::min(std::numbers::pi, max_middle_rad_[0] + link.ahead_rad)) +
+          len[2]);
 }
 
 void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
@@ -560,39 +612,47 @@ void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const Leg
     in.curve_rad = legs[leg].angle;
     in.bend = fore ? 1 : -1;
     in.max_included_rad = max_middle_rad_[fore ? 0 : 1];
-    LegIkResult r = SolveLegIk(in);
+    LegIkResult r;
+    if (!fore) r = SolveLegIk(in);
     const int parent = skeleton_.joints[idx[0]].parent;
     double parent_rad = out.world_angle_rad[parent];
     if (fore) {
-      // The shoulder joint swings with the scapula about the blade's top
-      // (docs/motion.md, "Scapula").
+      // The blade turns on the thorax at its pivot and keeps the curve's
+      // shoulder angle against the humerus, so blade and humerus are one
+      // rigid link from the pivot to the elbow: the IK solves that link,
+      // the radius and the metacarpus from the pivot, and the humerus and
+      // blade follow from the link's angle (docs/motion.md, "Scapula").
       const int sc = joints_.scapula[leg];
       const double withers_rad = out.world_angle_rad[skeleton_.joints[sc].parent];
-      const Vec3& top = out.world_m[sc];
-      const Vec3& blade = skeleton_.joints[idx[0]].offset_m;
-      auto solve_at = [&](double turn_rad) {
-        const double c = std::cos(withers_rad + turn_rad), sn = std::sin(withers_rad + turn_rad);
-        in.j0_x = top.x + c * blade.x - sn * blade.y;
-        in.j0_y = top.y + sn * blade.x + c * blade.y;
-        return SolveLegIk(in);
-      };
-      // The blade steps toward turning with the humerus the IK posed from
-      // the joint the curve's turn put (toward the fixed point s =
-      // ScapulaTurn(humerus posed from s)), as far as the paw stays in reach
-      // from the joint it moves to: the whole step while the paw is within
-      // kScapulaFreeReach of the reach the trunk keeps, none at the reach.
+      // Where the paw nears the reach of the held angle, the shoulder opens
+      // smoothly toward the gait's largest filmed angle (no further, so it
+      // swings no more than the curve does): from 2 cm short of the held
+      // link's reach to the reach of the most open one, for the carpus the
+      // curve's metacarpus would put under the paw.
       const auto& len = in.length_m;
-      const double reach = kReachSlack * (LimitedSpan(len[0], len[1], in.max_included_rad) + len[2]);
-      const double free = kScapulaFreeReach * reach;
-      const double want = ScapulaTurn(r.angle_rad[0], withers_rad);
-      const double cw = std::cos(withers_rad + want), sw = std::sin(withers_rad + want);
-      const double paw_m = std::hypot(in.target_x - (top.x + cw * blade.x - sw * blade.y),
-                                      in.target_y - (top.y + sw * blade.x + cw * blade.y));
-      const double turn =
-          local[sc] + (want - local[sc]) * (1 - Smoother((paw_m - free) / (reach - free)));
-      r = solve_at(turn);
-      local[sc] = turn;
-      parent_rad = withers_rad + turn;
+      const double most = legs[leg].most_shoulder;
+      double shoulder = legs[leg].shoulder;
+      if (most > shoulder) {
+        const Vec3& pv = out.world_m[sc];
+        const double cx = in.target_x - len[2] * std::sin(in.curve_rad[2]) - pv.x;
+        const double cy = in.target_y + len[2] * std::cos(in.curve_rad[2]) - pv.y;
+        auto span = [&](double psi) {
+          const PivotLink l = PivotLinkFor(psi);
+          return LimitedSpan(l.length_m, len[1], std::min(std::numbers::pi, in.max_included_rad + l.ahead_rad));
+        };
+        const double a = span(shoulder) - kShoulderOpenM, b = std::max(a + 1e-3, span(most) - 0.25 * kShoulderOpenM);
+        shoulder += (most - shoulder) * Smoother((std::hypot(cx, cy) - a) / (b - a));
+      }
+      const PivotLink link = PivotLinkFor(shoulder);
+      in.j0_x = out.world_m[sc].x;
+      in.j0_y = out.world_m[sc].y;
+      in.length_m[0] = link.length_m;
+      in.curve_rad[0] += link.ahead_rad;
+      in.max_included_rad = std::min(std::numbers::pi, in.max_included_rad + link.ahead_rad);
+      r = SolveLegIk(in);
+      r.angle_rad[0] -= link.ahead_rad;
+      local[sc] = BladeTurn(r.angle_rad[0], shoulder, withers_rad);
+      parent_rad = withers_rad + local[sc];
     }
     out.ik_reached[leg] = r.reached;
     local[idx[0]] = r.angle_rad[0] - parent_rad;
@@ -646,57 +706,60 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   const auto spine = J.spine_bend();
   double withers_rad = local[J.pelvis];
   for (int k = 0; k < 3; ++k) withers_rad += local[spine[k]];
-  // The scapulae turn with the curves' humerus until the IK poses it (LegsIk).
-  for (int f = 0; f < 2; ++f) local[J.scapula[f]] = ScapulaTurn(legs[f].angle[0], withers_rad);
+  // The blades keep the curves' shoulder angle against the curves' humerus
+  // until the IK poses it (LegsIk).
+  for (int f = 0; f < 2; ++f) local[J.scapula[f]] = BladeTurn(legs[f].angle[0], legs[f].shoulder, withers_rad);
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
-  // The reach limit above places the joints at rest; pitch and spine bend move
-  // them. Lower each end of the trunk once more where a planted paw is still
-  // out of its leg's reach from where its joint now is.
-  {
+  // The reach limit above places the hips at rest; pitch and spine bend move
+  // them, and the fore legs reach from their blades' pivots. Lower each end
+  // of the trunk where a planted paw is still out of its leg's reach from
+  // where its joint (a fore leg's pivot) now is. The re-posed trunk pitches,
+  // which moves the joints again: a second look lowers it by what is still
+  // missing beyond kReachTolM (zero at it, so nothing jumps).
+  double total_shoulder_drop = 0, total_hip_drop = 0;
+  for (int pass = 0; pass < 2; ++pass) {
     double shoulder_drop = 0, hip_drop = 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
       const LegState& s = sample.legs[leg];
       const bool fore = IsFore(static_cast<Leg>(leg));
       const auto& len = proportions_.leg_m[fore ? 0 : 1];
-      const double reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[fore ? 0 : 1]) + len[2]);
-      const Vec3& j0 = out.world_m[joints_.leg[leg][0]];
-      auto room = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
-      // A fore leg's joint swings with its blade: at the step's other ends it
-      // sits where the blade's turn then (with the curve's humerus) puts it,
-      // this much ahead of and above where it is now (docs/motion.md, "Scapula").
-      auto moved = [&](bool stance, double u) -> Vec3 {
-        if (!fore) return {};
-        const int sc = J.scapula[leg];
-        const double w = out.world_angle_rad[J.withers];
-        const double turn = ScapulaTurn(curves_.AnglesRad(s.curve_gait, true, stance, u)[0], w);
-        const Vec3& b = skeleton_.joints[joints_.leg[leg][0]].offset_m;
-        const double c1 = std::cos(w + turn), s1 = std::sin(w + turn);
-        const double c0 = std::cos(w + local[sc]), s0 = std::sin(w + local[sc]);
-        return {(c1 - c0) * b.x - (s1 - s0) * b.y, (s1 - s0) * b.x + (c1 - c0) * b.y, 0};
+      // A hind leg reaches from its hip; a fore leg from its blade's pivot,
+      // fixed on the thorax, as far as the shoulder angle at that point of
+      // the step lets it (ForeReach).
+      const double hind_reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[1]) + len[2]);
+      auto reach_at = [&](bool stance, double u) {
+        return fore ? ForeReach(legs[leg].most_shoulder) : hind_reach;
       };
+      const Vec3& j0 = out.world_m[fore ? J.scapula[leg] : joints_.leg[leg][0]];
+      auto room = [&](double dx, double reach) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
       const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
+      const double reach_end = reach_at(true, 1.0);
       double allowed = 0;
       if (s.stance) {
-        const Vec3 lo = moved(true, 1.0);
-        allowed = std::min(room(j0.x - targets.x[leg]),
-                           room(j0.x + lo.x + ahead_end - targets.x[leg]) - lo.y);
+        allowed = std::min(room(j0.x - targets.x[leg], fore ? ForeReach(legs[leg].most_shoulder) : hind_reach),
+                           room(j0.x + ahead_end - targets.x[leg], reach_end));
       } else {
         // A swing leg eases from the limit of the plant it left to that of
         // the plant it is heading for, as in TrunkPose: no jump at either end.
         const double sg = Smoother(s.u);
-        const Vec3 lo = moved(false, 0.0), td = moved(false, 1.0), end = moved(true, 1.0);
-        const double dx_lo = j0.x + lo.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
-        const double dx_td = j0.x + td.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
-        allowed = std::min(room(dx_lo) - lo.y + sg * kLimitEaseM,
-                           std::min(room(dx_td) - td.y,
-                                    room(j0.x + end.x + ahead_end - targets.swing_end_x[leg]) - end.y) +
+        const double dx_lo = j0.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
+        const double dx_td = j0.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
+        allowed = std::min(room(dx_lo, reach_at(false, 0.0)) + sg * kLimitEaseM,
+                           std::min(room(dx_td, reach_at(false, 1.0)),
+                                    room(j0.x + ahead_end - targets.swing_end_x[leg], reach_end)) +
                                (1 - sg) * kLimitEaseM);
       }
       double& drop = fore ? shoulder_drop : hip_drop;
       drop = std::max(drop, j0.y - SoftMin(j0.y, allowed));
     }
+    if (pass > 0) {
+      shoulder_drop = std::max(0.0, shoulder_drop - kReachTolM);
+      hip_drop = std::max(0.0, hip_drop - kReachTolM);
+    }
     if (shoulder_drop > 0 || hip_drop > 0) {
-      const double hip_y = trunk.hip_y - hip_drop, shoulder_y = trunk.shoulder_y - shoulder_drop;
+      total_shoulder_drop += shoulder_drop;
+      total_hip_drop += hip_drop;
+      const double hip_y = trunk.hip_y - total_hip_drop, shoulder_y = trunk.shoulder_y - total_shoulder_drop;
       out.root_m = {dist, PoseBack(trunk, hip_y, shoulder_y, local), 0};
       ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
     }

@@ -223,9 +223,27 @@ class DogModel {
                   const LegTargets& targets) const;
   void LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
               MotionFrame& out) const;
-  // The scapula's turn from its rest slope (its local angle) for a humerus at
-  // humerus_rad (world segment angle) on a thorax at withers_rad.
-  double ScapulaTurn(double humerus_rad, double withers_rad) const;
+  // The fore leg's shoulder angle (scapula against humerus, included) that
+  // the curves give for a gait at progress u (the stand's for the stand).
+  double ShoulderAt(Gait gait, bool stance, double u) const;
+  // The largest shoulder angle of a gait's curve (the stand's for the stand).
+  double MostShoulder(Gait gait) const {
+    return gait == Gait::kStand ? stand_shoulder_rad_ : most_shoulder_rad_[static_cast<int>(gait) - 1];
+  }
+  // The blade's turn from its rest slope (its local angle) that puts the
+  // shoulder angle `shoulder_rad` against a humerus at humerus_rad (world
+  // segment angle) on a thorax at withers_rad.
+  double BladeTurn(double humerus_rad, double shoulder_rad, double withers_rad) const;
+  // With the shoulder angle held, blade and humerus are one rigid link from
+  // the blade's pivot to the elbow: its length, and how far its angle lies
+  // ahead of the humerus's (docs/motion.md, "Scapula").
+  struct PivotLink {
+    double length_m = 0, ahead_rad = 0;
+  };
+  PivotLink PivotLinkFor(double shoulder_rad) const;
+  // How far a planted fore paw may lie from the blade's pivot (the reach the
+  // trunk keeps) with the shoulder angle held.
+  double ForeReach(double shoulder_rad) const;
   void HeadAndTail(const BodyState& state, MotionFrame& out) const;
   // Chord pitch of the hip -> shoulder joints and the spine's bends ->
   // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
@@ -262,7 +280,14 @@ class DogModel {
   // joints at rest (length, angle), and the centre of mass along it.
   double chord_m_ = 0, chord_rest_rad_ = 0, com_from_hip_m_ = 0;
   std::array<double, 2> max_middle_rad_{};       // elbow, stifle limits
-  double scapula_ref_rad_ = 0;  // humerus against the trunk at which the scapula is at rest
+  // The scapula: its rest slope from the trunk's vertical, the stand's
+  // shoulder angle, the blade's length below its pivot, and the pivot over
+  // and ahead of the shoulder joint at rest.
+  double blade_rest_rad_ = 0, stand_shoulder_rad_ = 0, blade_below_pivot_m_ = 0;
+  // Per gait: the fitted shoulder curve's largest angle, as far as the
+  // shoulder opens where a paw nears the reach (LegsIk).
+  std::array<double, kMovingGaits> most_shoulder_rad_{};
+  double pivot_above_j0_m_ = 0, pivot_ahead_of_j0_m_ = 0;
   std::array<Vec3, kLegCount> j0_rest_m_{};  // j0 relative to the pelvis at rest
   std::array<double, kLegCount> stand_paw_x_m_{};  // paw ahead of j0 in the stand pose
   std::array<std::array<double, kMovingGaits>, kLegCount> mid_stance_paw_x_m_{};

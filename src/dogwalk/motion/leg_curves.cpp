@@ -29,13 +29,14 @@ const char* SegmentName(bool fore, int segment) {
   return fore ? kFore[segment] : kHind[segment];
 }
 
-void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,
-                std::vector<double>& value_deg) {
+namespace {
+
+void Knots(const RawLegCycle& cycle, const std::array<double, kCycleSamples>& sw,
+           const std::array<double, kCycleSamples>& st, std::vector<double>& phase,
+           std::vector<double>& value_deg) {
   const double f = cycle.swing_s / (cycle.swing_s + cycle.stance_s);
   phase.clear();
   value_deg.clear();
-  const auto& sw = cycle.swing_deg[segment];
-  const auto& st = cycle.stance_deg[segment];
   // Swing u = 1 and stance u = 0 are the same filmed frame: keep stance's.
   for (int i = 0; i < kCycleSamples - 1; ++i) {
     phase.push_back(f * i / (kCycleSamples - 1.0));
@@ -45,6 +46,17 @@ void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phas
     phase.push_back(f + (1 - f) * i / (kCycleSamples - 1.0));
     value_deg.push_back(st[i]);
   }
+}
+
+}  // namespace
+
+void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,
+                std::vector<double>& value_deg) {
+  Knots(cycle, cycle.swing_deg[segment], cycle.stance_deg[segment], phase, value_deg);
+}
+
+void ShoulderKnots(const RawLegCycle& cycle, std::vector<double>& phase, std::vector<double>& value_deg) {
+  Knots(cycle, cycle.swing_shoulder_deg, cycle.stance_shoulder_deg, phase, value_deg);
 }
 
 LegCurves LegCurves::Fit(const RawLegCycles& raw,
@@ -59,6 +71,11 @@ LegCurves LegCurves::Fit(const RawLegCycles& raw,
         CycleKnots(c, s, x, y);
         for (double& v : y) v *= kDegToRad;
         curves.curves_[g][l][s] = PiecewiseQuintic::FitPeriodic(x, y, 1.0);
+      }
+      if (l == 0) {
+        ShoulderKnots(c, x, y);
+        for (double& v : y) v *= kDegToRad;
+        curves.shoulder_[g] = PiecewiseQuintic::FitPeriodic(x, y, 1.0);
       }
     }
   }
@@ -80,6 +97,12 @@ std::array<double, kLegSegments> LegCurves::AnglesRad(Gait gait, bool fore, bool
   double x = phase;
   const int piece = c[0].Locate(x);
   return {c[0].ValueInPiece(piece, x), c[1].ValueInPiece(piece, x), c[2].ValueInPiece(piece, x)};
+}
+
+double LegCurves::ShoulderRad(Gait gait, bool stance, double u) const {
+  const int g = GaitIndex(gait);
+  const double f = swing_fraction_[g][0];
+  return shoulder_[g].Value(stance ? f + (1 - f) * u : f * u);
 }
 
 const PiecewiseQuintic& LegCurves::Curve(Gait gait, bool fore, int segment) const {

@@ -27,12 +27,17 @@ class LegCurves {
   // type following `gait`'s curves at progress u (0..1) of its swing or stance.
   std::array<double, kLegSegments> AnglesRad(Gait gait, bool fore, bool stance, double u) const;
 
+  // The fore leg's shoulder angle (radians, scapula against humerus, included)
+  // following `gait`'s curve (not the stand: DogModel poses that).
+  double ShoulderRad(Gait gait, bool stance, double u) const;
+
   // The curve itself, phase in [0, 1) as described above.
   const PiecewiseQuintic& Curve(Gait gait, bool fore, int segment) const;
   double SwingFraction(Gait gait, bool fore) const;
 
  private:
   std::array<std::array<std::array<PiecewiseQuintic, kLegSegments>, 2>, kMovingGaits> curves_{};
+  std::array<PiecewiseQuintic, kMovingGaits> shoulder_{};  // fore legs
   std::array<std::array<double, 2>, kMovingGaits> swing_fraction_{};
   std::array<std::array<double, kLegSegments>, 2> stand_rad_{};
 };
@@ -42,6 +47,8 @@ class LegCurves {
 // stance u = 1 (the filmed cycle does not close exactly).
 void CycleKnots(const RawLegCycle& cycle, int segment, std::vector<double>& phase,
                 std::vector<double>& value_deg);
+// The same for a fore cycle's shoulder angle.
+void ShoulderKnots(const RawLegCycle& cycle, std::vector<double>& phase, std::vector<double>& value_deg);
 
 // Fit quality of one curve, degrees (docs/motion.md).
 struct CurveFitError {

@@ -96,21 +96,25 @@ Skeleton BuildDogSkeleton(const SkeletonProportions& p, DogJoints* out) {
   j.sternum = add("sternum", j.spine, BodySide::kCenter,
                   {0.5 * p.spine_to_withers_m, -p.sternum_depth_m, 0});
   j.withers = add("withers", j.thorax, BodySide::kCenter, {0.5 * p.spine_to_withers_m, 0, 0});
-  // The scapulae: each blade's dorsal border (its pivot on the thorax) stands
-  // above the withers in its leg's plane, high enough that the blade, sloping
-  // down and forward scapula_deg from the vertical, ends at the shoulder
-  // joint shoulder_height_m above the ground. The motion turns the blade
-  // about its top (DogModel::LegsIk).
+  // The scapulae: each blade's dorsal border (its top) stands straight above
+  // the withers in its leg's plane, high enough that the blade, sloping down
+  // and forward scapula_deg from the vertical, ends at the shoulder joint
+  // shoulder_height_m above the ground. The blade turns on the thorax at its
+  // pivot, scapula_pivot of the way down from the top: the `*_scapula` joint
+  // sits there, and the shoulder joint hangs the rest of the blade below it
+  // (the motion turns it: DogModel::LegsIk).
   const double slope = p.scapula_deg * std::numbers::pi / 180;
   const Vec3 blade{p.scapula_m * std::sin(slope), -p.scapula_m * std::cos(slope), 0};
   const double top = -blade.y - (p.withers_height_m - p.shoulder_height_m);
+  const double k = p.scapula_pivot;
   for (Leg leg : {Leg::kLF, Leg::kRF}) {
     const bool left = IsLeft(leg);
     const int i = add(std::string(LegName(leg)) + "_scapula", j.withers,
                       left ? BodySide::kLeft : BodySide::kRight,
-                      {0, top, left ? p.shoulder_half_width_m : -p.shoulder_half_width_m});
+                      {k * blade.x, top + k * blade.y,
+                       left ? p.shoulder_half_width_m : -p.shoulder_half_width_m});
     j.scapula[left ? 0 : 1] = i;
-    add_leg(leg, i, blade);
+    add_leg(leg, i, blade * (1 - k));
   }
   j.neck = add("neck", j.withers, BodySide::kCenter, {0.02, 0, 0});
   j.neck_mid = add("neck_mid", j.neck, BodySide::kCenter, {0.5 * p.neck_m, 0, 0});
