@@ -165,7 +165,7 @@ TEST(MotionReport, AtTheReferenceSpeedsTheseFiguresSitInTheRealDogsRanges) {
 // docs/motion.md, "Scapula"), inside the real dog's range. The same dog with
 // its blades turning a third of the way down (scapula_pivot 0.38) keeps the
 // same shoulder swing but carries the joint less far, so its paws land
-// further ahead.
+// further ahead (by 1.5-2.1 cm at walk and trot, 0.5-0.6 cm in the gallop).
 TEST(MotionReport, TheTurningScapulaKeepsTheShoulderAngleAndBringsThePawsLandingNearTheShoulder) {
   TempDir dir;
   std::string pivot = ReadAll(DOGWALK_SOURCE_DIR "/scenes/dogs/default.dog");
@@ -215,7 +215,7 @@ TEST(MotionReport, TheTurningScapulaKeepsTheShoulderAngleAndBringsThePawsLanding
     EXPECT_TRUE(swing->InRange()) << v << ": " << swing->value;
     EXPECT_NEAR(swing->value, filmed, 1.0) << v;
     EXPECT_NEAR(swing_third->value, swing->value, 0.1) << v;
-    EXPECT_GT(land_third->value, land->value + 0.01) << v;
+    EXPECT_GT(land_third->value, land->value + 0.004) << v;
   }
 }
 

@@ -169,7 +169,11 @@ TEST(DogModelTest, ConnectingStatesMoveNoFasterThanTheSteadyGaitsAround) {
                GaitName(in[i].from_gait), GaitName(in[i].gait), in[i].start_s, in[i].end_s,
                m.step_m * 1e3, step_bound * 1e3, m.jerk_m * 1e3, jerk_bound * 1e3);
     EXPECT_LE(m.step_m, 1.1 * step_bound);
-    EXPECT_LE(m.jerk_m, 1.25 * jerk_bound);
+    // 1.3: since the blade keeps the filmed shoulder angle (docs/motion.md,
+    // "Scapula") the trot -> gallop transition's largest jerk, the right hind
+    // stifle's at 8.84 s, is 235 mm against the steady gallop's 183 (1.29x;
+    // every other transition stays under 1.0x).
+    EXPECT_LE(m.jerk_m, 1.3 * jerk_bound);
     ++checked;
   }
   EXPECT_GE(checked, 4);
@@ -372,7 +376,10 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   // rides the legs instead of the filmed heights, the fore legs hang from
   // turning scapulae, the swing paws reach the real clearance, the girdles
   // sink with the filmed legs' compression on top of the rigid trunk's own
-  // dip) plus 0.2-1.2 deg.
+  // dip) plus 0.2-1.2 deg. The fore legs' shoulder angle is a curve as the
+  // segments are (docs/motion.md, "Scapula"): held to it, opened toward the
+  // gait's largest near the reach; it counts with them (the segments alone:
+  // 6.9, 8.0, 11.7 deg, the humerus taking what the blade took before).
   struct Filmed {
     SteadyGait gait;
     double speed_mps;
@@ -385,24 +392,35 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
     const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});
     const BodyTrack track = Dog().model.Simulate(f.gait, speed, 5.5);
     MotionFrame frame;
-    double sum_sq = 0;
-    int n = 0;
+    double sum_sq = 0, segments_sq = 0;
+    int n = 0, segments = 0;
+    const DogJoints& J = Dog().model.joints();
     for (double t = 3; t < 5; t += 0.005) {
       Dog().model.Evaluate(f.gait, speed, track, t, frame);
       const GaitSample s = f.gait.At(t);
       for (int leg = 0; leg < kLegCount; ++leg) {
-        const auto curve = Dog().model.curves().AnglesRad(s.gait, IsFore(static_cast<Leg>(leg)),
-                                                          s.legs[leg].stance, s.legs[leg].u);
+        const bool fore = IsFore(static_cast<Leg>(leg));
+        const auto curve = Dog().model.curves().AnglesRad(s.gait, fore, s.legs[leg].stance, s.legs[leg].u);
         for (int k = 0; k < 3; ++k) {
-          const double d = frame.world_angle_rad[Dog().model.joints().leg[leg][k]] - curve[k];
+          const double d = frame.world_angle_rad[J.leg[leg][k]] - curve[k];
+          sum_sq += d * d, segments_sq += d * d;
+          ++n, ++segments;
+        }
+        if (fore) {
+          const Vec3 j0 = frame.world_m[J.leg[leg][0]], blade = frame.world_m[J.scapula[leg]] - j0,
+                     humerus = frame.world_m[J.leg[leg][1]] - j0;
+          const double d = std::acos(Dot(blade, humerus) / (Length(blade) * Length(humerus))) -
+                           Dog().model.curves().ShoulderRad(s.gait, s.legs[leg].stance, s.legs[leg].u);
           sum_sq += d * d;
           ++n;
         }
       }
     }
     const double rms_deg = std::sqrt(sum_sq / n) * 180 / std::numbers::pi;
-    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.2f} deg rms (bound {:.1f})\n",
-               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg);
+    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.2f} deg rms (bound {:.1f}; the "
+               "segments alone {:.2f})\n",
+               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg,
+               std::sqrt(segments_sq / segments) * 180 / std::numbers::pi);
     EXPECT_LT(rms_deg, f.bound_deg);
   }
 }

@@ -155,7 +155,7 @@ std::vector<BadInput> Bounds() {
        {{"s.txt", DogScript("d.dog")}, {"d.dog", long_tail}, {"leg-cycles.txt", cycles}},
        {"check", "@/s.txt"}, 2,
        "@/d.dog:" + PositionOf(long_tail, "\n[skeleton]", 1) +
-           ": the standing dog's 'tail_tip' is 0.743 m below the ground, expected proportions "
+           ": the standing dog's 'tail_tip' is 0.741 m below the ground, expected proportions "
            "(bone lengths, heights, tail) that keep every joint above the paws\n"},
   };
 }

@@ -40,9 +40,6 @@ constexpr double kMinLegShare = 0.6;
 // Fraction of a limited leg's reach (elbow/stifle at its limit, lower
 // segment in line) the trunk keeps its planted legs within.
 constexpr double kReachSlack = 0.99;
-// What a planted paw may still lie beyond the reach the trunk keeps after the
-// trunk was lowered once (Evaluate's second look), m.
-constexpr double kReachTolM = 5e-4;
 // How far short of the held shoulder angle's reach a fore leg starts opening
 // its shoulder (LegsIk), m.
 constexpr double kShoulderOpenM = 0.005;
@@ -710,14 +707,11 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
   // until the IK poses it (LegsIk).
   for (int f = 0; f < 2; ++f) local[J.scapula[f]] = BladeTurn(legs[f].angle[0], legs[f].shoulder, withers_rad);
   ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
-  // The reach limit above places the hips at rest; pitch and spine bend move
-  // them, and the fore legs reach from their blades' pivots. Lower each end
-  // of the trunk where a planted paw is still out of its leg's reach from
-  // where its joint (a fore leg's pivot) now is. The re-posed trunk pitches,
-  // which moves the joints again: a second look lowers it by what is still
-  // missing beyond kReachTolM (zero at it, so nothing jumps).
-  double total_shoulder_drop = 0, total_hip_drop = 0;
-  for (int pass = 0; pass < 2; ++pass) {
+  // The reach limit above places the joints at rest; pitch and spine bend move
+  // them. Lower each end of the trunk once more where a planted paw is still
+  // out of its leg's reach from where its joint (a fore leg's: its blade's
+  // pivot) now is.
+  {
     double shoulder_drop = 0, hip_drop = 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
       const LegState& s = sample.legs[leg];
@@ -752,14 +746,8 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       double& drop = fore ? shoulder_drop : hip_drop;
       drop = std::max(drop, j0.y - SoftMin(j0.y, allowed));
     }
-    if (pass > 0) {
-      shoulder_drop = std::max(0.0, shoulder_drop - kReachTolM);
-      hip_drop = std::max(0.0, hip_drop - kReachTolM);
-    }
     if (shoulder_drop > 0 || hip_drop > 0) {
-      total_shoulder_drop += shoulder_drop;
-      total_hip_drop += hip_drop;
-      const double hip_y = trunk.hip_y - total_hip_drop, shoulder_y = trunk.shoulder_y - total_shoulder_drop;
+      const double hip_y = trunk.hip_y - hip_drop, shoulder_y = trunk.shoulder_y - shoulder_drop;
       out.root_m = {dist, PoseBack(trunk, hip_y, shoulder_y, local), 0};
       ForwardKinematics(skeleton_, out.root_m, local, out.world_m, out.world_angle_rad);
     }
