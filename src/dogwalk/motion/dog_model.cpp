@@ -125,6 +125,9 @@ struct DogModel::LegCurvePose {
   std::array<double, kLegSegments> angle{};  // curve angles after blending, rad
   double shoulder = 0;                       // fore legs: the shoulder angle, rad
   double most_shoulder = 0;                  // and the most it opens to (MostShoulder)
+  // The most open link's two-segment span (pivot to carpus) and the reach the
+  // trunk keeps from the pivot with it (LinkSpan), m.
+  double most_span = 0, fore_reach = 0;
   double rx = 0, ry = 0;                     // paw relative to j0 from them, m
   LegState prev;                             // the previous segment
 };
@@ -372,6 +375,8 @@ DogModel::LegCurvePose DogModel::CurvePose(const GaitSampler& gait, int leg, con
   }
   if (fore) {
     p.most_shoulder = std::max(p.most_shoulder, p.shoulder);
+    p.most_span = LinkSpan(p.most_shoulder);
+    p.fore_reach = kReachSlack * (p.most_span + proportions_.leg_m[0][2]);
   }
   LegEnd(proportions_.leg_m[fore ? 0 : 1], p.angle, p.rx, p.ry);
   return p;
@@ -530,33 +535,33 @@ DogModel::Trunk DogModel::TrunkPose(const GaitSampler&, const SpeedCurve& speed,
     (side == 0 ? trunk.shoulder_ride : trunk.hip_ride) += share * w * w * shortening;
   }
 
-  // Lower the hips where a planted hind paw would be out of reach: each hind
-  // leg limits the height of its hip over the ground; a swing leg eases from
-  // the limit of the plant it left to the limit of the plant it is heading
-  // for. (The fore legs reach from their blades' pivots, whose turn the rest
-  // geometry here does not know: Evaluate checks them on the posed trunk.)
+  // Lower the trunk where a planted paw would be out of reach: each leg
+  // limits the height of its j0 over the ground (a fore leg's from its
+  // blade's pivot, fixed on the thorax); a swing leg eases from the limit of
+  // the plant it left to the limit of the plant it is heading for.
   double shoulder_limit = 1e3, hip_limit = 1e3;
   for (int leg = 0; leg < kLegCount; ++leg) {
     const bool fore = IsFore(static_cast<Leg>(leg));
     const auto& len = proportions_.leg_m[fore ? 0 : 1];
     const LegState& s = sample.legs[leg];
     const double hind_reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[1]) + len[2]);
-    auto limit = [&](double dx, bool stance, double u) {
-      const double reach = fore ? ForeReach(legs[leg].most_shoulder) : hind_reach;
+    // A fore leg reaches from its blade's pivot, pivot_above_j0_m_ over the
+    // shoulder joint at rest, as far as its most open shoulder lets it.
+    const double reach = fore ? legs[leg].fore_reach : hind_reach;
+    auto limit = [&](double dx) {
       return std::sqrt(std::max(0.0, reach * reach - dx * dx)) - (fore ? pivot_above_j0_m_ : 0.0);
     };
     const double j0x = j0_rest_m_[leg].x + (fore ? pivot_ahead_of_j0_m_ : 0.0);
     const double sg = Smoother(s.u);
     double lim = 0;
     if (s.stance) {
-      lim = std::min(limit(targets.x[leg] - (dist + j0x), true, s.u),
-                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x), true, 1.0));
+      lim = std::min(limit(targets.x[leg] - (dist + j0x)),
+                     limit(targets.x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
     } else {
-      const double lim_lo =
-          limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x), false, 0.0);
+      const double lim_lo = limit(targets.swing_start_x[leg] - (ClampedDistance(speed, s.segment_start_s) + j0x));
       const double lim_td = std::min(
-          limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x), false, 1.0),
-          limit(targets.swing_end_x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x), true, 1.0));
+          limit(targets.swing_end_x[leg] - (speed.DistanceAt(s.segment_end_s) + j0x)),
+          limit(targets.swing_end_x[leg] - (ClampedDistance(speed, targets.end_s[leg]) + j0x)));
       lim = std::min(lim_lo + sg * kLimitEaseM, lim_td + (1 - sg) * kLimitEaseM);
     }
     double& l = fore ? shoulder_limit : hip_limit;
@@ -586,13 +591,12 @@ DogModel::PivotLink DogModel::PivotLinkFor(double shoulder_rad) const {
   return {std::hypot(x, y), std::atan2(x, -y)};
 }
 
-double DogModel::ForeReach(double shoulder_rad) const {
-  const PivotLink link = PivotLinkFor(shoulder_rad);
-  const auto& len = proportions_.leg_m[0];
-  return kReachSlack *
-         (LimitedSpan(link.length_m, len[1], std::min(std::numbers::pi, max_middle_rad_[0] + link.ahead_rad)) +
-          len[2]);
+double DogModel::LinkSpan(const PivotLink& link) const {
+  return LimitedSpan(link.length_m, proportions_.leg_m[0][1],
+                     std::min(std::numbers::pi, max_middle_rad_[0] + link.ahead_rad));
 }
+
+double DogModel::LinkSpan(double shoulder_rad) const { return LinkSpan(PivotLinkFor(shoulder_rad)); }
 
 void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const LegTargets& targets,
                       MotionFrame& out) const {
@@ -629,18 +633,19 @@ void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const Leg
       const auto& len = in.length_m;
       const double most = legs[leg].most_shoulder;
       double shoulder = legs[leg].shoulder;
+      PivotLink link = PivotLinkFor(shoulder);
       if (most > shoulder) {
         const Vec3& pv = out.world_m[sc];
         const double cx = in.target_x - len[2] * std::sin(in.curve_rad[2]) - pv.x;
         const double cy = in.target_y + len[2] * std::cos(in.curve_rad[2]) - pv.y;
-        auto span = [&](double psi) {
-          const PivotLink l = PivotLinkFor(psi);
-          return LimitedSpan(l.length_m, len[1], std::min(std::numbers::pi, in.max_included_rad + l.ahead_rad));
-        };
-        const double a = span(shoulder) - kShoulderOpenM, b = std::max(a + 1e-3, span(most) - 0.25 * kShoulderOpenM);
-        shoulder += (most - shoulder) * Smoother((std::hypot(cx, cy) - a) / (b - a));
+        const double a = LinkSpan(link) - kShoulderOpenM;
+        const double b = std::max(a + 1e-3, legs[leg].most_span - 0.25 * kShoulderOpenM);
+        const double open = Smoother((std::hypot(cx, cy) - a) / (b - a));
+        if (open > 0) {
+          shoulder += (most - shoulder) * open;
+          link = PivotLinkFor(shoulder);
+        }
       }
-      const PivotLink link = PivotLinkFor(shoulder);
       in.j0_x = out.world_m[sc].x;
       in.j0_y = out.world_m[sc].y;
       in.length_m[0] = link.length_m;
@@ -718,29 +723,23 @@ void DogModel::Evaluate(const GaitSampler& gait, const SpeedCurve& speed, const 
       const bool fore = IsFore(static_cast<Leg>(leg));
       const auto& len = proportions_.leg_m[fore ? 0 : 1];
       // A hind leg reaches from its hip; a fore leg from its blade's pivot,
-      // fixed on the thorax, as far as the shoulder angle at that point of
-      // the step lets it (ForeReach).
-      const double hind_reach = kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[1]) + len[2]);
-      auto reach_at = [&](bool stance, double u) {
-        return fore ? ForeReach(legs[leg].most_shoulder) : hind_reach;
-      };
+      // fixed on the thorax, as far as its most open shoulder lets it.
+      const double reach = fore ? legs[leg].fore_reach
+                                : kReachSlack * (LimitedSpan(len[0], len[1], max_middle_rad_[1]) + len[2]);
       const Vec3& j0 = out.world_m[fore ? J.scapula[leg] : joints_.leg[leg][0]];
-      auto room = [&](double dx, double reach) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
+      auto room = [&](double dx) { return std::sqrt(std::max(0.0, reach * reach - dx * dx)); };
       const double ahead_end = ClampedDistance(speed, targets.end_s[leg]) - dist;
-      const double reach_end = reach_at(true, 1.0);
       double allowed = 0;
       if (s.stance) {
-        allowed = std::min(room(j0.x - targets.x[leg], fore ? ForeReach(legs[leg].most_shoulder) : hind_reach),
-                           room(j0.x + ahead_end - targets.x[leg], reach_end));
+        allowed = std::min(room(j0.x - targets.x[leg]), room(j0.x + ahead_end - targets.x[leg]));
       } else {
         // A swing leg eases from the limit of the plant it left to that of
         // the plant it is heading for, as in TrunkPose: no jump at either end.
         const double sg = Smoother(s.u);
         const double dx_lo = j0.x + (ClampedDistance(speed, s.segment_start_s) - dist) - targets.swing_start_x[leg];
         const double dx_td = j0.x + (ClampedDistance(speed, s.segment_end_s) - dist) - targets.swing_end_x[leg];
-        allowed = std::min(room(dx_lo, reach_at(false, 0.0)) + sg * kLimitEaseM,
-                           std::min(room(dx_td, reach_at(false, 1.0)),
-                                    room(j0.x + ahead_end - targets.swing_end_x[leg], reach_end)) +
+        allowed = std::min(room(dx_lo) + sg * kLimitEaseM,
+                           std::min(room(dx_td), room(j0.x + ahead_end - targets.swing_end_x[leg])) +
                                (1 - sg) * kLimitEaseM);
       }
       double& drop = fore ? shoulder_drop : hip_drop;

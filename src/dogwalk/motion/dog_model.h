@@ -241,9 +241,10 @@ class DogModel {
     double length_m = 0, ahead_rad = 0;
   };
   PivotLink PivotLinkFor(double shoulder_rad) const;
-  // How far a planted fore paw may lie from the blade's pivot (the reach the
-  // trunk keeps) with the shoulder angle held.
-  double ForeReach(double shoulder_rad) const;
+  // The link and the radius's span from the pivot to the carpus, the elbow
+  // at its limit.
+  double LinkSpan(const PivotLink& link) const;
+  double LinkSpan(double shoulder_rad) const;
   void HeadAndTail(const BodyState& state, MotionFrame& out) const;
   // Chord pitch of the hip -> shoulder joints and the spine's bends ->
   // the pelvis's world angle that puts the shoulder joints rise_m above the hips.
