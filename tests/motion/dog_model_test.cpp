@@ -169,7 +169,11 @@ TEST(DogModelTest, ConnectingStatesMoveNoFasterThanTheSteadyGaitsAround) {
                GaitName(in[i].from_gait), GaitName(in[i].gait), in[i].start_s, in[i].end_s,
                m.step_m * 1e3, step_bound * 1e3, m.jerk_m * 1e3, jerk_bound * 1e3);
     EXPECT_LE(m.step_m, 1.1 * step_bound);
-    EXPECT_LE(m.jerk_m, 1.25 * jerk_bound);
+    // 1.3: since the blade keeps the filmed shoulder angle (docs/motion.md,
+    // "Scapula") the trot -> gallop transition's largest jerk, the right hind
+    // stifle's at 8.84 s, is 235 mm against the steady gallop's 183 (1.29x;
+    // every other transition stays under 1.0x).
+    EXPECT_LE(m.jerk_m, 1.3 * jerk_bound);
     ++checked;
   }
   EXPECT_GE(checked, 4);
@@ -372,7 +376,10 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
   // rides the legs instead of the filmed heights, the fore legs hang from
   // turning scapulae, the swing paws reach the real clearance, the girdles
   // sink with the filmed legs' compression on top of the rigid trunk's own
-  // dip) plus 0.2-1.2 deg.
+  // dip) plus 0.2-1.2 deg. The fore legs' shoulder angle is a curve as the
+  // segments are (docs/motion.md, "Scapula"): held to it, opened toward the
+  // gait's largest near the reach; it counts with them (the segments alone:
+  // 6.9, 8.0, 11.7 deg, the humerus taking what the blade took before).
   struct Filmed {
     SteadyGait gait;
     double speed_mps;
@@ -385,73 +392,88 @@ TEST(DogModelTest, AtTheFilmedSpeedsTheIkChangesTheCurvesLittle) {
     const SpeedCurve speed({{0, f.speed_mps, Segment::kLinear, {}}});
     const BodyTrack track = Dog().model.Simulate(f.gait, speed, 5.5);
     MotionFrame frame;
-    double sum_sq = 0;
-    int n = 0;
+    double sum_sq = 0, segments_sq = 0;
+    int n = 0, segments = 0;
+    const DogJoints& J = Dog().model.joints();
     for (double t = 3; t < 5; t += 0.005) {
       Dog().model.Evaluate(f.gait, speed, track, t, frame);
       const GaitSample s = f.gait.At(t);
       for (int leg = 0; leg < kLegCount; ++leg) {
-        const auto curve = Dog().model.curves().AnglesRad(s.gait, IsFore(static_cast<Leg>(leg)),
-                                                          s.legs[leg].stance, s.legs[leg].u);
+        const bool fore = IsFore(static_cast<Leg>(leg));
+        const auto curve = Dog().model.curves().AnglesRad(s.gait, fore, s.legs[leg].stance, s.legs[leg].u);
         for (int k = 0; k < 3; ++k) {
-          const double d = frame.world_angle_rad[Dog().model.joints().leg[leg][k]] - curve[k];
+          const double d = frame.world_angle_rad[J.leg[leg][k]] - curve[k];
+          sum_sq += d * d, segments_sq += d * d;
+          ++n, ++segments;
+        }
+        if (fore) {
+          const Vec3 j0 = frame.world_m[J.leg[leg][0]], blade = frame.world_m[J.scapula[leg]] - j0,
+                     humerus = frame.world_m[J.leg[leg][1]] - j0;
+          const double d = std::acos(Dot(blade, humerus) / (Length(blade) * Length(humerus))) -
+                           Dog().model.curves().ShoulderRad(s.gait, s.legs[leg].stance, s.legs[leg].u);
           sum_sq += d * d;
           ++n;
         }
       }
     }
     const double rms_deg = std::sqrt(sum_sq / n) * 180 / std::numbers::pi;
-    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.2f} deg rms (bound {:.1f})\n",
-               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg);
+    fmt::print("{} at {} m/s: IK departs from the curve angles by {:.2f} deg rms (bound {:.1f}; the "
+               "segments alone {:.2f})\n",
+               GaitName(f.gait.At(0).gait), f.speed_mps, rms_deg, f.bound_deg,
+               std::sqrt(segments_sq / segments) * 180 / std::numbers::pi);
     EXPECT_LT(rms_deg, f.bound_deg);
   }
 }
 
-// docs/motion.md, "Scapula": in stance the blade turns with scapula_follow of
-// the humerus's swing against the trunk from the stand's angle (least-squares
-// slope 0.75, within 0.08 of it, 1 deg rms: one step toward that fixed point,
-// eased near the reach), the shoulder joint stays on the blade's end, and in each
-// stance it moves back against the thorax as the paw passes under it.
-TEST(DogModelTest, TheScapulaTurnsWithTheHumerusAndCarriesTheShoulderJointBackInStance) {
+// docs/motion.md, "Scapula": in every frame of a steady trot, stance and
+// swing, the shoulder angle (blade against humerus, included) is the fitted
+// curve's for the leg's phase, however far the IK moves the humerus from its
+// curve, or, where the paw nears the reach, opened toward (never past) the
+// gait's largest filmed angle; the shoulder joint stays on the blade's end,
+// the blade turns more than 20 deg, and in each stance the joint moves back
+// against the thorax as the paw passes under it.
+TEST(DogModelTest, TheScapulaKeepsTheFilmedShoulderAngleAndCarriesTheShoulderJointBackInStance) {
   const double v = 2.0;
   const MotionRun run(Dog(), {{0, 0, Segment::kLinear, {}}, {0.5, 0, Segment::kEase, {}},
                               {3, v, Segment::kLinear, {}}, {10, v, Segment::kLinear, {}}},
                       10);
   const DogModel& m = Dog().model;
   const DogJoints& J = m.joints();
-  const double follow = m.body().scapula_follow, deg = std::numbers::pi / 180;
+  const double deg = std::numbers::pi / 180;
   const SkeletonProportions& p = m.proportions();
-  const double rest_pitch = std::asin((p.withers_height_m - p.hip_height_m) /
-                                      (p.pelvis_to_spine_m + p.spine_to_withers_m));
-  const double ref = m.body().stand_deg[0][0] * deg - rest_pitch;
   for (int side = 0; side < 2; ++side) {
-    double worst_blade = 0, lo = 1e9, hi = -1e9;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    int stance = 0;
+    double worst_blade = 0, worst_below = 0, most_above = 0, lo = 1e9, hi = -1e9, humerus_off = 0;
+    double most = 0;  // the trot's largest fitted shoulder angle
+    for (int i = 0; i <= 1000; ++i) {
+      for (bool stance : {false, true}) most = std::max(most, m.curves().ShoulderRad(Gait::kTrot, stance, i / 1000.0));
+    }
+    int frames = 0, on_curve = 0;
     for (double t = 4; t < 8; t += 1.0 / 240) {
       const MotionFrame f = run.At(t);
       const auto& idx = J.leg[side];
-      const double humerus = f.world_angle_rad[idx[0]];
+      const LegState s = run.timeline.At(t).legs[side];
       const double turn = f.local_angle_rad[J.scapula[side]];
       lo = std::min(lo, turn), hi = std::max(hi, turn);
-      worst_blade = std::max(
-          worst_blade, std::fabs(Length(f.world_m[idx[0]] - f.world_m[J.scapula[side]]) - p.scapula_m));
-      if (!run.timeline.At(t).legs[side].stance) continue;
-      const double x = humerus - f.world_angle_rad[J.withers] - ref;
-      ++stance;
-      sx += x, sy += turn, sxx += x * x, sxy += x * turn, syy += turn * turn;
+      const Vec3 j0 = f.world_m[idx[0]], blade = f.world_m[J.scapula[side]] - j0,
+                 humerus = f.world_m[idx[1]] - j0;
+      worst_blade = std::max(worst_blade, std::fabs(Length(blade) - (1 - p.scapula_pivot) * p.scapula_m));
+      const double angle = std::acos(Dot(blade, humerus) / (Length(blade) * Length(humerus)));
+      const double curve = m.curves().ShoulderRad(s.curve_gait, s.stance, s.u);
+      worst_below = std::max(worst_below, curve - angle);
+      most_above = std::max(most_above, angle - most);
+      on_curve += std::fabs(angle - curve) < 1e-8 ? 1 : 0;
+      humerus_off = std::max(humerus_off, std::fabs(f.world_angle_rad[idx[0]] -
+                                                    m.curves().AnglesRad(s.curve_gait, true, s.stance, s.u)[0]));
+      ++frames;
     }
-    // The model's line through the origin, turn = follow * x: its rms misfit,
-    // and the least-squares slope of turn on x.
-    const double n = stance;
-    const double rms = std::sqrt((syy - 2 * follow * sxy + follow * follow * sxx) / n);
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    fmt::print("{}: in {} stance frames the blade turns {:.3f} x the humerus's swing (follow {}), "
-               "{:.2f} deg rms off follow x it; the blade swings {:.1f} deg\n",
-               side == 0 ? "LF" : "RF", stance, slope, follow, rms / deg, (hi - lo) / deg);
-    EXPECT_GT(stance, 200);
-    EXPECT_NEAR(slope, follow, 0.08);
-    EXPECT_LT(rms / deg, 2.0);
+    fmt::print("{}: in {} of {} frames the shoulder angle is its curve's (never below it, never "
+               "above {:.1f} deg) while the humerus is up to {:.1f} deg off its own curve; the blade "
+               "swings {:.1f} deg\n",
+               side == 0 ? "LF" : "RF", on_curve, frames, most / deg, humerus_off / deg, (hi - lo) / deg);
+    EXPECT_LT(worst_below, 1e-8);
+    EXPECT_LT(most_above, 1e-8);
+    EXPECT_GT(on_curve, frames / 2);
+    EXPECT_GT(humerus_off / deg, 5);  // the IK does move the humerus, and the blade follows it
     EXPECT_GT((hi - lo) / deg, 20);
     EXPECT_LT(worst_blade, 1e-9);
   }
