@@ -673,10 +673,13 @@ TEST(Turning, OnTheSpotSlowHeldAndEndlessTurnsStayPlanted) {
     const double turned = TurnCurve(a.script()).DistanceAt(a.script().DurationS());
     EXPECT_LT(std::abs(WrapRad(TrunkHeadingRad(a, f) - turned)) * 180 / kPi, 0.1) << name;
     for (int leg = 0; leg < kLegCount; ++leg) {
-      // Every leg reaches its paw: it steps rather than stretching after the turn.
+      // Every leg reaches its paw: it steps rather than stretching after the
+      // turn. (A fore leg may straighten onto the line to its paw near the
+      // end of its reach, which the IK reports as not reached: the paw is
+      // still on its target, so what is checked is the distance.)
       for (double t = 0; t <= a.script().DurationS(); t += 0.05) {
         a.Evaluate(t, f);
-        ASSERT_TRUE(f.ik_reached[leg]) << name << " leg " << leg << " at " << t;
+        ASSERT_LT(f.ik_short_m[leg], 1e-6) << name << " leg " << leg << " at " << t;
       }
     }
   }

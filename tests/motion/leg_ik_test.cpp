@@ -79,6 +79,10 @@ TEST(LegIkTest, UnreachableTargetStretchesTowardItAndSaysSo) {
   LegEnd(in.length_m, r.angle_rad, x, y);
   // Points at the target: the paw lies on the j0 -> target line.
   EXPECT_NEAR(std::atan2(x, -y), std::atan2(0.6, 0.32), 1e-6);
+  // And says how far short of it the paw stops.
+  EXPECT_NEAR(r.short_m, std::hypot(in.target_x - in.j0_x - x, in.target_y - in.j0_y - y), 1e-12);
+  EXPECT_GT(r.short_m, 0.1);
+  EXPECT_EQ(SolveLegIk(ForeLeg(0.1, 0.0)).short_m, 0.0);
 }
 
 }  // namespace

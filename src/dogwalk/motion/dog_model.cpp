@@ -657,6 +657,7 @@ void DogModel::LegsIk(const std::array<LegCurvePose, kLegCount>& legs, const Leg
       parent_rad = withers_rad + local[sc];
     }
     out.ik_reached[leg] = r.reached;
+    out.ik_short_m[leg] = r.short_m;
     local[idx[0]] = r.angle_rad[0] - parent_rad;
     local[idx[1]] = r.angle_rad[1] - r.angle_rad[0];
     local[idx[2]] = r.angle_rad[2] - r.angle_rad[1];

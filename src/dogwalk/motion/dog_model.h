@@ -130,6 +130,7 @@ struct MotionFrame {
   std::array<Vec3, kMaxDogJoints> world_m{};
   std::array<bool, kLegCount> paw_planted{};  // stance paw held at its touch-down point
   std::array<bool, kLegCount> ik_reached{};
+  std::array<double, kLegCount> ik_short_m{};  // where not reached: the paw's distance from its target
 };
 
 // A smooth function of u in [0, 1] sampled with its slope at kSteps + 1

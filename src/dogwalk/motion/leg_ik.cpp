@@ -119,6 +119,11 @@ LegIkResult SolveLegIk(const LegIkInput& in) {
   if (known3 && same(out.angle_rad[2], a3)) {
     out.sin_angle[2] = sin3, out.cos_angle[2] = cos3, out.known[2] = true;
   }
+  if (!out.reached) {
+    double x, y;
+    LegEnd(in.length_m, out.angle_rad, x, y);
+    out.short_m = std::hypot(in.target_x - in.j0_x - x, in.target_y - in.j0_y - y);
+  }
   return out;
 }
 

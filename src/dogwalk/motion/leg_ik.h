@@ -26,6 +26,7 @@ struct LegIkInput {
 struct LegIkResult {
   std::array<double, 3> angle_rad{};  // segment angles from the downward vertical, + forward
   bool reached = true;                // false: target out of reach, leg stretched toward it
+  double short_m = 0;                 // then how far the paw is from the target
   // sin and cos of angle_rad[k] where the solve had them already (the same
   // bits as std::sin and std::cos of it), for a caller that places the
   // joints: known[k] says which.
