@@ -128,14 +128,23 @@ BENCHMARK_CAPTURE(BM_PaintDog, hull, DrawStyle::kHull)->Unit(benchmark::kMillise
 BENCHMARK_CAPTURE(BM_PaintDog, skeleton, DrawStyle::kSkeleton)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaintDog, both, DrawStyle::kBoth)->Unit(benchmark::kMillisecond);
 
-// The PNG (level 1) write of the demo's trot frame in the hull style.
+// The demo's trot frame (225) in the hull style, follow camera.
+const Image& HullTrotFrame() {
+  static const Image image = [] {
+    const Animation& demo = DemoAnimation();
+    FramePainter painter(demo.skeleton(), demo.hull());
+    const Camera camera = MakeCamera(CameraKind::kFollow, FramingOf(demo.PoseAt(0)),
+                                     demo.TravelM(225), 0, kW, kH);
+    Image frame(kW, kH, false);
+    painter.Paint(demo.PoseAt(225).world_m, camera, DefaultStyle(kH), frame);
+    return frame;
+  }();
+  return image;
+}
+
+// The PNG (level 1) write of that frame.
 void BM_WriteHullFrame(benchmark::State& state) {
-  const Animation& demo = DemoAnimation();
-  FramePainter painter(demo.skeleton(), demo.hull());
-  const Camera camera = MakeCamera(CameraKind::kFollow, FramingOf(demo.PoseAt(0)),
-                                   demo.TravelM(225), 0, kW, kH);
-  Image image(kW, kH, false);
-  painter.Paint(demo.PoseAt(225).world_m, camera, DefaultStyle(kH), image);
+  const Image& image = HullTrotFrame();
   FrameWriter writer({ImageFormat::kPng, 1});
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("dogwalk_bench_hull_" + std::to_string(::getpid()) + ".png"))
@@ -146,18 +155,13 @@ void BM_WriteHullFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_WriteHullFrame)->Unit(benchmark::kMillisecond);
 
-// Finding where the deflate stream of that frame's PNG (level 1) ends, as the
-// PNG encoder does for each band libdeflate compresses (deflate_bands.h):
-// the walk over every block and code of the whole IDAT stream.
+// Finding where the deflate stream of that frame's PNG at level 2 ends, as
+// the PNG encoder does at levels 2-3 for each band libdeflate compresses
+// (deflate_bands.h): the walk over every block and code of the whole IDAT
+// stream, its flat blocks and libdeflate's.
 void BM_FindDeflateEnd(benchmark::State& state) {
-  const Animation& demo = DemoAnimation();
-  FramePainter painter(demo.skeleton(), demo.hull());
-  const Camera camera = MakeCamera(CameraKind::kFollow, FramingOf(demo.PoseAt(0)),
-                                   demo.TravelM(225), 0, kW, kH);
-  Image image(kW, kH, false);
-  painter.Paint(demo.PoseAt(225).world_m, camera, DefaultStyle(kH), image);
-  const std::vector<float> rgba = image.DenseRgba();
-  PngEncoder png(1);
+  const std::vector<float> rgba = HullTrotFrame().DenseRgba();
+  PngEncoder png(2);
   png.Begin(kW, kH, 3);
   for (int y = 0; y < kH; ++y) {
     LinearToSrgb8(std::span<const float>(rgba).subspan(static_cast<size_t>(y) * kW * 4, kW * 4),

@@ -171,16 +171,7 @@ class BitReader {
 
  private:
   void Refill() {
-    if constexpr (std::endian::native == std::endian::little) {
-      if (end_ - next_ >= 8) {
-        uint64_t v;
-        std::memcpy(&v, next_, 8);
-        buf_ |= v << count_;
-        next_ += (63 - count_) >> 3;
-        count_ |= 56;
-        return;
-      }
-    }
+    if (RefillFast()) return;
     while (count_ <= 56) {
       if (next_ < end_) {
         buf_ |= static_cast<uint64_t>(*next_++) << count_;
@@ -205,7 +196,8 @@ class BitReader {
 // codes canonical decoding of the next 15 bits read most significant first:
 // the codes of one length are consecutive numbers from that length's first.
 // A dynamic block builds its own tables, so they are small: the bench
-// frame's libdeflate bands hold about 25 blocks of about 2,000 codes each,
+// frame's libdeflate bands (level 1, when that level used them) held about
+// 25 blocks of about 2,000 codes each,
 // and in render_bench's BM_FindDeflateEnd 9 bits for literals and lengths
 // (8 for distances) walked as fast as 10 and faster than 11 or 12.
 template <int kFast>
