@@ -197,7 +197,10 @@ bool ExrChunkWriter::WriteUncompressedRows(const Imf::Header& header, int y0, in
     out += 8;
     for (const Source& src : sources) {
       const char* in = src.base + static_cast<ptrdiff_t>(y) * static_cast<ptrdiff_t>(src.y_stride);
-      if (src.bytes == 2) {
+      if (src.x_stride == src.bytes) {  // the line's values one after another: one copy
+        std::memcpy(out, in, src.bytes * static_cast<size_t>(w));
+        out += src.bytes * static_cast<size_t>(w);
+      } else if (src.bytes == 2) {
         for (int x = 0; x < w; ++x, out += 2, in += src.x_stride) std::memcpy(out, in, 2);
       } else {
         for (int x = 0; x < w; ++x, out += 4, in += src.x_stride) std::memcpy(out, in, 4);

@@ -105,39 +105,48 @@ void Srgb8Row(const Image& image, int y, int channels, uint8_t* out,
   std::memcpy(out + done * ch, background_row.data() + done * ch, (w - done) * ch);
 }
 
-// Rows [y0, y1) as half R, G, B, A interleaved and float Z: drawn chunks
-// converted, the rest copied from a background row, as in Srgb8Row.
+// Rows [y0, y1) as half R, G, B and A, each row one plane per channel (w
+// values of R, then of G, B, A), and float Z: drawn chunks converted, the
+// rest copied from a background row, as in Srgb8Row. One plane per channel
+// is how an EXR line block holds them, so without compression each plane
+// is copied into the block whole (ExrChunkWriter).
 void ToHalfRgbaFloatZ(const Image& image, int y0, int y1, UninitializedVector<uint16_t>& out,
                       UninitializedVector<float>& depth, std::vector<uint16_t>& background_row) {
   const int w = image.width();
-  const size_t stride = static_cast<size_t>(w) * 4;
+  const size_t plane = static_cast<size_t>(w), stride = plane * 4;
   out.resize(stride * (y1 - y0));
-  depth.resize(static_cast<size_t>(w) * (y1 - y0));
+  depth.resize(plane * (y1 - y0));
   const Rgba bg = image.background();
   const uint16_t bg_half[4] = {imath_float_to_half(bg.r), imath_float_to_half(bg.g),
                                imath_float_to_half(bg.b), imath_float_to_half(bg.a)};
   if (background_row.size() != stride ||
-      !std::equal(bg_half, bg_half + 4, background_row.begin())) {
+      !(background_row[0] == bg_half[0] && background_row[plane] == bg_half[1] &&
+        background_row[2 * plane] == bg_half[2] && background_row[3 * plane] == bg_half[3])) {
     background_row.resize(stride);
-    for (size_t i = 0; i < stride; ++i) background_row[i] = bg_half[i % 4];
+    for (int ch = 0; ch < 4; ++ch) std::fill_n(background_row.begin() + ch * plane, plane, bg_half[ch]);
   }
+  const auto background = [&](uint16_t* row, float* z, int from, int to) {
+    for (int ch = 0; ch < 4; ++ch) {
+      std::memcpy(row + ch * plane + from, background_row.data() + ch * plane + from,
+                  static_cast<size_t>(to - from) * sizeof(uint16_t));
+    }
+    std::fill(z + from, z + to, kNoDepth);
+  };
   for (int y = y0; y < y1; ++y) {
     uint16_t* row = out.data() + (y - y0) * stride;
-    float* z = depth.data() + static_cast<size_t>(y - y0) * w;
+    float* z = depth.data() + static_cast<size_t>(y - y0) * plane;
     int done = 0;
     image.ForEachDrawnChunk(y, [&](const DrawnChunk& c) {
-      std::memcpy(row + done * 4, background_row.data(), static_cast<size_t>(c.span.begin_px - done) * 4 * sizeof(uint16_t));
-      std::fill(z + done, z + c.span.begin_px, kNoDepth);
-      const int count = c.span.end_px - c.span.begin_px;
-      uint16_t* o = row + c.span.begin_px * 4;
-      for (int i = 0; i < count; ++i, o += 4) {
-        for (int ch = 0; ch < 4; ++ch) o[ch] = imath_float_to_half(c.rgba[i * 4 + ch]);
-        z[c.span.begin_px + i] = c.depth ? c.depth[i] : kNoDepth;
+      background(row, z, done, c.span.begin_px);
+      const int begin = c.span.begin_px, count = c.span.end_px - begin;
+      for (int ch = 0; ch < 4; ++ch) {
+        uint16_t* o = row + ch * plane + begin;
+        for (int i = 0; i < count; ++i) o[i] = imath_float_to_half(c.rgba[i * 4 + ch]);
       }
+      for (int i = 0; i < count; ++i) z[begin + i] = c.depth ? c.depth[i] : kNoDepth;
       done = c.span.end_px;
     });
-    std::memcpy(row + done * 4, background_row.data(), static_cast<size_t>(w - done) * 4 * sizeof(uint16_t));
-    std::fill(z + done, z + w, kNoDepth);
+    background(row, z, done, w);
   }
 }
 
@@ -293,8 +302,8 @@ void FrameWriter::EncodeExr(const Image& image, const FrameInfo& info, AtomicFil
       char* rgba = reinterpret_cast<char*>(half_.data()) - static_cast<ptrdiff_t>(y0 * half_row);
       char* z = reinterpret_cast<char*>(depth_.data()) - static_cast<ptrdiff_t>(y0 * float_row);
       const char* names[4] = {"R", "G", "B", "A"};
-      for (int c = 0; c < 4; ++c) {
-        fb.insert(names[c], Imf::Slice(Imf::HALF, rgba + c * sizeof(uint16_t), 4 * sizeof(uint16_t), half_row));
+      for (int c = 0; c < 4; ++c) {  // one plane per channel in each row
+        fb.insert(names[c], Imf::Slice(Imf::HALF, rgba + c * w * sizeof(uint16_t), sizeof(uint16_t), half_row));
       }
       fb.insert("Z", Imf::Slice(Imf::FLOAT, z, sizeof(float), float_row));
     }, file);
