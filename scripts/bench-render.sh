@@ -194,8 +194,8 @@ if [[ " $SECTIONS " == *" png "* ]]; then
 fi
 
 if [[ " $SECTIONS " == *" pnglevels "* ]]; then
-  echo; echo "== PNG levels: dogwalk (libdeflate) against libpng at the same level (frames 0-$((LEVEL_FRAMES - 1)), no filter)"
-  figures_section "PNG levels, dogwalk (libdeflate) against libpng at the same level, no row filter (frames 0-$((LEVEL_FRAMES - 1)), $THREADS threads)" pnglevels
+  echo; echo "== PNG levels: dogwalk against libpng at the same level (frames 0-$((LEVEL_FRAMES - 1)), no filter)"
+  figures_section "PNG levels, dogwalk against libpng at the same level, no row filter (frames 0-$((LEVEL_FRAMES - 1)), $THREADS threads)" pnglevels
   printf '%-6s %16s %16s %10s %14s %14s %10s\n' level "dogwalk ms" "libpng ms" "time" "dogwalk B" "libpng B" "size"
   for level in 1 6 9; do
     l=$(load)
