@@ -9,20 +9,6 @@
 namespace dogwalk {
 namespace {
 
-// RFC 1951, 3.2.5: length symbols 257..285, their base lengths and extra bits;
-// distance symbols' extra bits.
-constexpr std::array<uint16_t, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10,  11,  13,
-                                                  15, 17, 19, 23, 27, 31, 35, 43,  51,  59,
-                                                  67, 83, 99, 115, 131, 163, 195, 227, 258};
-constexpr std::array<uint8_t, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                                  2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-constexpr std::array<uint8_t, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                                                    6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-// The order code-length code lengths are sent in (3.2.7).
-constexpr std::array<uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
-                                                      11, 4,  12, 3, 13, 2, 14, 1, 15};
-constexpr int kLitLenSymbols = 286, kDistanceSymbols = 30;
-
 // The low `length` bits of `code` (length <= 16) in reverse order.
 uint32_t Reverse(uint32_t code, int length) {
   static constexpr std::array<uint8_t, 256> kByte = [] {
@@ -49,19 +35,19 @@ std::array<uint16_t, N> CanonicalCodes(const std::array<uint8_t, N>& lengths) {
 // Distance: 3 and 4 (symbols 2, 3, RGB and RGBA pixels) 2 bits, symbols
 // 0, 1, 4, 5 5 bits, the rest 6 (2/4 + 4/32 + 24/64 = 1).
 struct FlatCode {
-  std::array<uint8_t, kLitLenSymbols> lit_len{};
-  std::array<uint16_t, kLitLenSymbols> lit_code{};
-  std::array<uint8_t, kDistanceSymbols> dist_len{};
-  std::array<uint16_t, kDistanceSymbols> dist_code{};
+  std::array<uint8_t, kDeflateLitLenSymbols> lit_len{};
+  std::array<uint16_t, kDeflateLitLenSymbols> lit_code{};
+  std::array<uint8_t, kDeflateDistanceSymbols> dist_len{};
+  std::array<uint16_t, kDeflateDistanceSymbols> dist_code{};
   // The block header after BFINAL and BTYPE: (bits, count) pairs.
   std::array<std::pair<uint32_t, int>, 160> header{};
   int header_items = 0;
   size_t header_bits = 0;
 
   FlatCode() {
-    for (int s = 0; s < kLitLenSymbols; ++s) lit_len[s] = s <= 226 ? 9 : 10;
+    for (int s = 0; s < kDeflateLitLenSymbols; ++s) lit_len[s] = s <= 226 ? 9 : 10;
     lit_len[285] = 1;
-    for (int s = 0; s < kDistanceSymbols; ++s) dist_len[s] = 6;
+    for (int s = 0; s < kDeflateDistanceSymbols; ++s) dist_len[s] = 6;
     dist_len[2] = dist_len[3] = 2;
     dist_len[0] = dist_len[1] = dist_len[4] = dist_len[5] = 5;
     lit_code = CanonicalCodes(lit_len);
@@ -73,15 +59,15 @@ struct FlatCode {
     cl_len[9] = cl_len[10] = 3;
     cl_len[1] = cl_len[2] = cl_len[5] = cl_len[6] = 4;
     const std::array<uint16_t, 19> cl_code = CanonicalCodes(cl_len);
-    int sent = 19;  // code-length code lengths sent: up to the last non-zero in kCodeLengthOrder
-    while (cl_len[kCodeLengthOrder[sent - 1]] == 0) --sent;
-    Add(kLitLenSymbols - 257, 5);
-    Add(kDistanceSymbols - 1, 5);
+    int sent = 19;  // code-length code lengths sent: up to the last non-zero in kDeflateCodeLengthOrder
+    while (cl_len[kDeflateCodeLengthOrder[sent - 1]] == 0) --sent;
+    Add(kDeflateLitLenSymbols - 257, 5);
+    Add(kDeflateDistanceSymbols - 1, 5);
     Add(static_cast<uint32_t>(sent - 4), 4);
-    for (int i = 0; i < sent; ++i) Add(cl_len[kCodeLengthOrder[i]], 3);
-    std::array<uint8_t, kLitLenSymbols + kDistanceSymbols> all{};
-    std::memcpy(all.data(), lit_len.data(), kLitLenSymbols);
-    std::memcpy(all.data() + kLitLenSymbols, dist_len.data(), kDistanceSymbols);
+    for (int i = 0; i < sent; ++i) Add(cl_len[kDeflateCodeLengthOrder[i]], 3);
+    std::array<uint8_t, kDeflateLitLenSymbols + kDeflateDistanceSymbols> all{};
+    std::memcpy(all.data(), lit_len.data(), kDeflateLitLenSymbols);
+    std::memcpy(all.data() + kDeflateLitLenSymbols, dist_len.data(), kDeflateDistanceSymbols);
     for (size_t i = 0; i < all.size();) {
       const uint8_t v = all[i];
       Add(cl_code[v], cl_len[v]);
@@ -349,9 +335,9 @@ void FlatRowsBlock(DeflateBitWriter& out, const uint8_t* rows, size_t row_bytes,
     }
     if (left >= 3) {
       int k = 27;  // the length symbol 257 + k whose base is the largest <= left (< 258)
-      while (kLengthBase[k] > left) --k;
+      while (kDeflateLengthBase[k] > left) --k;
       out.Put(f.lit_code[257 + k], f.lit_len[257 + k]);
-      out.Put(static_cast<uint32_t>(left - kLengthBase[k]), kLengthExtra[k]);
+      out.Put(static_cast<uint32_t>(left - kDeflateLengthBase[k]), kDeflateLengthExtraBits[k]);
       out.Put(f.dist_code[dist_symbol], f.dist_len[dist_symbol]);
     } else {
       for (size_t i = row_bytes - left; i < row_bytes; ++i) literal(row[i]);
@@ -389,7 +375,7 @@ uint32_t AdlerOfFlatRows(uint32_t adler, const uint8_t* rows, size_t row_bytes, 
 const std::array<uint8_t, 320>& LitLenExtra() {
   static const std::array<uint8_t, 320> extra = [] {
     std::array<uint8_t, 320> e{};
-    for (int s = 257; s <= 285; ++s) e[s] = kLengthExtra[s - 257];
+    for (int s = 257; s <= 285; ++s) e[s] = kDeflateLengthExtraBits[s - 257];
     return e;
   }();
   return extra;
@@ -397,7 +383,7 @@ const std::array<uint8_t, 320>& LitLenExtra() {
 const std::array<uint8_t, 32>& DistanceExtra() {
   static const std::array<uint8_t, 32> extra = [] {
     std::array<uint8_t, 32> e{};
-    for (int s = 0; s < kDistanceSymbols; ++s) e[s] = kDistanceExtra[s];
+    for (int s = 0; s < kDeflateDistanceSymbols; ++s) e[s] = kDeflateDistanceExtraBits[s];
     return e;
   }();
   return extra;
@@ -441,7 +427,7 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
         const int hdist = static_cast<int>(in.Take(5)) + 1;
         const int hclen = static_cast<int>(in.Take(4)) + 4;
         std::array<uint8_t, 19> cl{};
-        for (int i = 0; i < hclen; ++i) cl[kCodeLengthOrder[i]] = static_cast<uint8_t>(in.Take(3));
+        for (int i = 0; i < hclen; ++i) cl[kDeflateCodeLengthOrder[i]] = static_cast<uint8_t>(in.Take(3));
         Decoder<7> cl_code;  // code-length codes are at most 7 bits
         if (hlit > 286 || hdist > 30 || !cl_code.Build(cl.data(), 19)) return false;
         std::array<uint8_t, 320> lengths{};
@@ -487,7 +473,7 @@ bool FindDeflateEnd(const uint8_t* data, size_t size, DeflateEnd& end) {
         if (s == 256) break;
         if (s > 285) return false;  // its extra bits are taken with its code
         const int d = buffered ? dd->Decode<false>(in, in.Peek()) : dd->Decode(in);
-        if (d < 0 || d >= kDistanceSymbols) return false;
+        if (d < 0 || d >= kDeflateDistanceSymbols) return false;
         in.Ensure();
       }
     } else {

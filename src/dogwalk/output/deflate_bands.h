@@ -6,10 +6,25 @@
 // Internal to the output stage.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
 namespace dogwalk {
+
+// RFC 1951's tables, for the deflate writers here and in run_deflate.h and
+// for the walk (3.2.5: length symbols 257..285, their base lengths and extra
+// bits; the distance symbols' extra bits. 3.2.7: the order code-length code
+// lengths are sent in).
+inline constexpr int kDeflateLitLenSymbols = 286, kDeflateDistanceSymbols = 30;
+inline constexpr std::array<uint16_t, 29> kDeflateLengthBase = {
+    3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+inline constexpr std::array<uint8_t, 29> kDeflateLengthExtraBits = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                                                    2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+inline constexpr std::array<uint8_t, 30> kDeflateDistanceExtraBits = {
+    0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+inline constexpr std::array<uint8_t, 19> kDeflateCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
+                                                                    11, 4,  12, 3, 13, 2, 14, 1, 15};
 
 // Appends bits LSB-first (deflate's order) to a byte buffer the caller sized.
 class DeflateBitWriter {

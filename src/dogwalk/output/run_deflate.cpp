@@ -15,7 +15,7 @@
 namespace dogwalk {
 namespace {
 
-constexpr int kLitLenSymbols = 286, kDistanceSymbols = 30, kCodeLengthSymbols = 19;
+constexpr int kCodeLengthSymbols = 19;
 constexpr int kEndOfBlock = 256;
 constexpr size_t kMinMatch = 3, kMaxMatch = 258, kWindow = 32768;
 // A hashed match must be this long: a 3-byte match far back costs about
@@ -29,10 +29,6 @@ constexpr int kHashBits = 15;
 // its part of the frame holds; its header is about 60-80 bytes.
 constexpr size_t kBlockTokens = 16384;
 constexpr size_t kMaxStored = 65535;
-// The order code-length code lengths are sent in (RFC 1951, 3.2.7).
-constexpr std::array<uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
-                                                      11, 4,  12, 3, 13, 2, 14, 1, 15};
-
 uint32_t Load32(const uint8_t* p) {
   uint32_t v;
   std::memcpy(&v, p, 4);
@@ -88,12 +84,6 @@ Coded DistanceCode(size_t distance) {
   const int l = std::bit_width(v) - 1;  // 2..14
   return {2 * l + static_cast<int>((v >> (l - 1)) & 1), l - 1, v & ((1u << (l - 1)) - 1)};
 }
-// Extra bits of each length symbol (257 + i) and distance symbol.
-constexpr std::array<uint8_t, 29> kLengthExtraBits = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                                      2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-constexpr std::array<uint8_t, 30> kDistanceExtraBits = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                                                        6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
 // A block's tokens, coded as they are made, with its symbol counts. A
 // token is a literal byte, or a match: bit 31 set, then the length symbol
 // less 257 (bits 0-4), its extra bits' value (5-9), the distance symbol
@@ -104,8 +94,8 @@ constexpr uint32_t kMatchFlag = 1u << 31;
 
 struct RunDeflate::Tokens {
   std::vector<uint32_t> list;
-  std::array<uint32_t, kLitLenSymbols> lit_counts{};
-  std::array<uint32_t, kDistanceSymbols> dist_counts{};
+  std::array<uint32_t, kDeflateLitLenSymbols> lit_counts{};
+  std::array<uint32_t, kDeflateDistanceSymbols> dist_counts{};
   size_t extra_bits = 0;
 
   void Literal(uint8_t v) {
@@ -194,29 +184,29 @@ size_t StoredBits(size_t n, int pending_bits) {
 
 // One block's codes and header (RFC 1951, 3.2.7).
 struct BlockCode {
-  std::array<uint8_t, kLitLenSymbols> lit_len{};
-  std::array<uint8_t, kDistanceSymbols> dist_len{};
-  std::array<uint16_t, kLitLenSymbols> lit_code{};
-  std::array<uint16_t, kDistanceSymbols> dist_code{};
+  std::array<uint8_t, kDeflateLitLenSymbols> lit_len{};
+  std::array<uint8_t, kDeflateDistanceSymbols> dist_len{};
+  std::array<uint16_t, kDeflateLitLenSymbols> lit_code{};
+  std::array<uint16_t, kDeflateDistanceSymbols> dist_code{};
   std::array<uint8_t, kCodeLengthSymbols> cl_len{};
   std::array<uint16_t, kCodeLengthSymbols> cl_code{};
   // The code lengths as code-length symbols, with their extra bits' value.
-  std::array<std::pair<uint8_t, uint8_t>, kLitLenSymbols + kDistanceSymbols> cl_items{};
+  std::array<std::pair<uint8_t, uint8_t>, kDeflateLitLenSymbols + kDeflateDistanceSymbols> cl_items{};
   int cl_item_count = 0;
   int hlit = 0, hdist = 0, hclen = 0;
   size_t header_bits = 0;  // after BFINAL and BTYPE
 
-  void Build(const std::array<uint32_t, kLitLenSymbols>& lit_counts,
-             const std::array<uint32_t, kDistanceSymbols>& dist_counts) {
-    LimitedHuffmanLengths(lit_counts.data(), kLitLenSymbols, 15, lit_len.data());
-    LimitedHuffmanLengths(dist_counts.data(), kDistanceSymbols, 15, dist_len.data());
-    CanonicalCodes(lit_len.data(), kLitLenSymbols, lit_code.data());
-    CanonicalCodes(dist_len.data(), kDistanceSymbols, dist_code.data());
-    hlit = kLitLenSymbols;
+  void Build(const std::array<uint32_t, kDeflateLitLenSymbols>& lit_counts,
+             const std::array<uint32_t, kDeflateDistanceSymbols>& dist_counts) {
+    LimitedHuffmanLengths(lit_counts.data(), kDeflateLitLenSymbols, 15, lit_len.data());
+    LimitedHuffmanLengths(dist_counts.data(), kDeflateDistanceSymbols, 15, dist_len.data());
+    CanonicalCodes(lit_len.data(), kDeflateLitLenSymbols, lit_code.data());
+    CanonicalCodes(dist_len.data(), kDeflateDistanceSymbols, dist_code.data());
+    hlit = kDeflateLitLenSymbols;
     while (hlit > 257 && lit_len[hlit - 1] == 0) --hlit;
-    hdist = kDistanceSymbols;
+    hdist = kDeflateDistanceSymbols;
     while (hdist > 1 && dist_len[hdist - 1] == 0) --hdist;
-    std::array<uint8_t, kLitLenSymbols + kDistanceSymbols> all{};
+    std::array<uint8_t, kDeflateLitLenSymbols + kDeflateDistanceSymbols> all{};
     std::copy_n(lit_len.begin(), hlit, all.begin());
     std::copy_n(dist_len.begin(), hdist, all.begin() + hlit);
     const int total = hlit + hdist;
@@ -249,7 +239,7 @@ struct BlockCode {
     LimitedHuffmanLengths(cl_counts.data(), kCodeLengthSymbols, 7, cl_len.data());
     CanonicalCodes(cl_len.data(), kCodeLengthSymbols, cl_code.data());
     hclen = kCodeLengthSymbols;
-    while (hclen > 4 && cl_len[kCodeLengthOrder[hclen - 1]] == 0) --hclen;
+    while (hclen > 4 && cl_len[kDeflateCodeLengthOrder[hclen - 1]] == 0) --hclen;
     header_bits = 5 + 5 + 4 + 3 * static_cast<size_t>(hclen);
     for (int i = 0; i < cl_item_count; ++i) {
       const int s = cl_items[i].first;
@@ -261,7 +251,7 @@ struct BlockCode {
     out.Put(static_cast<uint32_t>(hlit - 257), 5);
     out.Put(static_cast<uint32_t>(hdist - 1), 5);
     out.Put(static_cast<uint32_t>(hclen - 4), 4);
-    for (int i = 0; i < hclen; ++i) out.Put(cl_len[kCodeLengthOrder[i]], 3);
+    for (int i = 0; i < hclen; ++i) out.Put(cl_len[kDeflateCodeLengthOrder[i]], 3);
     for (int i = 0; i < cl_item_count; ++i) {
       const auto [s, extra] = cl_items[i];
       out.Put(cl_code[s], cl_len[s]);
@@ -278,8 +268,8 @@ void WriteBlock(BitSink& out, RunDeflate::Tokens& tokens, const uint8_t* data, s
   BlockCode code;
   code.Build(tokens.lit_counts, tokens.dist_counts);
   size_t bits = 3 + code.header_bits + tokens.extra_bits;
-  for (int s = 0; s < kLitLenSymbols; ++s) bits += static_cast<size_t>(tokens.lit_counts[s]) * code.lit_len[s];
-  for (int s = 0; s < kDistanceSymbols; ++s) bits += static_cast<size_t>(tokens.dist_counts[s]) * code.dist_len[s];
+  for (int s = 0; s < kDeflateLitLenSymbols; ++s) bits += static_cast<size_t>(tokens.lit_counts[s]) * code.lit_len[s];
+  for (int s = 0; s < kDeflateDistanceSymbols; ++s) bits += static_cast<size_t>(tokens.dist_counts[s]) * code.dist_len[s];
   if (bits >= StoredBits(end - begin, out.pending_bits())) {
     StoredBlocks(out, data + begin, end - begin, final);
     return;
@@ -296,8 +286,8 @@ void WriteBlock(BitSink& out, RunDeflate::Tokens& tokens, const uint8_t* data, s
     }
     const int l = 257 + static_cast<int>(t & 31), d = static_cast<int>((t >> 10) & 31);
     const int l_bits = code.lit_len[l], d_bits = code.dist_len[d];
-    out.Put(code.lit_code[l] | ((t >> 5) & 31) << l_bits, l_bits + kLengthExtraBits[l - 257]);
-    out.Put(code.dist_code[d] | ((t >> 15) & 0x1FFF) << d_bits, d_bits + kDistanceExtraBits[d]);
+    out.Put(code.lit_code[l] | ((t >> 5) & 31) << l_bits, l_bits + kDeflateLengthExtraBits[l - 257]);
+    out.Put(code.dist_code[d] | ((t >> 15) & 0x1FFF) << d_bits, d_bits + kDeflateDistanceExtraBits[d]);
   }
   out.Put(code.lit_code[kEndOfBlock], code.lit_len[kEndOfBlock]);
 }
