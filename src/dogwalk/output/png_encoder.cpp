@@ -26,23 +26,11 @@ constexpr uint8_t kZlibHeader[2] = {0x78, 0x01};
 
 // A zlib stream of stored (uncompressed) deflate blocks: --png-compression 0.
 // libdeflate 1.14 (Debian 12) has no level 0; its adler32 is used.
-constexpr size_t kMaxBlock = 65535;
-size_t StoredBlocks(size_t size) { return std::max<size_t>(1, (size + kMaxBlock - 1) / kMaxBlock); }
-size_t StoredZlibSize(size_t size) { return 2 + StoredBlocks(size) * 5 + size + 4; }
+size_t StoredZlibSize(size_t size) { return 2 + StoredDeflateSize(size) + 4; }
 void StoredZlib(const uint8_t* data, size_t size, uint8_t* o) {
-  const size_t blocks = StoredBlocks(size);
-  *o++ = kZlibHeader[0];
-  *o++ = kZlibHeader[1];
-  size_t at = 0;
-  for (size_t b = 0; b < blocks; ++b) {
-    const size_t n = std::min(kMaxBlock, size - at);
-    *o++ = b + 1 == blocks ? 1 : 0;  // BFINAL, BTYPE 00
-    *o++ = static_cast<uint8_t>(n), *o++ = static_cast<uint8_t>(n >> 8);
-    *o++ = static_cast<uint8_t>(~n), *o++ = static_cast<uint8_t>(~n >> 8);
-    if (n) std::memcpy(o, data + at, n);
-    o += n, at += n;
-  }
-  PutBe32(o, libdeflate_adler32(1, data, size));
+  o[0] = kZlibHeader[0], o[1] = kZlibHeader[1];
+  StoredDeflate(data, size, o + 2);
+  PutBe32(o + 2 + StoredDeflateSize(size), libdeflate_adler32(1, data, size));
 }
 
 // Runs of at least this many rows of one colour each are written by

@@ -294,6 +294,13 @@ void WriteBlock(BitSink& out, RunDeflate::Tokens& tokens, const uint8_t* data, s
 
 }  // namespace
 
+size_t StoredDeflateSize(size_t size) { return StoredBits(size, 0) / 8; }
+
+void StoredDeflate(const uint8_t* data, size_t size, uint8_t* out) {
+  BitSink sink(out);
+  StoredBlocks(sink, data, size, true);
+}
+
 void LimitedHuffmanLengths(const uint32_t* counts, int n, int max_bits, uint8_t* lengths) {
   DOGWALK_CHECK(n >= 2 && n <= 320 && max_bits >= 1 && max_bits <= 15);
   std::fill_n(lengths, n, 0);

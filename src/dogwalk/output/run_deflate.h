@@ -42,6 +42,12 @@ class RunDeflate {
   std::unique_ptr<Tokens> tokens_;  // a block's literals and matches, with their counts
 };
 
+// A raw deflate stream of data[0, size) in stored (uncompressed) blocks of
+// up to 65535 bytes, the last one final, into out: StoredDeflateSize(size)
+// bytes. PNG's level 0, and RunDeflate's blocks where no code is smaller.
+size_t StoredDeflateSize(size_t size);
+void StoredDeflate(const uint8_t* data, size_t size, uint8_t* out);
+
 // Code lengths (at most max_bits, max_bits <= 15) of a prefix code for
 // symbols 0..n-1 with the given counts: an optimal Huffman code, lengthened
 // where it is deeper than max_bits until the lengths again make a complete
