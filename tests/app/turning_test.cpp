@@ -39,6 +39,17 @@ Animation LoadText(const std::string& text, const std::string& path = "turn.txt"
   return Animation::Load(ParseScript(text, path));
 }
 
+// The message a script is refused with (a failure, and "", if it loads).
+std::string Refusal(const std::string& text, const std::string& path) {
+  try {
+    LoadText(text, path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << ": expected an InputError";
+  return "";
+}
+
 // A steady circle: easing in from a stand with the turn in proportion, so the
 // radius is speed / rate from the first step, then held.
 std::string Circle(double speed_mps, double radius_m, double ease_s, double duration_s) {
@@ -322,21 +333,14 @@ TEST(Turning, TheMapsDirectionLookupsAgreeWithAtToRoundOff) {
 TEST(Turning, ATurnTighterThanTheDogCanMakeIsRefusedAtItsKey) {
   // Galloping at 6 m/s the paws' grip (mu 0.7) allows no radius under
   // 36 / (0.7 * 9.81) = 5.24 m; 90 deg/s at 6 m/s is 3.82 m.
-  try {
-    LoadText("0 6 turn 90 deg/s\n2 6 turn 90 deg/s\n", "tight.txt");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "tight.txt:1:10: turn 90 deg/s at 6 m/s is a radius of 3.82 m (at 0 s, gallop), "
-                 "tighter than the 5.24 m the dog can turn at that speed ([turn] of its dog "
-                 "file), expected at most 65.58 deg/s");
-  }
+  EXPECT_EQ(Refusal("0 6 turn 90 deg/s\n2 6 turn 90 deg/s\n", "tight.txt"),
+            "tight.txt:1:10: turn 90 deg/s at 6 m/s is a radius of 3.82 m (at 0 s, gallop), "
+            "tighter than the 5.24 m the dog can turn at that speed ([turn] of its dog "
+            "file), expected at most 65.58 deg/s");
   // The per-gait floor: a 0.5 m circle at a trot (the default dog's least is 0.8 m).
-  try {
-    LoadText("duration 6\n0 0\n2 2.4 turn 4.8 rad/s ease\n6 2.4 turn 4.8 rad/s\n", "tight.txt");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
+  {
+    const std::string what =
+        Refusal("duration 6\n0 0\n2 2.4 turn 4.8 rad/s ease\n6 2.4 turn 4.8 rad/s\n", "tight.txt");
     EXPECT_EQ(what.rfind("tight.txt:3:12: turn ", 0), 0u) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;  // one stretch, one message
     EXPECT_NE(what.find("is a radius of 0.5 m"), std::string::npos) << what;
@@ -619,11 +623,8 @@ TEST(Turning, OnTheSpotTooFastACurvedApproachOrAReversalIsRefusedAtItsKey) {
              spot.radius_m, max_degps);
   EXPECT_GT(max_degps, 150);
   EXPECT_LT(max_degps, 200);
-  try {
-    LoadText("duration 4\n0 0\n1 0 turn 300 deg/s\n3 0\n", "spin.txt");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
+  {
+    const std::string what = Refusal("duration 4\n0 0\n1 0 turn 300 deg/s\n3 0\n", "spin.txt");
     EXPECT_EQ(what.rfind("spin.txt:3:10: turn ", 0), 0u) << what;
     EXPECT_NE(what.find("on the spot"), std::string::npos) << what;
     EXPECT_NE(what.find(fmt::format("expected at most {:.4g} deg/s", max_degps)), std::string::npos)
@@ -632,21 +633,17 @@ TEST(Turning, OnTheSpotTooFastACurvedApproachOrAReversalIsRefusedAtItsKey) {
   EXPECT_NO_THROW(LoadText(fmt::format("duration 4\n0 0\n1 0 turn {} deg/s\n3 0\n",
                                        0.99 * max_degps)));
   // Walking a curve right up to the stop: the body cannot pivot from a bent path.
-  try {
-    LoadText("duration 8\n0 0\n1 0.8 turn 60\n2 0\n3 0 turn 60\n5 0\n", "bent.txt");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
+  {
+    const std::string what =
+        Refusal("duration 8\n0 0\n1 0.8 turn 60\n2 0\n3 0 turn 60\n5 0\n", "bent.txt");
     EXPECT_EQ(what.rfind("bent.txt:", 0), 0u) << what;
     EXPECT_NE(what.find("turn on the spot from 2 s"), std::string::npos) << what;
     EXPECT_NE(what.find("before it"), std::string::npos) << what;
   }
-  try {
-    LoadText("duration 8\n0 0\n1 0 turn 60\n2 0 turn -60\n3 0\n", "reverse.txt");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("reverse.txt:4:10: turn on the spot reverses", 0), 0u)
-        << e.what();
+  {
+    const std::string what =
+        Refusal("duration 8\n0 0\n1 0 turn 60\n2 0 turn -60\n3 0\n", "reverse.txt");
+    EXPECT_EQ(what.rfind("reverse.txt:4:10: turn on the spot reverses", 0), 0u) << what;
   }
 }
 
