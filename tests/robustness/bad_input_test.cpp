@@ -129,6 +129,22 @@ std::vector<BadInput> Catalogue() {
        "@/s.txt:3:12: turn 160.9 deg/s at 1.404 m/s is a radius of 0.5 m (at 1.17 s, trot), "
        "tighter than the 0.8 m the dog can turn at that speed ([turn] of its dog file), "
        "expected at most 100.6 deg/s\n"},
+      {"TurnOnTheSpotTooFast", {{"s.txt", "duration 4\n0 0\n1 0 turn 300 deg/s\n3 0\n"}},
+       {"render", "@/s.txt"}, 2,
+       "@/s.txt:3:10: turn 186 deg/s on the spot (at 0.62 s, speed 0) is faster than the dog can "
+       "step round: its fore paws, 0.434 m from the pivot at its hindquarters, would have to walk "
+       "1.41 m/s, above the 1.39 m/s its walk reaches (walk_to_trot_froude of its dog file), "
+       "expected at most 183.8 deg/s\n"},
+      {"TurnOnTheSpotFromACurve",
+       {{"s.txt", "duration 8\n0 0\n1 0.8 turn 60\n2 0\n3 0 turn 60\n5 0\n"}},
+       {"render", "@/s.txt"}, 2,
+       "@/s.txt:4:3: turn on the spot from 2 s: the path turns 60 deg within 1.33 m of it (before "
+       "it, the dog's length), expected it to stop and set off again straight (turn 0 on the keys "
+       "around)\n"},
+      {"TurnOnTheSpotReverses", {{"s.txt", "duration 8\n0 0\n1 0 turn 60\n2 0 turn -60\n3 0\n"}},
+       {"render", "@/s.txt"}, 2,
+       "@/s.txt:4:10: turn on the spot reverses inside a segment (60 to -60 deg/s between 1 and 2 "
+       "s), expected a key with turn 0 between\n"},
       {"WordAfterSegment", {{"s.txt", "0 0 ease extra\n1 1\n"}}, {"render", "@/s.txt"}, 2,
        "@/s.txt:1:10: unexpected 'extra' after the keyframe, expected the end of the line or a "
        "'#' comment\n"},
